@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.20)
+project(demcal LANGUAGES CXX)
+
+# Release by default: the kernel is useless at -O0 speed.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DEMCAL_NATIVE "Tune for the build machine's CPU (-march=native)" OFF)
+option(DEMCAL_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(DEMCAL_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(Ceres REQUIRED)
+
+add_subdirectory(kernel)
+add_subdirectory(doe)
+add_subdirectory(db)
+add_subdirectory(calibration)
+add_subdirectory(app)
+add_subdirectory(bench)
+
+if(DEMCAL_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
