@@ -1,0 +1,8 @@
+# The DEM engine. Depends on Eigen and OpenMP only: nothing here knows of studies, databases or optimisers.
+file(GLOB_RECURSE DEMCAL_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT DEMCAL_KERNEL_SOURCES)
+  message(FATAL_ERROR "kernel/ has no sources")
+endif()
+add_library(demcal_kernel STATIC ${DEMCAL_KERNEL_SOURCES})
+target_include_directories(demcal_kernel PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(demcal_kernel PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)

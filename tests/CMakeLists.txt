@@ -1,0 +1,35 @@
+# One GoogleTest executable per library folder, mirroring the layout (tests/kernel, tests/doe, ...).
+include(GoogleTest)
+
+function(demcal_test_suite folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  set(name demcal_${folder}_tests)
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    DEMCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DEMCAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endfunction()
+
+demcal_test_suite(kernel demcal_kernel)
+if(TARGET demcal_doe)
+  demcal_test_suite(doe demcal_doe)
+endif()
+if(TARGET demcal_db)
+  demcal_test_suite(db demcal_db)
+endif()
+if(TARGET demcal_calibration)
+  demcal_test_suite(calibration demcal_calibration)
+endif()
+# End-to-end tests drive the demcal program itself (bad input, determinism, kill-and-resume).
+if(TARGET demcal)
+  demcal_test_suite(app demcal_kernel)
+  if(TARGET demcal_app_tests)
+    add_dependencies(demcal_app_tests demcal)
+    target_compile_definitions(demcal_app_tests PRIVATE DEMCAL_EXE="$<TARGET_FILE:demcal>")
+  endif()
+endif()
