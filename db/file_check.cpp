@@ -1,0 +1,112 @@
+#include "db/file_check.hpp"
+
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+#include "db/db_error.hpp"
+#include "db/schema.hpp"
+#include "db/sqlite_handle.hpp"
+
+namespace demcal::db {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Every SQLite 3 database starts with these 16 bytes (https://sqlite.org/fileformat.html). Checking
+// them ourselves means a text or binary file is refused before SQLite even opens it.
+constexpr std::array<char, 16> kSqliteMagic = {'S', 'Q', 'L', 'i', 't', 'e', ' ', 'f',
+                                               'o', 'r', 'm', 'a', 't', ' ', '3', '\0'};
+// The header is 100 bytes; anything shorter with the magic is a truncated file, not a database.
+constexpr std::size_t kSqliteHeaderSize = 100;
+
+struct Header {
+  bool is_sqlite = false;
+  std::uint32_t application_id = 0;  // bytes 68..71, big-endian
+};
+
+Header read_header(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::array<unsigned char, kSqliteHeaderSize> bytes{};
+  Header header;
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), bytes.size())) return header;
+  header.is_sqlite = std::equal(kSqliteMagic.begin(), kSqliteMagic.end(), bytes.begin(),
+                                [](char a, unsigned char b) { return a == static_cast<char>(b); });
+  for (std::size_t i = 68; i < 72; ++i) {
+    header.application_id = (header.application_id << 8) | bytes[i];
+  }
+  return header;
+}
+
+// Without a -wal or -journal file beside it, the main file's header is the database's current
+// header, so its application_id can be trusted without asking SQLite, which would otherwise
+// create -wal/-shm files next to someone else's WAL-mode database.
+bool header_is_current(const std::string& file) {
+  std::error_code ec;
+  return !fs::exists(file + "-wal", ec) && !fs::exists(file + "-journal", ec);
+}
+
+bool has_required_tables(Connection& connection) {
+  Statement statement =
+      connection.prepare("SELECT name FROM sqlite_schema WHERE type = 'table'");
+  std::vector<std::string> present;
+  while (statement.step()) present.push_back(statement.column_text(0));
+  const auto& required = required_tables();
+  return std::all_of(required.begin(), required.end(), [&](const std::string& table) {
+    return std::find(present.begin(), present.end(), table) != present.end();
+  });
+}
+
+}  // namespace
+
+StoreFileInfo inspect_store_file(const std::string& file) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(file, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) {
+    throw DbError(file, "cannot inspect file: " + ec.message());
+  }
+  if (!fs::exists(status)) return {};
+  if (fs::is_directory(status)) throw DbError(file, "is a directory, not a demcal results store");
+
+  const std::uintmax_t size = fs::file_size(file, ec);
+  if (ec) throw DbError(file, "cannot read file size: " + ec.message());
+  // SQLite itself treats a zero-length file as an empty database; so do we.
+  if (size == 0) return {};
+  const Header header = size < kSqliteHeaderSize ? Header{} : read_header(file);
+  if (!header.is_sqlite) throw DbError(file, kNotSqliteMessage);
+  if (header.application_id != static_cast<std::uint32_t>(kApplicationId) &&
+      header_is_current(file)) {
+    throw DbError(file, kForeignSqliteMessage);
+  }
+
+  StoreFileInfo info;
+  info.exists = true;
+  try {
+    Connection connection = Connection::open(file, Access::read_only);
+    sqlite3_busy_timeout(connection.raw(), 5000);
+    const std::int64_t application_id = read_application_id(connection);
+    if (application_id != kApplicationId || !has_required_tables(connection)) {
+      throw DbError(file, kForeignSqliteMessage);
+    }
+    info.schema_version = read_user_version(connection);
+  } catch (const DbError& error) {
+    if (!error.sqlite_message().empty()) {
+      const int primary = error.sqlite_code() & 0xff;
+      if (primary == SQLITE_NOTADB || primary == SQLITE_CORRUPT) {
+        throw DbError(file, kNotSqliteMessage, error.sqlite_message(), error.sqlite_code());
+      }
+    }
+    throw;
+  }
+  if (info.schema_version > kSchemaVersion) {
+    throw DbError(file, newer_schema_message(info.schema_version));
+  }
+  return info;
+}
+
+}  // namespace demcal::db

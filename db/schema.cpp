@@ -1,0 +1,233 @@
+#include "db/schema.hpp"
+
+#include <sqlite3.h>
+
+#include <array>
+#include <string>
+
+#include "db/file_check.hpp"
+#include "db/transaction.hpp"
+
+namespace demcal::db {
+
+namespace {
+
+// Timestamps are REAL unix seconds everywhere (lease_until must be, to compare with `now`), so a
+// morning query can write datetime(created_at, 'unixepoch') uniformly.
+#define DEMCAL_NOW "((julianday('now') - 2440587.5) * 86400.0)"
+
+// Version 1: the whole initial layout. Results tables have no ON DELETE actions on purpose:
+// nothing in demcal deletes results, and foreign keys make any stray DELETE fail loudly.
+constexpr const char* kVersion1 = R"sql(
+CREATE TABLE study (
+  id         INTEGER PRIMARY KEY,
+  name       TEXT NOT NULL,
+  json       TEXT NOT NULL CHECK (json_valid(json)),
+  hash       TEXT NOT NULL UNIQUE,
+  created_at REAL NOT NULL DEFAULT )sql" DEMCAL_NOW R"sql(
+);
+
+CREATE TABLE points (
+  id             INTEGER PRIMARY KEY,
+  study_id       INTEGER NOT NULL REFERENCES study(id),
+  hash           TEXT NOT NULL UNIQUE,
+  normal         TEXT NOT NULL,
+  tangential     TEXT NOT NULL,
+  adhesion       TEXT NOT NULL,
+  rolling        TEXT NOT NULL,
+  parameters     TEXT NOT NULL
+                 CHECK (json_valid(parameters) AND json_type(parameters) = 'object'),
+  fidelity_level INTEGER NOT NULL DEFAULT 0,
+  created_at     REAL NOT NULL DEFAULT )sql" DEMCAL_NOW R"sql(
+);
+CREATE INDEX points_by_study ON points(study_id);
+
+CREATE TABLE trials (
+  id                  INTEGER PRIMARY KEY,
+  point_id            INTEGER NOT NULL REFERENCES points(id),
+  replicate           INTEGER NOT NULL CHECK (replicate >= 0),
+  fidelity            INTEGER NOT NULL DEFAULT 0,
+  status              TEXT NOT NULL DEFAULT 'pending'
+                      CHECK (status IN ('pending', 'running', 'complete', 'failed', 'unstable')),
+  reason              TEXT,
+  seed                INTEGER NOT NULL,
+  hash                TEXT NOT NULL UNIQUE,
+  wall_seconds        REAL,
+  particles           INTEGER,
+  steps               INTEGER,
+  worker              TEXT,
+  lease_until         REAL,
+  started_at          REAL,
+  finished_at         REAL,
+  resolved_parameters TEXT CHECK (resolved_parameters IS NULL OR json_valid(resolved_parameters)),
+  scene               TEXT,
+  attempts            INTEGER NOT NULL DEFAULT 0,
+  created_at          REAL NOT NULL DEFAULT )sql" DEMCAL_NOW R"sql(
+);
+CREATE INDEX trials_by_point ON trials(point_id);
+-- Serves claim_next_trial (status = 'pending' ORDER BY id) and trial_counts.
+CREATE INDEX trials_by_status ON trials(status, id);
+
+CREATE TABLE measurements (
+  trial_id INTEGER NOT NULL REFERENCES trials(id),
+  name     TEXT NOT NULL CHECK (length(name) > 0),
+  value    REAL,
+  PRIMARY KEY (trial_id, name)
+) WITHOUT ROWID;
+CREATE INDEX measurements_by_name ON measurements(name);
+
+CREATE TABLE series (
+  trial_id INTEGER NOT NULL REFERENCES trials(id),
+  name     TEXT NOT NULL CHECK (length(name) > 0),
+  json     TEXT NOT NULL CHECK (json_valid(json)),
+  PRIMARY KEY (trial_id, name)
+);
+
+CREATE TABLE scores (
+  point_id INTEGER NOT NULL REFERENCES points(id),
+  name     TEXT NOT NULL CHECK (length(name) > 0),
+  value    REAL,
+  passed   INTEGER NOT NULL CHECK (passed IN (0, 1)),
+  low      REAL,
+  high     REAL,
+  PRIMARY KEY (point_id, name)
+) WITHOUT ROWID;
+
+CREATE TABLE point_scores (
+  point_id        INTEGER PRIMARY KEY REFERENCES points(id),
+  criteria_passed INTEGER NOT NULL CHECK (criteria_passed >= 0),
+  criteria_total  INTEGER NOT NULL CHECK (criteria_total >= criteria_passed),
+  objective       REAL,
+  replicates      INTEGER NOT NULL CHECK (replicates >= 0),
+  wall_seconds    REAL NOT NULL DEFAULT 0,
+  updated_at      REAL NOT NULL DEFAULT )sql" DEMCAL_NOW R"sql(
+);
+
+-- Best first. A point whose objective could not be computed (NULL) ranks after every point with
+-- the same number of passed criteria, not before them as a bare ASC would put it.
+CREATE VIEW ranking AS
+SELECT ROW_NUMBER() OVER (ORDER BY s.criteria_passed DESC, s.objective ASC NULLS LAST,
+                                   s.point_id ASC) AS rank,
+       p.id AS point_id,
+       p.normal,
+       p.tangential,
+       p.adhesion,
+       p.rolling,
+       p.parameters,
+       s.criteria_passed,
+       s.criteria_total,
+       s.objective,
+       s.replicates,
+       s.wall_seconds,
+       p.fidelity_level
+FROM point_scores AS s
+JOIN points AS p ON p.id = s.point_id
+ORDER BY rank;
+
+-- Per point and measurement: the mean over the point's complete trials, ignoring NULL (non-finite)
+-- values, and how many values went into it.
+CREATE VIEW measurement_means AS
+SELECT t.point_id AS point_id,
+       m.name AS name,
+       AVG(m.value) AS mean,
+       COUNT(m.value) AS count
+FROM measurements AS m
+JOIN trials AS t ON t.id = m.trial_id
+WHERE t.status = 'complete'
+GROUP BY t.point_id, m.name;
+)sql";
+
+#undef DEMCAL_NOW
+
+void migrate_0_to_1(Connection& connection) { connection.exec(kVersion1); }
+
+using Migration = void (*)(Connection&);
+
+// Entry i takes a store from version i to version i + 1. Version 2 is one more entry here and
+// never an edit of an existing one: files written by older builds must migrate the same way.
+constexpr std::array<Migration, 1> kMigrations = {&migrate_0_to_1};
+static_assert(kMigrations.size() == kSchemaVersion, "one migration per schema version");
+
+std::int64_t read_pragma_int(Connection& connection, const char* pragma) {
+  Statement statement = connection.prepare(std::string("PRAGMA ") + pragma);
+  if (!statement.step()) {
+    throw DbError(connection.file(), std::string("PRAGMA ") + pragma + " returned nothing");
+  }
+  return statement.column_int64(0);
+}
+
+// A version-0 file may only be initialised when nothing else lives in it: inspect_store_file()
+// already refused foreign files, and this re-check inside the write lock closes the window in
+// which another program could have created one at the same path.
+bool is_blank(Connection& connection) {
+  if (read_application_id(connection) != 0) return false;
+  Statement objects = connection.prepare("SELECT count(*) FROM sqlite_schema");
+  return objects.step() && objects.column_int64(0) == 0;
+}
+
+}  // namespace
+
+const std::vector<std::string>& required_tables() {
+  static const std::vector<std::string> tables = {"study",  "points", "trials",      "measurements",
+                                                  "series", "scores", "point_scores"};
+  return tables;
+}
+
+std::int64_t read_user_version(Connection& connection) {
+  return read_pragma_int(connection, "user_version");
+}
+
+std::int64_t read_application_id(Connection& connection) {
+  return read_pragma_int(connection, "application_id");
+}
+
+std::string newer_schema_message(std::int64_t found_version) {
+  return "results store has schema version " + std::to_string(found_version) +
+         ", newer than this build of demcal supports (" + std::to_string(kSchemaVersion) +
+         "); use a newer demcal";
+}
+
+void configure_connection(Connection& connection) {
+  // The campaign runner is the only writer, but a morning `sqlite3` session or an export may hold
+  // a lock briefly; wait for it rather than failing a trial's write.
+  if (sqlite3_busy_timeout(connection.raw(), 5000) != SQLITE_OK) {
+    throw DbError(connection.file(), "cannot set busy timeout", sqlite3_errmsg(connection.raw()));
+  }
+  connection.exec("PRAGMA foreign_keys = ON");
+  // 64 MiB of page cache (the default is 2 MiB): enqueueing a 100,000-trial design in one
+  // transaction otherwise spills dirty pages to the WAL over and over.
+  connection.exec("PRAGMA cache_size = -65536");
+}
+
+void enable_write_ahead_log(Connection& connection) {
+  Statement journal = connection.prepare("PRAGMA journal_mode = WAL");
+  const std::string mode = journal.step() ? journal.column_text(0) : std::string();
+  journal.reset();
+  if (mode != "wal") {
+    throw DbError(connection.file(),
+                  "cannot switch to WAL journal mode (SQLite kept \"" + mode +
+                      "\"; is the file on a network file system?)");
+  }
+  // With WAL, NORMAL never corrupts the file on power loss; it may only drop the last commits,
+  // which resume then re-runs as pending trials.
+  connection.exec("PRAGMA synchronous = NORMAL");
+}
+
+void migrate_to_current(Connection& connection) {
+  WriteTransaction transaction(connection);
+  // Read inside the write lock: the version the migrations start from cannot change under us.
+  const std::int64_t version = read_user_version(connection);
+  if (version > kSchemaVersion) throw DbError(connection.file(), newer_schema_message(version));
+  if (version == kSchemaVersion) return;  // nothing to do; the guard ends the empty transaction
+  if (version == 0 && !is_blank(connection)) {
+    throw DbError(connection.file(), kForeignSqliteMessage);
+  }
+  for (std::int64_t v = version; v < kSchemaVersion; ++v) {
+    kMigrations[static_cast<std::size_t>(v)](connection);
+  }
+  if (version == 0) connection.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
+  connection.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion));
+  transaction.commit();
+}
+
+}  // namespace demcal::db

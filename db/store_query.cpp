@@ -1,0 +1,183 @@
+// Read-only queries: ranking, per-point detail, counts and the accessors analysis needs.
+#include <string>
+
+#include "db/store.hpp"
+#include "db/transaction.hpp"
+#include "db/trial_rows.hpp"
+#include "db/value_binding.hpp"
+
+namespace demcal::db {
+
+std::vector<RankingRow> Store::ranking(int top) const {
+  auto select = connection_.cached(
+      "SELECT rank, point_id, normal, tangential, adhesion, rolling, parameters, "
+      "criteria_passed, criteria_total, objective, replicates, wall_seconds, fidelity_level "
+      "FROM ranking ORDER BY rank LIMIT ?");
+  select->bind_int64(1, top < 0 ? -1 : top);  // LIMIT -1 is SQLite for "no limit"
+  std::vector<RankingRow> rows;
+  while (select->step()) {
+    RankingRow row;
+    row.rank = select->column_int64(0);
+    row.point_id = select->column_int64(1);
+    row.normal = select->column_text(2);
+    row.tangential = select->column_text(3);
+    row.adhesion = select->column_text(4);
+    row.rolling = select->column_text(5);
+    row.parameters = column_json(*select, 6);
+    row.criteria_passed = static_cast<int>(select->column_int64(7));
+    row.criteria_total = static_cast<int>(select->column_int64(8));
+    row.objective = select->column_optional_double(9);
+    row.replicates = static_cast<int>(select->column_int64(10));
+    row.wall_seconds = select->column_double(11);
+    row.fidelity_level = static_cast<int>(select->column_int64(12));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+PointDetail Store::show_point(std::int64_t point_id) const {
+  ReadTransaction snapshot(connection_);
+  PointDetail detail;
+  {
+    auto point = connection_.cached(
+        "SELECT id, study_id, hash, normal, tangential, adhesion, rolling, parameters, "
+        "fidelity_level, created_at FROM points WHERE id = ?");
+    point->bind_int64(1, point_id);
+    if (!point->step()) {
+      throw DbError(path(), "point " + std::to_string(point_id) + " does not exist");
+    }
+    PointRow& row = detail.point;
+    row.id = point->column_int64(0);
+    row.study_id = point->column_int64(1);
+    row.record.hash = point->column_text(2);
+    row.record.normal = point->column_text(3);
+    row.record.tangential = point->column_text(4);
+    row.record.adhesion = point->column_text(5);
+    row.record.rolling = point->column_text(6);
+    row.record.parameters = column_json(*point, 7);
+    row.record.fidelity_level = static_cast<int>(point->column_int64(8));
+    row.created_at = point->column_double(9);
+  }
+  {
+    auto trials = connection_.cached(std::string("SELECT ") + kTrialColumns +
+                                     " FROM trials WHERE point_id = ? ORDER BY id");
+    trials->bind_int64(1, point_id);
+    while (trials->step()) detail.trials.push_back({read_trial_row(*trials), {}});
+  }
+  {
+    // Both lists are ordered by trial id, so one merge pass attaches measurements to trials.
+    auto measurements = connection_.cached(
+        "SELECT m.trial_id, m.name, m.value FROM measurements AS m "
+        "JOIN trials AS t ON t.id = m.trial_id WHERE t.point_id = ? ORDER BY m.trial_id, m.name");
+    measurements->bind_int64(1, point_id);
+    std::size_t index = 0;
+    while (measurements->step()) {
+      const std::int64_t trial_id = measurements->column_int64(0);
+      while (index < detail.trials.size() && detail.trials[index].trial.id < trial_id) ++index;
+      if (index == detail.trials.size()) break;
+      detail.trials[index].measurements.push_back(
+          {measurements->column_text(1), measurements->column_optional_double(2)});
+    }
+  }
+  {
+    auto scores = connection_.cached(
+        "SELECT name, value, passed, low, high FROM scores WHERE point_id = ? ORDER BY name");
+    scores->bind_int64(1, point_id);
+    while (scores->step()) {
+      detail.scores.push_back({scores->column_text(0), scores->column_optional_double(1),
+                               scores->column_int64(2) != 0, scores->column_optional_double(3),
+                               scores->column_optional_double(4)});
+    }
+  }
+  {
+    auto summary = connection_.cached(
+        "SELECT criteria_passed, criteria_total, objective, replicates, wall_seconds "
+        "FROM point_scores WHERE point_id = ?");
+    summary->bind_int64(1, point_id);
+    if (summary->step()) {
+      detail.summary = PointSummary{static_cast<int>(summary->column_int64(0)),
+                                    static_cast<int>(summary->column_int64(1)),
+                                    summary->column_optional_double(2),
+                                    static_cast<int>(summary->column_int64(3)),
+                                    summary->column_double(4)};
+    }
+  }
+  return detail;
+}
+
+std::optional<TrialRecord> Store::trial(std::int64_t trial_id) const {
+  auto select =
+      connection_.cached(std::string("SELECT ") + kTrialColumns + " FROM trials WHERE id = ?");
+  select->bind_int64(1, trial_id);
+  if (!select->step()) return std::nullopt;
+  return read_trial_row(*select);
+}
+
+TrialCounts Store::trial_counts() const {
+  auto select = connection_.cached("SELECT status, count(*) FROM trials GROUP BY status");
+  TrialCounts counts;
+  while (select->step()) {
+    const std::int64_t n = select->column_int64(1);
+    switch (parse_trial_status(select->column_text(0))) {
+      case TrialStatus::pending: counts.pending = n; break;
+      case TrialStatus::running: counts.running = n; break;
+      case TrialStatus::complete: counts.complete = n; break;
+      case TrialStatus::failed: counts.failed = n; break;
+      case TrialStatus::unstable: counts.unstable = n; break;
+    }
+  }
+  return counts;
+}
+
+std::vector<double> Store::measurements_of(const std::string& name) const {
+  auto select = connection_.cached(
+      "SELECT m.value FROM measurements AS m JOIN trials AS t ON t.id = m.trial_id "
+      "WHERE m.name = ? AND t.status = 'complete' AND m.value IS NOT NULL ORDER BY m.trial_id");
+  select->bind_text(1, name);
+  std::vector<double> values;
+  while (select->step()) values.push_back(select->column_double(0));
+  return values;
+}
+
+std::vector<PointMeasurements> Store::point_measurement_means() const {
+  ReadTransaction snapshot(connection_);
+  std::vector<PointMeasurements> points;
+  {
+    auto select = connection_.cached(
+        "SELECT p.id, p.parameters, p.fidelity_level, c.n FROM points AS p "
+        "JOIN (SELECT point_id, count(*) AS n FROM trials WHERE status = 'complete' "
+        "GROUP BY point_id) AS c ON c.point_id = p.id ORDER BY p.id");
+    while (select->step()) {
+      PointMeasurements point;
+      point.point_id = select->column_int64(0);
+      point.parameters = column_json(*select, 1);
+      point.fidelity_level = static_cast<int>(select->column_int64(2));
+      point.complete_trials = static_cast<int>(select->column_int64(3));
+      points.push_back(std::move(point));
+    }
+  }
+  auto means = connection_.cached(
+      "SELECT point_id, name, mean, count FROM measurement_means "
+      "WHERE mean IS NOT NULL ORDER BY point_id, name");
+  std::size_t index = 0;
+  while (means->step()) {
+    const std::int64_t point_id = means->column_int64(0);
+    while (index < points.size() && points[index].point_id < point_id) ++index;
+    if (index == points.size()) break;
+    const std::string name = means->column_text(1);
+    points[index].means[name] = means->column_double(2);
+    points[index].counts[name] = means->column_int64(3);
+  }
+  return points;
+}
+
+std::vector<SeriesRecord> Store::series_of(std::int64_t trial_id) const {
+  auto select =
+      connection_.cached("SELECT name, json FROM series WHERE trial_id = ? ORDER BY name");
+  select->bind_int64(1, trial_id);
+  std::vector<SeriesRecord> series;
+  while (select->step()) series.push_back({select->column_text(0), column_json(*select, 1)});
+  return series;
+}
+
+}  // namespace demcal::db
