@@ -1,0 +1,65 @@
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "bench/dense_bed.hpp"
+#include "kernel/common/input_error.hpp"
+
+namespace demcal::app {
+
+namespace {
+long parse_positive(const Args& args, size_t& k, const std::string& flag) {
+  if (k + 1 >= args.size()) throw InputError("demcal bench: " + flag + " needs a value");
+  const std::string& v = args[++k];
+  char* end = nullptr;
+  const long x = std::strtol(v.c_str(), &end, 10);
+  if (end == v.c_str() || *end != '\0' || x <= 0)
+    throw InputError("demcal bench: " + flag + ": expected a positive integer, got '" + v + "'");
+  return x;
+}
+}  // namespace
+
+int bench(const Args& args) {
+  std::vector<int> sizes{10000, 50000, 200000};
+  std::vector<int> threads{1, 2};
+  long steps = 1000;
+  bool as_json = false;
+  std::string cache = ".demcal-bench";
+  std::string liggghts_dir;
+  for (size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    if (a == "--n") sizes = {int(parse_positive(args, k, a))};
+    else if (a == "--threads") threads = {int(parse_positive(args, k, a))};
+    else if (a == "--steps") steps = parse_positive(args, k, a);
+    else if (a == "--json") as_json = true;
+    else if (a == "--cache" && k + 1 < args.size()) cache = args[++k];
+    else if (a == "--liggghts-dir" && k + 1 < args.size()) liggghts_dir = args[++k];
+    else throw InputError("demcal bench: unknown option '" + a + "'; known: --n N, --threads T, --steps S, --json, --cache DIR, --liggghts-dir DIR");
+  }
+  if (!as_json)
+    std::cout << std::left << std::setw(8) << "N" << std::setw(9) << "threads" << std::setw(8) << "steps" << std::setw(14)
+              << "Mpart-steps/s" << std::setw(11) << "neigh [s]" << std::setw(11) << "forces [s]" << std::setw(11)
+              << "integr [s]" << std::setw(10) << "peak MiB" << "contacts/particle\n";
+  for (int n : sizes) {
+    bench::BedSpec spec;
+    spec.n = n;
+    const System bed = bench::settled_bed(spec, cache, true);
+    if (!liggghts_dir.empty()) bench::write_liggghts_input(bed, spec, liggghts_dir + "/n" + std::to_string(n), steps);
+    for (int t : threads) {
+      const bench::BenchResult r = bench::run_bench(bed, t, steps);
+      if (as_json) {
+        std::cout << r.to_json().dump() << '\n';
+      } else {
+        std::cout << std::left << std::setw(8) << r.n << std::setw(9) << r.threads << std::setw(8) << r.steps << std::setw(14)
+                  << std::setprecision(3) << r.particle_steps_per_second / 1e6 << std::setw(11) << r.neighbor_seconds
+                  << std::setw(11) << r.force_seconds << std::setw(11) << r.integration_seconds << std::setw(10)
+                  << r.peak_rss_bytes / (1024 * 1024) << r.contacts_per_particle << '\n';
+      }
+      std::cout.flush();
+    }
+  }
+  return 0;
+}
+
+}  // namespace demcal::app

@@ -1,0 +1,50 @@
+#pragma once
+// The kernel benchmark: a dense, settled bed of N spheres (d = 10 mm, rho = 2600 kg/m^3, E = 30 MPa,
+// nu = 0.3, e = 0.3, mu = 0.5, mu_r = 0.1) in a box of planes, hertz + mindlin + constant_torque,
+// time step 20 % of the Rayleigh time. The bed is built once on a jittered lattice, settled under
+// gravity until the mean speed is below 1 mm/s, and cached on disk for later runs.
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "kernel/sim/system.hpp"
+
+namespace demcal::bench {
+
+struct BedSpec {
+  int n = 10000;
+  double diameter = 0.010;  // [m]
+  double density = 2600.0;  // [kg/m^3]
+  double young = 30e6;      // [Pa]
+  double poisson = 0.3;
+  double restitution = 0.3;
+  double friction = 0.5;
+  double rolling_friction = 0.1;
+  double step_factor = 0.2;  // of the Rayleigh time
+  std::uint64_t seed = 1;
+};
+
+struct BenchResult {
+  int n = 0, threads = 0;
+  std::int64_t steps = 0;
+  double wall_seconds = 0.0;
+  double particle_steps_per_second = 0.0;
+  double neighbor_seconds = 0.0, force_seconds = 0.0, integration_seconds = 0.0;
+  std::int64_t peak_rss_bytes = 0;
+  int rebuilds = 0;
+  double contacts_per_particle = 0.0;
+  nlohmann::json to_json() const;
+};
+
+// The bed's system (particles at rest, box walls), ready to simulate. Uses `cache_dir` when it holds
+// the bed; otherwise settles it (minutes for 200k spheres) and stores it there.
+System settled_bed(const BedSpec& spec, const std::string& cache_dir, bool verbose);
+
+// Times `steps` steps after a short warm-up, on `threads` OpenMP threads.
+BenchResult run_bench(const System& bed, int threads, std::int64_t steps);
+
+// Writes the bed as a LIGGGHTS data file and an input script for the same benchmark.
+void write_liggghts_input(const System& bed, const BedSpec& spec, const std::string& dir, std::int64_t steps);
+
+}  // namespace demcal::bench

@@ -1,0 +1,56 @@
+#pragma once
+// What every contact sub-model sees of a contact, in one place.
+// Conventions (SI): body i is the particle, body j the other particle or the wall.
+//   n        unit normal pointing from j towards i
+//   overlap  delta = r_i + r_j - |x_i - x_j| (> 0 when the surfaces interpenetrate) [m]
+//   v_rel    velocity of i's contact point minus j's [m/s]; v_n = v_rel . n < 0 while approaching
+//   forces   returned as the force ON i; j receives the opposite
+#include "kernel/common/vec.hpp"
+
+namespace demcal::contact {
+
+struct NormalInput {
+  double overlap;   // [m]
+  double v_n;       // normal relative velocity [m/s]
+  double r_i, r_j;  // radii [m] (a wall: r_j = r_i, see linear_spring_dashpot)
+  double r_eff;     // R* = r_i r_j / (r_i + r_j), or r_i for a wall [m]
+  double m_eff;     // m* = m_i m_j / (m_i + m_j), or m_i for a wall [kg]
+};
+
+struct NormalResult {
+  double force;           // along n, > 0 repulsive [N]
+  double elastic_force;   // the spring part alone [N]
+  double stiffness;       // tangent stiffness dF/d(delta) of the spring [N/m]
+};
+
+struct TangentialInput {
+  Vec3 v_t;           // tangential relative velocity at the contact point [m/s]
+  Vec3 n;             // contact normal
+  double overlap;     // [m]
+  double r_eff;       // [m]
+  double m_eff;       // [kg]
+  double normal_force;      // repulsive normal force that friction is capped by (>= 0) [N]
+  double normal_stiffness;  // tangent normal stiffness from the normal model [N/m]
+  double dt;          // [s]
+};
+
+struct RollingInput {
+  Vec3 w_rel;          // omega_i - omega_j [rad/s]
+  Vec3 n;              // contact normal
+  double normal_force; // repulsive normal force (>= 0) [N]
+  double r_eff;        // [m]
+  double inertia_eff;  // I_i I_j / (I_i + I_j), or I_i for a wall [kg m^2]
+  double dt;           // [s]
+};
+
+// Removes the component of a stored tangential vector along the current normal and restores its length:
+// contact history must follow the contact plane as the pair rotates (objectivity).
+inline void rotate_onto_plane(Vec3& h, const Vec3& n) {
+  const double before2 = h.squaredNorm();
+  if (before2 == 0.0) return;
+  h -= h.dot(n) * n;
+  const double after2 = h.squaredNorm();
+  if (after2 > 0.0) h *= std::sqrt(before2 / after2);
+}
+
+}  // namespace demcal::contact

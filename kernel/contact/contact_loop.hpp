@@ -1,0 +1,263 @@
+#pragma once
+// The per-contact loop, compiled once per sub-model combination. Geometry first, then normal force,
+// then friction capped by the repulsive normal force, then rolling resistance (LAMMPS GRANULAR order).
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <omp.h>
+
+#include "kernel/common/parallel.hpp"
+#include "kernel/contact/contact_geometry.hpp"
+#include "kernel/contact/force_engine.hpp"
+
+namespace demcal::contact {
+
+template <class Normal, class Tangential, class Rolling>
+class ContactLoop final : public ForceEngine {
+ public:
+  static constexpr int kStride = Tangential::kHistory + Rolling::kHistory;
+
+  explicit ContactLoop(const System& s) : n_materials_(s.materials.size()) {
+    const int m = n_materials_;
+    for (int a = 0; a < m; ++a)
+      for (int b = 0; b < m; ++b) {
+        // Pairs that never meet have no interaction; they keep default-constructed constants.
+        if (!s.materials.has_interaction(a, b)) {
+          normal_.emplace_back();
+          tangential_.emplace_back();
+          rolling_.emplace_back();
+          continue;
+        }
+        const PairProperties p =
+            make_pair_properties(s.materials.material(a), s.materials.material(b), s.materials.interaction(a, b));
+        normal_.push_back(Normal::resolve(p));
+        tangential_.push_back(Tangential::resolve(p));
+        rolling_.push_back(Rolling::resolve(p));
+      }
+  }
+
+  int history_stride() const override { return kStride; }
+
+  void compute(System& s) override {
+    ParticleStore& P = s.particles;
+    const int n = P.size();
+    const Vec3 g = s.settings.gravity;
+#pragma omp parallel for schedule(static) num_threads(threads_for(n))
+    for (int i = 0; i < n; ++i) {
+      P.force.col(i) = P.mass[i] * g;
+      P.torque.col(i).setZero();
+    }
+    double worst = 0.0;
+    compute_pairs(s, worst);
+    for (WallState& w : s.walls) compute_wall(s, w, worst);
+    s.max_overlap_fraction_seen = worst;
+  }
+
+ private:
+  struct Foreign {
+    int j;
+    Vec3 f, t;
+  };
+
+  // One contact's force on i and torques on i and j, from the shared geometry.
+  struct Outcome {
+    Vec3 force, torque_i, torque_j;
+    double normal_force;
+  };
+
+  Outcome contact(int pair, double overlap, const Vec3& n, double r_i, double r_j, double r_eff, double m_eff,
+                  double inertia_eff, const Vec3& v_rel, const Vec3& w_rel, double dt, double* history) const {
+    const double r_ci = r_i - 0.5 * overlap;  // lever arms to the contact point [m]
+    const double r_cj = r_j - 0.5 * overlap;
+    const double v_n = v_rel.dot(n);
+    const Vec3 v_t = v_rel - v_n * n;
+    const NormalResult nr = Normal::force(normal_[pair], {overlap, v_n, r_i, r_j, r_eff, m_eff});
+    const double repulsive = std::max(nr.force, 0.0);
+    const Vec3 f_t = Tangential::force(tangential_[pair],
+                                       {v_t, n, overlap, r_eff, m_eff, repulsive, nr.stiffness, dt}, history);
+    Outcome out{nr.force * n + f_t, -r_ci * n.cross(f_t), -r_cj * n.cross(f_t), nr.force};
+    if constexpr (Rolling::kActive) {
+      const Vec3 m_r = Rolling::torque(rolling_[pair], {w_rel, n, repulsive, r_eff, inertia_eff, dt},
+                                       history + Tangential::kHistory);
+      out.torque_i += m_r;
+      out.torque_j -= m_r;
+    }
+    return out;
+  }
+
+  void compute_pairs(System& s, double& worst_out) {
+    ParticleStore& P = s.particles;
+    PairList& L = s.pairs;
+    const int n = P.size();
+    const double dt = s.settings.time_step;
+    const int threads = threads_for(n);
+    foreign_.resize(threads);
+    std::vector<double> worst(threads, 0.0);
+#pragma omp parallel num_threads(threads)
+    {
+      const int t = omp_get_thread_num();
+      const int begin = int(std::int64_t(n) * t / threads), end = int(std::int64_t(n) * (t + 1) / threads);
+      std::vector<Foreign>& foreign = foreign_[t];
+      foreign.clear();
+      double worst_t = 0.0;
+      for (int i = begin; i < end; ++i) {
+        const Vec3 x_i = P.position.col(i), v_i = P.velocity.col(i), w_i = P.angular_velocity.col(i);
+        const double r_i = P.radius[i], inv_m_i = P.inv_mass[i], inv_I_i = P.inv_inertia[i];
+        const int row_material = P.material[i] * n_materials_;
+        Vec3 f_i = Vec3::Zero(), t_i = Vec3::Zero();
+        for (int k = L.offsets[i]; k < L.offsets[i + 1]; ++k) {
+          const int j = L.neighbor[k];
+          const Vec3 d = x_i - P.position.col(j);
+          const double r_j = P.radius[j];
+          const double r_sum = r_i + r_j;
+          const double dist2 = d.squaredNorm();
+          if (dist2 >= r_sum * r_sum || inv_m_i + P.inv_mass[j] == 0.0) {
+            if (L.touching[k]) {
+              L.touching[k] = 0;
+              std::fill_n(&L.history[size_t(k) * kStride], kStride, 0.0);
+              L.normal_force[k] = 0.0;
+              L.overlap[k] = 0.0;
+            }
+            continue;
+          }
+          const double dist = std::sqrt(dist2);
+          const Vec3 nrm = d / dist;
+          const double overlap = r_sum - dist;
+          const double r_ci = r_i - 0.5 * overlap, r_cj = r_j - 0.5 * overlap;
+          const Vec3 w_j = P.angular_velocity.col(j);
+          const Vec3 v_rel = v_i - P.velocity.col(j) - (r_ci * w_i + r_cj * w_j).cross(nrm);
+          const double m_eff = 1.0 / (inv_m_i + P.inv_mass[j]);
+          const double inv_I_sum = inv_I_i + P.inv_inertia[j];
+          const double inertia_eff = inv_I_sum > 0.0 ? 1.0 / inv_I_sum : 0.0;
+          const Outcome o = contact(row_material + P.material[j], overlap, nrm, r_i, r_j, r_i * r_j / r_sum, m_eff,
+                                    inertia_eff, v_rel, w_i - w_j, dt, &L.history[size_t(k) * kStride]);
+          L.touching[k] = 1;
+          L.normal_force[k] = o.normal_force;
+          L.overlap[k] = overlap;
+          worst_t = std::max(worst_t, overlap / std::min(r_i, r_j));
+          f_i += o.force;
+          t_i += o.torque_i;
+          if (j < end) {
+            P.force.col(j) -= o.force;
+            P.torque.col(j) += o.torque_j;
+          } else {
+            foreign.push_back({j, -o.force, o.torque_j});
+          }
+        }
+        P.force.col(i) += f_i;
+        P.torque.col(i) += t_i;
+      }
+      worst[t] = worst_t;
+    }
+    // Contributions to particles owned by a later thread, added in thread order: deterministic.
+    for (const auto& list : foreign_)
+      for (const Foreign& c : list) {
+        P.force.col(c.j) += c.f;
+        P.torque.col(c.j) += c.t;
+      }
+    for (double w : worst) worst_out = std::max(worst_out, w);
+  }
+
+  void compute_wall(System& s, WallState& ws, double& worst_out) {
+    ParticleStore& P = s.particles;
+    WallCandidates& C = ws.candidates;
+    const Wall& wall = ws.wall;
+    const int candidates = static_cast<int>(C.particle.size());
+    const double dt = s.settings.time_step;
+    const int threads = threads_for(candidates);
+    std::vector<Vec3> force_t(threads, Vec3::Zero()), torque_t(threads, Vec3::Zero());
+    std::vector<double> worst(threads, 0.0);
+    const bool is_mesh = wall.kind == WallKind::Mesh;
+#pragma omp parallel num_threads(threads)
+    {
+      const int t = omp_get_thread_num();
+      std::vector<WallContactPoint> points;
+      std::vector<geometry::MeshContact> scratch;
+      double new_history[kMaxMeshContacts * (kStride > 0 ? kStride : 1)];
+      int new_feature[kMaxMeshContacts];
+      Vec3 new_normal[kMaxMeshContacts];
+      double new_fn[kMaxMeshContacts], new_overlap[kMaxMeshContacts];
+      Vec3 f_wall = Vec3::Zero(), t_wall = Vec3::Zero();
+      double worst_t = 0.0;
+#pragma omp for schedule(static)
+      for (int c = 0; c < candidates; ++c) {
+        const int i = C.particle[c];
+        const Vec3 x_i = P.position.col(i);
+        const double r_i = P.radius[i];
+        points.clear();
+        const int* tris = is_mesh ? C.triangles.data() + C.tri_offset[c] : nullptr;
+        const int n_tris = is_mesh ? C.tri_offset[c + 1] - C.tri_offset[c] : 0;
+        wall_contacts(wall, ws.pose, x_i, r_i, tris, n_tris, scratch, points);
+        const int slots = C.slots;
+        const int base = c * slots;
+        const int live_before = C.active[c];
+        int live = 0;
+        for (const WallContactPoint& cp : points) {
+          const double overlap = r_i - cp.distance;
+          if (overlap <= 0.0 || live == slots) continue;
+          double* h = &new_history[live * kStride];
+          std::fill_n(h, kStride, 0.0);
+          // History follows the same feature, or failing that a contact with nearly the same normal
+          // (a sphere sliding from one triangle of a flat face onto the next keeps its friction spring).
+          int match = -1;
+          for (int q = 0; q < live_before; ++q)
+            if (C.feature[base + q] == cp.feature) match = q;
+          if (match < 0)
+            for (int q = 0; q < live_before; ++q)
+              if (C.normal[base + q].dot(cp.normal) > 0.99) match = q;
+          if (match >= 0) std::copy_n(&C.history[size_t(base + match) * kStride], kStride, h);
+          const Vec3& nrm = cp.normal;
+          const double r_c = r_i - 0.5 * overlap;
+          const Vec3 contact_point = x_i - r_c * nrm;
+          const Vec3 v_wall = wall.velocity_at(ws.pose, contact_point);
+          const Vec3 w_i = P.angular_velocity.col(i);
+          const Vec3 v_rel = P.velocity.col(i) - v_wall - (r_c * w_i).cross(nrm);
+          const Vec3 w_wall = wall.motion.angular_speed * wall.motion.axis;
+          const int pair = P.material[i] * n_materials_ + wall.material;
+          const double inertia_eff = P.inv_inertia[i] > 0.0 ? 1.0 / P.inv_inertia[i] : 0.0;
+          const double m_eff = P.inv_mass[i] > 0.0 ? 1.0 / P.inv_mass[i] : P.mass[i];
+          // A wall is a body of the particle's radius for the linear series rule, and of infinite
+          // radius for Hertz (R* = r_i); see the sub-model headers.
+          const Outcome o = contact(pair, overlap, nrm, r_i, r_i, r_i, m_eff, inertia_eff, v_rel, w_i - w_wall, dt, h);
+          P.force.col(i) += o.force;
+          P.torque.col(i) += o.torque_i;
+          f_wall -= o.force;
+          t_wall += (contact_point - ws.pose.centre).cross(-o.force);
+          new_feature[live] = cp.feature;
+          new_normal[live] = nrm;
+          new_fn[live] = o.normal_force;
+          new_overlap[live] = overlap;
+          worst_t = std::max(worst_t, overlap / r_i);
+          ++live;
+        }
+        for (int q = 0; q < live; ++q) {
+          std::copy_n(&new_history[q * kStride], kStride, &C.history[size_t(base + q) * kStride]);
+          C.feature[base + q] = new_feature[q];
+          C.normal[base + q] = new_normal[q];
+          C.normal_force[base + q] = new_fn[q];
+          C.overlap[base + q] = new_overlap[q];
+        }
+        C.active[c] = live;
+      }
+      force_t[t] = f_wall;
+      torque_t[t] = t_wall;
+      worst[t] = worst_t;
+    }
+    ws.force.setZero();
+    ws.torque.setZero();
+    for (int t = 0; t < threads; ++t) {
+      ws.force += force_t[t];
+      ws.torque += torque_t[t];
+      worst_out = std::max(worst_out, worst[t]);
+    }
+  }
+
+  int n_materials_;
+  std::vector<typename Normal::Params> normal_;
+  std::vector<typename Tangential::Params> tangential_;
+  std::vector<typename Rolling::Params> rolling_;
+  std::vector<std::vector<Foreign>> foreign_;
+};
+
+}  // namespace demcal::contact

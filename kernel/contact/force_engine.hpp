@@ -1,0 +1,24 @@
+#pragma once
+// Contact forces for the whole system. The combination of sub-models is chosen at run time, but each
+// combination has its own compiled loop (ContactLoop<Normal, Tangential, Rolling>), so the per-contact
+// code is monomorphic: one virtual call per step, none per contact.
+#include <memory>
+
+#include "kernel/sim/system.hpp"
+
+namespace demcal::contact {
+
+class ForceEngine {
+ public:
+  virtual ~ForceEngine() = default;
+  // Zeroes forces and torques, adds gravity, then every particle-particle and particle-wall contact.
+  // Also records per-contact normal force and overlap, and System::max_overlap_fraction_seen.
+  virtual void compute(System& s) = 0;
+  // History doubles per contact for this combination.
+  virtual int history_stride() const = 0;
+};
+
+// The engine of s.model, with its per-material-pair constants resolved from s.materials.
+std::unique_ptr<ForceEngine> make_force_engine(const System& s);
+
+}  // namespace demcal::contact

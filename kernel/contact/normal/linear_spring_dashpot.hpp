@@ -1,0 +1,51 @@
+#pragma once
+// Linear spring-dashpot: F_n = k_n delta - 2 zeta sqrt(m* k_n) v_n.
+// k_n is the interaction's `normal_stiffness` when given; otherwise seed 002's rule: each body is a
+// spring E A / d with A = pi r^2 and d = 2 r (so k = E pi r / 2), the two in series. A wall acts as a
+// body of the wall's material with the particle's radius.
+// zeta = -ln e / sqrt(pi^2 + ln^2 e) gives restitution e exactly for the linear oscillator.
+#include <cmath>
+#include <numbers>
+#include <string_view>
+
+#include "kernel/contact/contact_geometry.hpp"
+#include "kernel/materials/material.hpp"
+
+namespace demcal::contact::normal {
+
+inline double linear_damping_ratio(double restitution) {
+  if (restitution >= 1.0) return 0.0;
+  const double l = std::log(restitution);
+  return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
+}
+
+// Seed 002's k_n = E_i A_i / d_i in series, in 3D (A = pi r^2, d = 2 r). [N/m]
+inline double series_stiffness(double young_i, double r_i, double young_j, double r_j) {
+  const double k_i = young_i * std::numbers::pi * r_i / 2.0;
+  const double k_j = young_j * std::numbers::pi * r_j / 2.0;
+  return k_i * k_j / (k_i + k_j);
+}
+
+struct LinearSpringDashpot {
+  static constexpr std::string_view kName = "linear_spring_dashpot";
+  struct Params {
+    double normal_stiffness;  // [N/m]; <= 0: derived per contact from the moduli and radii
+    double young_i, young_j;  // [Pa], for the derived stiffness
+    double damping_ratio;     // zeta [-]
+  };
+  static Params resolve(const PairProperties& p) {
+    return {p.interaction.normal_stiffness.value_or(0.0), p.a.young, p.b.young,
+            linear_damping_ratio(p.interaction.restitution)};
+  }
+  static double stiffness(const Params& p, double r_i, double r_j) {
+    return p.normal_stiffness > 0.0 ? p.normal_stiffness : series_stiffness(p.young_i, r_i, p.young_j, r_j);
+  }
+  static NormalResult force(const Params& p, const NormalInput& in) {
+    const double k = stiffness(p, in.r_i, in.r_j);
+    const double elastic = k * in.overlap;
+    const double damping = -2.0 * p.damping_ratio * std::sqrt(in.m_eff * k) * in.v_n;
+    return {elastic + damping, elastic, k};
+  }
+};
+
+}  // namespace demcal::contact::normal

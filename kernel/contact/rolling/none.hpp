@@ -1,0 +1,19 @@
+#pragma once
+// No rolling resistance: spheres roll freely.
+#include <string_view>
+
+#include "kernel/contact/contact_geometry.hpp"
+#include "kernel/materials/material.hpp"
+
+namespace demcal::contact::rolling {
+
+struct None {
+  static constexpr std::string_view kName = "none";
+  static constexpr int kHistory = 0;
+  static constexpr bool kActive = false;
+  struct Params {};
+  static Params resolve(const PairProperties&) { return {}; }
+  static Vec3 torque(const Params&, const RollingInput&, double*) { return Vec3::Zero(); }
+};
+
+}  // namespace demcal::contact::rolling

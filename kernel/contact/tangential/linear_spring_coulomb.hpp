@@ -1,0 +1,38 @@
+#pragma once
+// Incremental linear tangential spring with a Coulomb cap (seed 002, eq. 6-12):
+//   F_s^trial = F_s^{n-1} - k_s v_t dt,   F_s = F_s^trial if |F_s^trial| <= mu F_n,
+//   else F_s = mu F_n F_s^trial / |F_s^trial|.
+// k_s = tangential_stiffness_ratio * k_n, with k_n the normal model's tangent stiffness.
+// History is the tangential force itself (3 doubles), rotated with the contact plane.
+#include <cmath>
+#include <string_view>
+
+#include "kernel/contact/contact_geometry.hpp"
+#include "kernel/materials/material.hpp"
+
+namespace demcal::contact::tangential {
+
+struct LinearSpringCoulomb {
+  static constexpr std::string_view kName = "linear_spring_coulomb";
+  static constexpr int kHistory = 3;
+  struct Params {
+    double friction;         // mu [-]
+    double stiffness_ratio;  // k_s / k_n [-]
+  };
+  static Params resolve(const PairProperties& p) {
+    return {p.interaction.friction, p.interaction.tangential_stiffness_ratio};
+  }
+  static Vec3 force(const Params& p, const TangentialInput& in, double* history) {
+    Eigen::Map<Vec3> stored(history);
+    Vec3 f = stored;
+    rotate_onto_plane(f, in.n);
+    f -= p.stiffness_ratio * in.normal_stiffness * in.dt * in.v_t;
+    const double cap = p.friction * in.normal_force;
+    const double f2 = f.squaredNorm();
+    if (f2 > cap * cap) f *= cap / std::sqrt(f2);
+    stored = f;
+    return f;
+  }
+};
+
+}  // namespace demcal::contact::tangential

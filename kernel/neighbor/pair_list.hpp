@@ -1,0 +1,35 @@
+#pragma once
+// Verlet pair list (half list: each pair once, j > i) in CSR form, with the contact history of each
+// pair stored beside it. Rows are sorted by j so history can be carried over by a merge when the
+// list is rebuilt, including after the particles have been re-sorted in memory.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "kernel/neighbor/cell_grid.hpp"
+
+namespace demcal {
+
+struct PairList {
+  std::vector<int> offsets;              // size n + 1
+  std::vector<int> neighbor;             // j of each pair
+  std::vector<double> history;           // stride doubles per pair (tangential spring, rolling spring, ...)
+  std::vector<std::uint8_t> touching;    // 1 while the pair is in contact (its history is live)
+  std::vector<double> normal_force;      // last normal force of the pair [N]; 0 when not touching
+  std::vector<double> overlap;           // last overlap [m]; <= 0 when not touching
+  int stride = 0;
+
+  int pairs() const { return static_cast<int>(neighbor.size()); }
+};
+
+// Builds `out` with every pair i < j closer than r_i + r_j + skin, using `grid` (already built over
+// the same positions with a cell >= 2 r_max + skin). Deterministic; parallel over rows.
+void build_pair_list(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, double skin,
+                     const CellGrid& grid, PairList& out);
+
+// Copies the history of every touching pair of `old` into `fresh`. `old_to_new[k]` is the new index of
+// the particle that had index k when `old` was built (identity when nothing was re-sorted).
+void carry_history(const PairList& old, const std::vector<int>& old_to_new, PairList& fresh);
+
+}  // namespace demcal

@@ -1,0 +1,152 @@
+#include "kernel/scenes/scene_common.hpp"
+
+#include <sstream>
+
+#include "kernel/common/input_error.hpp"
+#include "kernel/contact/registry.hpp"
+#include "kernel/sim/time_step.hpp"
+
+namespace demcal {
+
+using nlohmann::json;
+
+void read_materials(JsonReader& r, const json& root, MaterialTable& out) {
+  const json* mats = r.member(root, "", "materials", json::value_t::object, true);
+  if (!mats) return;
+  for (const auto& [name, m] : mats->items()) {
+    const std::string path = "/materials/" + name;
+    if (!m.is_object()) {
+      r.error(path, "expected an object with density, young, poisson, got " + json_type_name(m));
+      continue;
+    }
+    r.known_keys(m, path, {"density", "young", "poisson"});
+    Material mat;
+    mat.name = name;
+    mat.density = r.positive(m, path, "density");
+    mat.young = r.positive(m, path, "young");
+    mat.poisson = r.in_range(m, path, "poisson", -1.0, 0.5, true, true);
+    out.add_material(mat);
+  }
+}
+
+void read_interactions(JsonReader& r, const json& root, MaterialTable& table) {
+  const json* list = r.member(root, "", "interactions", json::value_t::array, true);
+  if (!list) return;
+  for (size_t k = 0; k < list->size(); ++k) {
+    const json& e = (*list)[k];
+    const std::string path = "/interactions/" + std::to_string(k);
+    r.known_keys(e, path, {"between", "restitution", "friction", "rolling_friction", "normal_stiffness",
+                           "tangential_stiffness_ratio"});
+    const json* between = r.member(e, path, "between", json::value_t::array, true);
+    int a = -1, b = -1;
+    if (between) {
+      if (between->size() != 2 || !(*between)[0].is_string() || !(*between)[1].is_string()) {
+        r.error(path + "/between", "expected two material names, got " + between->dump());
+      } else {
+        for (int s = 0; s < 2; ++s) {
+          const std::string name = (*between)[s].get<std::string>();
+          const int idx = table.find(name);
+          if (idx < 0) {
+            std::string known;
+            for (const auto& n : table.names()) known += (known.empty() ? "" : ", ") + n;
+            r.error(path + "/between/" + std::to_string(s), "unknown material '" + name + "'; known: " + known);
+          }
+          (s == 0 ? a : b) = idx;
+        }
+      }
+    }
+    Interaction in;
+    in.restitution = r.in_range(e, path, "restitution", 0.0, 1.0, true, false, in.restitution);
+    in.friction = r.in_range(e, path, "friction", 0.0, 1e6, false, true, in.friction);
+    in.rolling_friction = r.in_range(e, path, "rolling_friction", 0.0, 1e6, false, true, in.rolling_friction);
+    if (e.contains("normal_stiffness")) in.normal_stiffness = r.positive(e, path, "normal_stiffness");
+    in.tangential_stiffness_ratio = r.positive(e, path, "tangential_stiffness_ratio", in.tangential_stiffness_ratio);
+    if (a >= 0 && b >= 0) table.set_interaction(a, b, in);
+  }
+}
+
+contact::ModelChoice read_model(JsonReader& r, const json& root) {
+  contact::ModelChoice choice;
+  const json* m = r.member(root, "", "model", json::value_t::object, false);
+  const json empty = json::object();
+  const json& model = m ? *m : empty;
+  r.known_keys(model, "/model", contact::slot_names());
+  const char* defaults[] = {"hertz", "mindlin", "none", "none"};
+  for (size_t s = 0; s < contact::slot_names().size(); ++s) {
+    const std::string& slot = contact::slot_names()[s];
+    const auto name = r.string(model, "/model", slot, std::string(defaults[s]));
+    if (!name) continue;
+    const auto row = contact::find_model(slot, *name);
+    if (!row) {
+      r.error("/model/" + slot, "unknown " + slot + " model '" + *name + "'; known: " + contact::known_models(slot));
+      continue;
+    }
+    if (slot == "normal") choice.normal = contact::NormalKind(row->kind);
+    if (slot == "tangential") choice.tangential = contact::TangentialKind(row->kind);
+    if (slot == "adhesion") choice.adhesion = contact::AdhesionKind(row->kind);
+    if (slot == "rolling") choice.rolling = contact::RollingKind(row->kind);
+  }
+  return choice;
+}
+
+TimeStepSpec read_time_step(JsonReader& r, const json& root) {
+  TimeStepSpec spec;
+  const json* ts = r.member(root, "", "time_step", json::value_t::object, false);
+  if (!ts) {
+    spec.factor = 0.2;
+    return spec;
+  }
+  r.known_keys(*ts, "/time_step", {"factor", "value", "allow_above_critical"});
+  if (ts->contains("factor") && ts->contains("value"))
+    r.error("/time_step", "give either 'factor' (of the critical step) or 'value' (seconds), not both");
+  if (ts->contains("value")) spec.value = r.positive(*ts, "/time_step", "value");
+  else spec.factor = r.positive(*ts, "/time_step", "factor", 0.2);
+  spec.allow_above_critical = r.boolean(*ts, "/time_step", "allow_above_critical", false);
+  return spec;
+}
+
+SceneCommon read_common(JsonReader& r, const json& root) {
+  SceneCommon c;
+  read_materials(r, root, c.materials);
+  read_interactions(r, root, c.materials);
+  c.model = read_model(r, root);
+  c.time_step = read_time_step(r, root);
+  c.gravity = r.vec3(root, "", "gravity", Vec3(0.0, 0.0, -9.81));
+  if (const json* w = r.member(root, "", "watchdog", json::value_t::object, false)) {
+    r.known_keys(*w, "/watchdog", {"max_overlap_fraction", "max_speed"});
+    c.watchdog.max_overlap_fraction =
+        r.in_range(*w, "/watchdog", "max_overlap_fraction", 0.0, 1.0, true, false, c.watchdog.max_overlap_fraction);
+    if (w->contains("max_speed")) c.watchdog.max_speed = r.positive(*w, "/watchdog", "max_speed");
+  }
+  if (root.contains("neighbor_skin")) c.skin = r.positive(root, "", "neighbor_skin");
+  if (root.contains("threads")) c.threads = int(r.positive(root, "", "threads"));
+  return c;
+}
+
+ResolvedStep resolve_time_step(const std::string& file, const TimeStepSpec& spec, System& s) {
+  const CriticalStep crit = critical_time_step(s);
+  ResolvedStep out{0.0, crit.seconds, crit.rule};
+  if (spec.value) {
+    if (*spec.value > crit.seconds && !spec.allow_above_critical) {
+      std::ostringstream o;
+      o << "time step " << *spec.value << " s is above the critical step " << crit.seconds << " s (" << crit.rule
+        << " rule); use a smaller value, a 'factor' of the critical step, or set "
+           "\"allow_above_critical\": true if you know better";
+      throw InputError(input_message(file, "/time_step/value", o.str()));
+    }
+    out.time_step = *spec.value;
+  } else {
+    const double factor = spec.factor.value_or(0.2);
+    if (factor > 1.0 && !spec.allow_above_critical) {
+      std::ostringstream o;
+      o << "factor " << factor << " puts the step above the critical step " << crit.seconds << " s (" << crit.rule
+        << " rule); use a factor <= 1 or set \"allow_above_critical\": true if you know better";
+      throw InputError(input_message(file, "/time_step/factor", o.str()));
+    }
+    out.time_step = factor * crit.seconds;
+  }
+  s.settings.time_step = out.time_step;
+  return out;
+}
+
+}  // namespace demcal

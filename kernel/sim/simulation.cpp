@@ -1,0 +1,278 @@
+#include "kernel/sim/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <omp.h>
+
+#include "kernel/common/parallel.hpp"
+
+namespace demcal {
+
+namespace {
+std::string format_g(double v) {
+  std::ostringstream o;
+  o.precision(4);
+  o << v;
+  return o.str();
+}
+}  // namespace
+
+Simulation::Simulation(System system) : s_(std::move(system)) {
+  ParticleStore& P = s_.particles;
+  if (s_.settings.skin <= 0.0) {
+    const double r_min = P.size() > 0 ? P.radius.minCoeff() : 1.0;
+    s_.settings.skin = 0.2 * r_min;  // 10 % of the smallest diameter
+  }
+  // Watchdog speed: ten times the fastest thing the scene sets in motion (initial particle speeds,
+  // wall surface speeds, free fall over the particles' height range), at least 1 m/s.
+  double extent = 0.0, v_ref = 0.0;
+  if (P.size() > 0) {
+    extent = (P.position.rowwise().maxCoeff() - P.position.rowwise().minCoeff()).norm() + 2.0 * P.radius.maxCoeff();
+    v_ref = P.velocity.colwise().norm().maxCoeff();
+  }
+  wall_extent_ = extent;
+  for (WallState& w : s_.walls) {
+    w.pose = w.wall.pose_at(0.0);
+    w.pose_at_build = w.pose;
+    wall_extent_ = std::max(wall_extent_, (w.wall.motion.pivot - (P.size() ? Vec3(P.position.col(0)) : Vec3::Zero())).norm() + extent);
+    v_ref = std::max(v_ref, w.wall.motion.velocity.norm() + std::abs(w.wall.motion.angular_speed) * w.wall.extent(wall_extent_));
+  }
+  v_ref = std::max(v_ref, std::sqrt(2.0 * s_.settings.gravity.norm() * extent));
+  max_speed_ = s_.settings.watchdog.max_speed > 0.0 ? s_.settings.watchdog.max_speed : std::max(10.0 * v_ref, 1.0);
+  s_.settings.watchdog.max_speed = max_speed_;
+
+  engine_ = contact::make_force_engine(s_);
+  s_.pairs.stride = engine_->history_stride();
+  rebuild(true);
+  engine_->compute(s_);
+  check_state();
+}
+
+int Simulation::index_of(int id) const {
+  const auto& ids = s_.particles.id;
+  for (int k = 0; k < static_cast<int>(ids.size()); ++k)
+    if (ids[k] == id) return k;
+  return -1;
+}
+
+void Simulation::stop(std::string reason) {
+  if (!status_.stable) return;
+  status_.stable = false;
+  status_.reason = std::move(reason);
+}
+
+double Simulation::kinetic_energy() const {
+  const ParticleStore& P = s_.particles;
+  double e = 0.0;
+  for (int i = 0; i < P.size(); ++i) {
+    if (P.fixed[i]) continue;
+    e += 0.5 * P.mass[i] * P.velocity.col(i).squaredNorm() + 0.5 * P.inertia[i] * P.angular_velocity.col(i).squaredNorm();
+  }
+  return e;
+}
+
+void Simulation::move_walls() {
+  for (WallState& w : s_.walls) w.pose = w.wall.pose_at(s_.time);
+}
+
+bool Simulation::needs_rebuild() const {
+  const ParticleStore& P = s_.particles;
+  const int n = P.size();
+  double max2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : max2) num_threads(threads_for(n))
+  for (int i = 0; i < n; ++i) max2 = std::max(max2, (P.position.col(i) - s_.position_at_build.col(i)).squaredNorm());
+  const double half = 0.5 * s_.settings.skin;
+  const double moved = std::sqrt(max2);
+  if (moved > half) return true;
+  for (const WallState& w : s_.walls) {
+    if (!w.wall.moves()) continue;
+    const Eigen::AngleAxisd turned(w.pose.rotation * w.pose_at_build.rotation.transpose());
+    const double wall_moved = (w.pose.centre - w.pose_at_build.centre).norm() + std::abs(turned.angle()) * w.wall.extent(wall_extent_);
+    if (moved + wall_moved > s_.settings.skin) return true;
+  }
+  return false;
+}
+
+void Simulation::rebuild(bool sort) {
+  ParticleStore& P = s_.particles;
+  const int n = P.size();
+  const double r_max = n > 0 ? P.radius.maxCoeff() : 0.0;
+  const double cell = 2.0 * r_max + s_.settings.skin;
+  const std::int64_t max_cells = 8 * std::int64_t(std::max(n, 1)) + 1000;
+  std::vector<int> old_to_new(n);
+  for (int i = 0; i < n; ++i) old_to_new[i] = i;
+  s_.grid.build(P.position, cell, max_cells);
+  if (sort) {
+    // Cell order (z, then y, then x): neighbours in space become neighbours in memory.
+    const std::vector<int> order = s_.grid.sorted();
+    P.permute(order);
+    for (int k = 0; k < n; ++k) old_to_new[order[k]] = k;
+    s_.grid.build(P.position, cell, max_cells);
+    // Wall candidates refer to particle indices: remap them so their history can be carried.
+    for (WallState& w : s_.walls)
+      for (int& i : w.candidates.particle) i = old_to_new[i];
+  }
+  PairList fresh;
+  fresh.stride = s_.pairs.stride;
+  build_pair_list(P.position, P.radius, s_.settings.skin, s_.grid, fresh);
+  if (!s_.pairs.offsets.empty()) carry_history(s_.pairs, old_to_new, fresh);
+  s_.pairs = std::move(fresh);
+  rebuild_wall_candidates();
+  s_.position_at_build = P.position;
+  for (WallState& w : s_.walls) w.pose_at_build = w.pose;
+  ++s_.rebuilds;
+}
+
+void Simulation::rebuild_wall_candidates() {
+  const ParticleStore& P = s_.particles;
+  const int n = P.size();
+  const int stride = s_.pairs.stride;
+  const double skin = s_.settings.skin;
+  for (WallState& w : s_.walls) {
+    const bool mesh = w.wall.kind == WallKind::Mesh;
+    WallCandidates fresh;
+    fresh.slots = mesh ? kMaxMeshContacts : 1;
+    std::vector<int> tris;
+    fresh.tri_offset.push_back(0);
+    for (int i = 0; i < n; ++i) {
+      if (mesh) {
+        mesh_candidates(w.wall, w.pose, P.position.col(i), P.radius[i], skin, tris);
+        if (tris.empty()) continue;
+        fresh.triangles.insert(fresh.triangles.end(), tris.begin(), tris.end());
+        fresh.tri_offset.push_back(static_cast<int>(fresh.triangles.size()));
+      } else if (!wall_within_reach(w.wall, w.pose, P.position.col(i), P.radius[i], skin)) {
+        continue;
+      }
+      fresh.particle.push_back(i);
+    }
+    const size_t slots = fresh.particle.size() * fresh.slots;
+    fresh.active.assign(fresh.particle.size(), 0);
+    fresh.feature.assign(slots, 0);
+    fresh.normal.assign(slots, Vec3::Zero());
+    fresh.history.assign(slots * stride, 0.0);
+    fresh.normal_force.assign(slots, 0.0);
+    fresh.overlap.assign(slots, 0.0);
+    // Carry live slots over by particle index (already remapped after a re-sort).
+    const WallCandidates& old = w.candidates;
+    std::vector<int> old_of(n, -1);
+    for (int c = 0; c < static_cast<int>(old.particle.size()); ++c)
+      if (old.active[c] > 0) old_of[old.particle[c]] = c;
+    for (int c = 0; c < static_cast<int>(fresh.particle.size()); ++c) {
+      const int o = old_of[fresh.particle[c]];
+      if (o < 0) continue;
+      const int live = old.active[o];
+      fresh.active[c] = live;
+      for (int q = 0; q < live; ++q) {
+        const size_t from = size_t(o) * old.slots + q, to = size_t(c) * fresh.slots + q;
+        fresh.feature[to] = old.feature[from];
+        fresh.normal[to] = old.normal[from];
+        fresh.normal_force[to] = old.normal_force[from];
+        fresh.overlap[to] = old.overlap[from];
+        std::copy_n(old.history.begin() + from * stride, stride, fresh.history.begin() + to * stride);
+      }
+    }
+    w.candidates = std::move(fresh);
+  }
+}
+
+bool Simulation::check_state() {
+  const ParticleStore& P = s_.particles;
+  const int n = P.size();
+  const double limit2 = max_speed_ * max_speed_;
+  int bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad) num_threads(threads_for(n))
+  for (int i = 0; i < n; ++i) {
+    const double v2 = P.velocity.col(i).squaredNorm();
+    if (!(v2 <= limit2) || !P.position.col(i).allFinite() || !P.angular_velocity.col(i).allFinite()) bad = std::min(bad, i);
+  }
+  const std::string where = " at step " + std::to_string(s_.step) + " (t = " + format_g(s_.time) + " s)";
+  if (bad < n) {
+    const int id = P.id[bad];
+    if (!P.position.col(bad).allFinite() || !P.velocity.col(bad).allFinite() || !P.angular_velocity.col(bad).allFinite()) {
+      stop("non-finite state: particle " + std::to_string(id) + where + " has a NaN or infinite position, velocity or angular velocity");
+    } else {
+      const double v = P.velocity.col(bad).norm();
+      stop("runaway kinetic energy: particle " + std::to_string(id) + where + " has speed " + format_g(v) +
+           " m/s (kinetic energy " + format_g(0.5 * P.mass[bad] * v * v) + " J), above the watchdog limit " +
+           format_g(max_speed_) + " m/s");
+    }
+    return false;
+  }
+  const double limit = s_.settings.watchdog.max_overlap_fraction;
+  if (s_.max_overlap_fraction_seen > limit) {
+    // Name the worst contact: scan pairs, then walls.
+    const PairList& L = s_.pairs;
+    double worst = 0.0;
+    std::string who;
+    for (int i = 0; i < n; ++i)
+      for (int k = L.offsets[i]; k < L.offsets[i + 1]; ++k) {
+        const int j = L.neighbor[k];
+        const double f = L.overlap[k] / std::min(P.radius[i], P.radius[j]);
+        if (L.touching[k] && f > worst) {
+          worst = f;
+          who = "particles " + std::to_string(P.id[i]) + " and " + std::to_string(P.id[j]);
+        }
+      }
+    for (const WallState& w : s_.walls)
+      for (int c = 0; c < static_cast<int>(w.candidates.particle.size()); ++c)
+        for (int q = 0; q < w.candidates.active[c]; ++q) {
+          const int i = w.candidates.particle[c];
+          const double f = w.candidates.overlap[size_t(c) * w.candidates.slots + q] / P.radius[i];
+          if (f > worst) {
+            worst = f;
+            who = "particle " + std::to_string(P.id[i]) + " and wall '" + w.wall.name + "'";
+          }
+        }
+    stop("excessive overlap: " + who + where + " overlap by " + format_g(100.0 * worst) +
+         " % of the smaller radius, above the watchdog limit " + format_g(100.0 * limit) + " %");
+    return false;
+  }
+  return true;
+}
+
+bool Simulation::step() {
+  if (!status_.stable) return false;
+  ParticleStore& P = s_.particles;
+  const int n = P.size();
+  const double dt = s_.settings.time_step;
+  double t0 = omp_get_wtime();
+#pragma omp parallel for schedule(static) num_threads(threads_for(n))
+  for (int i = 0; i < n; ++i) {
+    P.velocity.col(i) += (0.5 * dt * P.inv_mass[i]) * P.force.col(i);
+    P.angular_velocity.col(i) += (0.5 * dt * P.inv_inertia[i]) * P.torque.col(i);
+    P.position.col(i) += dt * P.velocity.col(i);
+  }
+  s_.time += dt;
+  ++s_.step;
+  move_walls();
+  double t1 = omp_get_wtime();
+  s_.timers.integration += t1 - t0;
+  if (needs_rebuild()) rebuild(s_.rebuilds % std::max(s_.settings.sort_every, 1) == 0);
+  const double t2 = omp_get_wtime();
+  s_.timers.neighbor += t2 - t1;
+  engine_->compute(s_);
+  for (WallState& w : s_.walls) {
+    w.force_sum += w.force;
+    w.torque_sum += w.torque;
+  }
+  const double t3 = omp_get_wtime();
+  s_.timers.forces += t3 - t2;
+#pragma omp parallel for schedule(static) num_threads(threads_for(n))
+  for (int i = 0; i < n; ++i) {
+    P.velocity.col(i) += (0.5 * dt * P.inv_mass[i]) * P.force.col(i);
+    P.angular_velocity.col(i) += (0.5 * dt * P.inv_inertia[i]) * P.torque.col(i);
+  }
+  const bool ok = check_state();
+  s_.timers.integration += omp_get_wtime() - t3;
+  return ok;
+}
+
+std::int64_t Simulation::run(std::int64_t steps) {
+  std::int64_t done = 0;
+  while (done < steps && step()) ++done;
+  return done;
+}
+
+}  // namespace demcal

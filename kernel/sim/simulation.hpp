@@ -1,0 +1,51 @@
+#pragma once
+// One DEM run: velocity Verlet integration of translation and rotation under gravity, contact forces
+// from the chosen model, neighbour lists rebuilt when something has moved more than half the skin,
+// and a watchdog that ends the run with a reason instead of producing NaN.
+#include <memory>
+#include <string>
+
+#include "kernel/contact/force_engine.hpp"
+#include "kernel/sim/system.hpp"
+
+namespace demcal {
+
+struct RunStatus {
+  bool stable = true;
+  std::string reason;  // why the run was stopped, naming the particle, the step and the quantity
+};
+
+class Simulation {
+ public:
+  // `system.settings.time_step` must already be resolved (resolve_time_step in the scene layer).
+  explicit Simulation(System system);
+
+  // Advances one step; false once the watchdog has stopped the run (see status()).
+  bool step();
+  // Advances up to `steps` steps, stopping early when unstable. Returns the number taken.
+  std::int64_t run(std::int64_t steps);
+
+  const RunStatus& status() const { return status_; }
+  System& system() { return s_; }
+  const System& system() const { return s_; }
+
+  double kinetic_energy() const;  // translational + rotational [J]
+  // Index of the particle whose input id is `id` (particles are re-sorted in memory).
+  int index_of(int id) const;
+
+ private:
+  void rebuild(bool sort);
+  void rebuild_wall_candidates();
+  bool needs_rebuild() const;
+  void move_walls();
+  bool check_state();
+  void stop(std::string reason);
+
+  System s_;
+  std::unique_ptr<contact::ForceEngine> engine_;
+  RunStatus status_;
+  double max_speed_ = 0.0;    // watchdog limit [m/s]
+  double wall_extent_ = 0.0;  // bound on distances from wall pivots to the particles [m]
+};
+
+}  // namespace demcal

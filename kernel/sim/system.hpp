@@ -1,0 +1,80 @@
+#pragma once
+// The state of one DEM run: particles, materials, walls, contacts and settings. Plain data, so the
+// force engine, the integrator and the output writers each read what they need.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "kernel/contact/model_choice.hpp"
+#include "kernel/materials/material.hpp"
+#include "kernel/neighbor/cell_grid.hpp"
+#include "kernel/neighbor/pair_list.hpp"
+#include "kernel/particles/particle_store.hpp"
+#include "kernel/walls/wall.hpp"
+
+namespace demcal {
+
+struct WatchdogLimits {
+  double max_overlap_fraction = 0.25;  // overlap / smaller radius above which a run is unstable [-]
+  double max_speed = 0.0;              // [m/s]; 0: chosen from the scene (see Simulation::prepare)
+};
+
+struct SimulationSettings {
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);  // [m/s^2]
+  double time_step = 0.0;                // [s], resolved before the run (time_step.hpp)
+  double skin = 0.0;                     // Verlet skin [m]; 0: 10 % of the smallest diameter
+  int sort_every = 20;                   // re-sort particles in memory every this many list rebuilds
+  WatchdogLimits watchdog;
+};
+
+// Contact slots of one sphere against one wall, kept from step to step. Planes and cylinders have
+// one slot per sphere; meshes up to kMaxMeshContacts (a sphere in a concave corner touches several).
+constexpr int kMaxMeshContacts = 4;
+
+struct WallCandidates {
+  std::vector<int> particle;         // candidate sphere indices
+  std::vector<int> tri_offset;       // mesh only: CSR into `triangles`, size particle.size() + 1
+  std::vector<int> triangles;
+  // Per candidate c and slot s (index c * slots + s):
+  int slots = 1;
+  std::vector<int> active;           // number of live slots of candidate c
+  std::vector<int> feature;          // feature code of the slot's contact
+  std::vector<Vec3> normal;          // its last normal, used to carry history across mesh features
+  std::vector<double> history;       // stride doubles per slot
+  std::vector<double> normal_force;  // [N]
+  std::vector<double> overlap;       // [m]
+};
+
+struct WallState {
+  Wall wall;
+  WallPose pose;
+  WallPose pose_at_build;
+  Vec3 force = Vec3::Zero();         // on the wall this step [N]
+  Vec3 torque = Vec3::Zero();        // about the moving pivot this step [N m]
+  Vec3 force_sum = Vec3::Zero();     // sum over steps, for the run average
+  Vec3 torque_sum = Vec3::Zero();
+  WallCandidates candidates;
+};
+
+struct StepTimers {
+  double neighbor = 0.0, forces = 0.0, integration = 0.0;  // [s]
+};
+
+struct System {
+  ParticleStore particles;
+  MaterialTable materials;
+  std::vector<WallState> walls;
+  contact::ModelChoice model;
+  SimulationSettings settings;
+
+  PairList pairs;
+  CellGrid grid;
+  Eigen::Matrix3Xd position_at_build;
+  double time = 0.0;       // [s]
+  std::int64_t step = 0;
+  int rebuilds = 0;
+  double max_overlap_fraction_seen = 0.0;  // this step
+  StepTimers timers;
+};
+
+}  // namespace demcal

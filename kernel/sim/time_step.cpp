@@ -1,0 +1,62 @@
+#include "kernel/sim/time_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "kernel/contact/normal/linear_spring_dashpot.hpp"
+
+namespace demcal {
+
+double rayleigh_time(double radius, double density, double shear_modulus, double poisson) {
+  return std::numbers::pi * radius * std::sqrt(density / shear_modulus) / (0.1631 * poisson + 0.8766);
+}
+
+namespace {
+// Smallest and largest radius, and smallest mass, of the particles of each material.
+struct MaterialExtremes {
+  double r_min = std::numeric_limits<double>::infinity();
+  double r_max = 0.0;
+  double m_min = std::numeric_limits<double>::infinity();
+  bool used = false;
+};
+}  // namespace
+
+CriticalStep critical_time_step(const System& s) {
+  const auto& P = s.particles;
+  std::vector<MaterialExtremes> ext(s.materials.size());
+  for (int i = 0; i < P.size(); ++i) {
+    auto& e = ext[P.material[i]];
+    e.used = true;
+    e.r_min = std::min(e.r_min, P.radius[i]);
+    e.r_max = std::max(e.r_max, P.radius[i]);
+    e.m_min = std::min(e.m_min, P.mass[i]);
+  }
+  double best = std::numeric_limits<double>::infinity();
+  if (s.model.normal == contact::NormalKind::Hertz) {
+    for (int a = 0; a < s.materials.size(); ++a) {
+      if (!ext[a].used) continue;
+      const Material& m = s.materials.material(a);
+      best = std::min(best, rayleigh_time(ext[a].r_min, m.density, m.shear_modulus(), m.poisson));
+    }
+    return {best, "rayleigh"};
+  }
+  // Linear springs: every pair of used particle materials, and each used material against every wall.
+  auto consider = [&](int a, int b, double m_eff, double r_a, double r_b) {
+    if (!s.materials.has_interaction(a, b)) return;
+    const Interaction& in = s.materials.interaction(a, b);
+    const double k = in.normal_stiffness.value_or(contact::normal::series_stiffness(
+        s.materials.material(a).young, r_a, s.materials.material(b).young, r_b));
+    best = std::min(best, std::sqrt(m_eff / k));
+  };
+  for (int a = 0; a < s.materials.size(); ++a) {
+    if (!ext[a].used) continue;
+    for (int b = a; b < s.materials.size(); ++b)
+      if (ext[b].used) consider(a, b, ext[a].m_min * ext[b].m_min / (ext[a].m_min + ext[b].m_min), ext[a].r_max, ext[b].r_max);
+    for (const WallState& w : s.walls) consider(a, w.wall.material, ext[a].m_min, ext[a].r_max, ext[a].r_max);
+  }
+  return {best, "linear_spring"};
+}
+
+}  // namespace demcal

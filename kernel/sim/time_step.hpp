@@ -1,0 +1,21 @@
+#pragma once
+// The critical time step of a scene, from the stiffest contact it can have:
+//  - Hertz normal model: the Rayleigh time of the smallest particle of each material,
+//      t_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766)
+//  - linear normal model: sqrt(m* / k_n) for the lightest pair with the stiffest spring.
+// A run uses factor * critical (default factor 0.2, i.e. 20 % of Rayleigh).
+#include <string>
+
+#include "kernel/sim/system.hpp"
+
+namespace demcal {
+
+struct CriticalStep {
+  double seconds = 0.0;
+  std::string rule;  // "rayleigh" or "linear_spring", for the output
+};
+
+double rayleigh_time(double radius, double density, double shear_modulus, double poisson);
+CriticalStep critical_time_step(const System& s);
+
+}  // namespace demcal

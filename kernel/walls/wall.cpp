@@ -1,0 +1,121 @@
+#include "kernel/walls/wall.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace demcal {
+
+WallPose Wall::pose_at(double t) const {
+  WallPose p;
+  p.centre = motion.pivot + motion.velocity * t;
+  p.rotation = motion.angular_speed != 0.0 ? Mat3(Eigen::AngleAxisd(motion.angular_speed * t, motion.axis))
+                                           : Mat3::Identity();
+  return p;
+}
+
+double Wall::extent(double domain_extent) const {
+  if (kind != WallKind::Mesh || !mesh) return domain_extent;
+  double r = 0.0;
+  for (const Vec3& v : mesh->vertices) r = std::max(r, (v - motion.pivot).norm());
+  return r;
+}
+
+namespace {
+// World point -> body frame (the wall's pose at t = 0), and back.
+Vec3 to_body(const Wall& w, const WallPose& pose, const Vec3& x) {
+  return w.motion.pivot + pose.rotation.transpose() * (x - pose.centre);
+}
+Vec3 to_world(const Wall& w, const WallPose& pose, const Vec3& xb) {
+  return pose.centre + pose.rotation * (xb - w.motion.pivot);
+}
+
+// Signed distance of a body-frame centre from the plane, and the contact point.
+bool plane_contact(const Wall& w, const Vec3& c, double radius, double reach, WallContactPoint& out) {
+  const double d = (c - w.point).dot(w.normal);
+  // Spheres behind the plane (d < 0) are pushed out too, as long as their centre is within one radius:
+  // a plane is a half-space boundary, not a membrane.
+  if (d >= radius + reach || d <= -radius) return false;
+  out.point = c - d * w.normal;
+  out.normal = w.normal;
+  out.distance = d;
+  return true;
+}
+
+// Inside surface of a finite cylinder.
+bool cylinder_contact(const Wall& w, const Vec3& c, double radius, double reach, WallContactPoint& out) {
+  const Vec3 rel = c - w.point;
+  const double axial = rel.dot(w.axis_dir);
+  if (axial < -reach - radius || axial > w.length + radius + reach) return false;
+  if (axial < 0.0 || axial > w.length) {
+    // Beyond the open ends a sphere touches the rim only; the rim's edge is not modelled.
+    if (reach == 0.0) return false;
+  }
+  const Vec3 radial = rel - axial * w.axis_dir;
+  const double rho = radial.norm();
+  const double gap = w.cyl_radius - rho;  // distance from the centre to the surface
+  if (gap >= radius + reach || gap <= -radius) return false;
+  const Vec3 outward = rho > 0.0 ? Vec3(radial / rho) : Vec3(w.axis_dir.unitOrthogonal());
+  out.point = w.point + axial * w.axis_dir + w.cyl_radius * outward;
+  out.normal = -outward;
+  out.distance = gap;
+  return true;
+}
+}  // namespace
+
+bool wall_within_reach(const Wall& w, const WallPose& pose, const Vec3& centre, double radius, double reach) {
+  const Vec3 c = to_body(w, pose, centre);
+  WallContactPoint scratch;
+  switch (w.kind) {
+    case WallKind::Plane: return plane_contact(w, c, radius, reach, scratch);
+    case WallKind::Cylinder: return cylinder_contact(w, c, radius, reach, scratch);
+    case WallKind::Mesh: {
+      std::vector<int> tris;
+      mesh_candidates(w, pose, centre, radius, reach, tris);
+      return !tris.empty();
+    }
+  }
+  return false;
+}
+
+void mesh_candidates(const Wall& w, const WallPose& pose, const Vec3& centre, double radius, double reach,
+                     std::vector<int>& out) {
+  out.clear();
+  if (w.kind != WallKind::Mesh || !w.grid) return;
+  w.grid->query(to_body(w, pose, centre), radius + reach, out);
+}
+
+void wall_contacts(const Wall& w, const WallPose& pose, const Vec3& centre, double radius, const int* triangles,
+                   int n_triangles, std::vector<geometry::MeshContact>& scratch, std::vector<WallContactPoint>& out) {
+  const Vec3 c = to_body(w, pose, centre);
+  WallContactPoint cp;
+  switch (w.kind) {
+    case WallKind::Plane:
+      if (plane_contact(w, c, radius, 0.0, cp)) {
+        cp.point = to_world(w, pose, cp.point);
+        cp.normal = pose.rotation * cp.normal;
+        out.push_back(cp);
+      }
+      return;
+    case WallKind::Cylinder:
+      if (cylinder_contact(w, c, radius, 0.0, cp)) {
+        cp.point = to_world(w, pose, cp.point);
+        cp.normal = pose.rotation * cp.normal;
+        out.push_back(cp);
+      }
+      return;
+    case WallKind::Mesh:
+      scratch.clear();
+      geometry::sphere_mesh_contacts(*w.mesh, c, radius, triangles, n_triangles, scratch);
+      for (const geometry::MeshContact& m : scratch) {
+        cp.feature = (static_cast<int>(m.feature) << 28) | m.feature_id;
+        cp.point = to_world(w, pose, m.point);
+        cp.normal = pose.rotation * m.normal;
+        cp.distance = m.distance;
+        out.push_back(cp);
+      }
+      return;
+  }
+}
+
+}  // namespace demcal

@@ -1,0 +1,97 @@
+// The demcal program as a user meets it: bad input gives a message with the file and JSON path and a
+// non-zero exit; the example custom scene runs.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(DEMCAL_EXE) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), out};
+}
+
+fs::path write(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "demcal_cli_test";
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+const char* kScene = R"({"test": "custom", "duration": 0.0005,
+  "materials": {"glass": {"density": 2500, "young": 4.8e10, "poisson": 0.2}},
+  "interactions": [{"between": ["glass","glass"], "restitution": 0.5, "friction": 0.3}],
+  "model": {"normal": "NORMAL", "tangential": "mindlin", "adhesion": "none", "rolling": "none"},
+  "particles": [{"material": "glass", "radius": RADIUS, "position": [0,0,0.0051], "velocity": [0,0,-1]}],
+  "walls": [{"name": "floor", "type": "plane", "point": [0,0,0], "normal": [0,0,1], "material": "glass"}WALLS]})";
+
+std::string scene(const std::string& normal, const std::string& radius, const std::string& walls = "") {
+  std::string s = kScene;
+  s.replace(s.find("NORMAL"), 6, normal);
+  s.replace(s.find("RADIUS"), 6, radius);
+  s.replace(s.find("WALLS"), 5, walls);
+  return s;
+}
+
+TEST(Cli, SimulateRunsAndPrintsJson) {
+  const Result r = run("simulate " + write("ok.json", scene("hertz", "0.005")).string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"status\": \"complete\""), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\"particle_steps_per_second\""), std::string::npos);
+}
+
+TEST(Cli, UnknownModelName) {
+  const fs::path p = write("bad_model.json", scene("herz", "0.005"));
+  const Result r = run("simulate " + p.string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find(p.string() + ": /model/normal: unknown normal model 'herz'; known: hertz"), std::string::npos) << r.output;
+}
+
+TEST(Cli, NegativeRadius) {
+  const fs::path p = write("bad_radius.json", scene("hertz", "-0.005"));
+  const Result r = run("simulate " + p.string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find(p.string() + ": /particles/0/radius: must be > 0, got -0.005"), std::string::npos) << r.output;
+}
+
+TEST(Cli, MissingStl) {
+  const fs::path p = write("bad_stl.json", scene("hertz", "0.005", R"(, {"name": "tool", "type": "mesh", "stl": "missing.stl"})"));
+  const Result r = run("simulate " + p.string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find(p.string() + ": /walls/1/stl: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("missing.stl: cannot open"), std::string::npos) << r.output;
+}
+
+TEST(Cli, MalformedJson) {
+  const fs::path p = write("malformed.json", "{\"test\": \"custom\", \"duration\": }");
+  const Result r = run("simulate " + p.string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find(p.string() + ": malformed JSON"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("line 1"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ModelsListsEveryRegisteredModel) {
+  const Result r = run("models --json");
+  EXPECT_EQ(r.code, 0);
+  for (const char* name : {"hertz", "linear_spring_dashpot", "mindlin", "linear_spring_coulomb", "constant_torque"})
+    EXPECT_NE(r.output.find(std::string("\"") + name + "\""), std::string::npos) << name;
+}
+
+}  // namespace

@@ -1,0 +1,34 @@
+#pragma once
+// Small scenes built in code for the kernel's physics tests.
+#include "kernel/contact/model_choice.hpp"
+#include "kernel/sim/simulation.hpp"
+#include "kernel/sim/time_step.hpp"
+
+namespace demcal::testing {
+
+inline System one_material_system(const Material& m, const Interaction& in, contact::ModelChoice model,
+                                  Vec3 gravity = Vec3::Zero()) {
+  System s;
+  const int k = s.materials.add_material(m);
+  s.materials.set_interaction(k, k, in);
+  s.model = model;
+  s.settings.gravity = gravity;
+  return s;
+}
+
+inline void add_plane(System& s, const Vec3& point, const Vec3& normal, const std::string& name = "floor") {
+  WallState w;
+  w.wall.name = name;
+  w.wall.kind = WallKind::Plane;
+  w.wall.material = 0;
+  w.wall.point = point;
+  w.wall.normal = normal.normalized();
+  s.walls.push_back(w);
+}
+
+// Step = factor x critical.
+inline void set_step(System& s, double factor) { s.settings.time_step = factor * critical_time_step(s).seconds; }
+
+inline const Material kGlass{"glass", 2500.0, 4.8e10, 0.2};
+
+}  // namespace demcal::testing

@@ -1,0 +1,104 @@
+// The Verlet pair list equals a brute-force search on random configurations, before and after the
+// particles are re-sorted in memory, and contact history follows the particles through re-sorting.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "kernel/neighbor/pair_list.hpp"
+#include "kernel_test_support.hpp"
+
+namespace demcal {
+namespace {
+
+std::set<std::pair<int, int>> brute_force(const ParticleStore& P, double skin) {
+  std::set<std::pair<int, int>> out;
+  for (int i = 0; i < P.size(); ++i)
+    for (int j = i + 1; j < P.size(); ++j) {
+      const double reach = P.radius[i] + P.radius[j] + skin;
+      if ((P.position.col(i) - P.position.col(j)).squaredNorm() < reach * reach)
+        out.insert({std::min(P.id[i], P.id[j]), std::max(P.id[i], P.id[j])});
+    }
+  return out;
+}
+
+std::set<std::pair<int, int>> listed(const ParticleStore& P, const PairList& L) {
+  std::set<std::pair<int, int>> out;
+  for (int i = 0; i < P.size(); ++i)
+    for (int k = L.offsets[i]; k < L.offsets[i + 1]; ++k) {
+      const int j = L.neighbor[k];
+      EXPECT_GT(j, i);
+      out.insert({std::min(P.id[i], P.id[j]), std::max(P.id[i], P.id[j])});
+    }
+  return out;
+}
+
+ParticleStore random_cloud(int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> pos(0.0, 0.1), rad(0.002, 0.006);
+  ParticleStore P;
+  for (int k = 0; k < n; ++k)
+    P.add_sphere(Vec3(pos(rng), pos(rng), 0.5 * pos(rng)), Vec3::Zero(), Vec3::Zero(), rad(rng), 1000.0, 0, false);
+  return P;
+}
+
+TEST(NeighborList, EqualsBruteForceBeforeAndAfterSorting) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    ParticleStore P = random_cloud(1500, seed);
+    const double skin = 0.001;
+    CellGrid grid;
+    PairList L;
+    grid.build(P.position, 2 * P.radius.maxCoeff() + skin, 100000);
+    build_pair_list(P.position, P.radius, skin, grid, L);
+    EXPECT_EQ(listed(P, L), brute_force(P, skin));
+    P.permute(grid.sorted());
+    grid.build(P.position, 2 * P.radius.maxCoeff() + skin, 100000);
+    build_pair_list(P.position, P.radius, skin, grid, L);
+    EXPECT_EQ(listed(P, L), brute_force(P, skin));
+  }
+}
+
+TEST(NeighborList, HistorySurvivesResorting) {
+  ParticleStore P = random_cloud(800, 7);
+  const double skin = 0.001;
+  CellGrid grid;
+  PairList old;
+  old.stride = 3;
+  grid.build(P.position, 2 * P.radius.maxCoeff() + skin, 100000);
+  build_pair_list(P.position, P.radius, skin, grid, old);
+  // Tag every pair's history with its two ids; mark every other pair touching.
+  for (int i = 0; i < P.size(); ++i)
+    for (int k = old.offsets[i]; k < old.offsets[i + 1]; ++k) {
+      const int a = std::min(P.id[i], P.id[old.neighbor[k]]), b = std::max(P.id[i], P.id[old.neighbor[k]]);
+      old.touching[k] = (k % 2 == 0);
+      old.history[3 * k] = a;
+      old.history[3 * k + 1] = b;
+      old.history[3 * k + 2] = 1.0;
+    }
+  const std::vector<int> order = grid.sorted();
+  std::vector<int> old_to_new(P.size());
+  for (int k = 0; k < P.size(); ++k) old_to_new[order[k]] = k;
+  P.permute(order);
+  grid.build(P.position, 2 * P.radius.maxCoeff() + skin, 100000);
+  PairList fresh;
+  fresh.stride = 3;
+  build_pair_list(P.position, P.radius, skin, grid, fresh);
+  carry_history(old, old_to_new, fresh);
+  int carried = 0, touching_before = 0;
+  for (auto t : old.touching) touching_before += t;
+  for (int i = 0; i < P.size(); ++i)
+    for (int k = fresh.offsets[i]; k < fresh.offsets[i + 1]; ++k) {
+      if (!fresh.touching[k]) {
+        EXPECT_EQ(fresh.history[3 * k + 2], 0.0);
+        continue;
+      }
+      ++carried;
+      const int a = std::min(P.id[i], P.id[fresh.neighbor[k]]), b = std::max(P.id[i], P.id[fresh.neighbor[k]]);
+      EXPECT_EQ(fresh.history[3 * k], a);
+      EXPECT_EQ(fresh.history[3 * k + 1], b);
+    }
+  EXPECT_EQ(carried, touching_before);
+}
+
+}  // namespace
+}  // namespace demcal
