@@ -5,7 +5,12 @@
 //   overlap  delta = r_i + r_j - |x_i - x_j| (> 0 when the surfaces interpenetrate) [m]
 //   v_rel    velocity of i's contact point minus j's [m/s]; v_n = v_rel . n < 0 while approaching
 //   forces   returned as the force ON i; j receives the opposite
+#include <cmath>
+
 #include "kernel/common/vec.hpp"
+
+// Force laws run once per contact per step: they must inline into the contact loop.
+#define DEMCAL_FORCE_INLINE [[gnu::always_inline]] inline
 
 namespace demcal::contact {
 
@@ -21,6 +26,7 @@ struct NormalResult {
   double force;           // along n, > 0 repulsive [N]
   double elastic_force;   // the spring part alone [N]
   double stiffness;       // tangent stiffness dF/d(delta) of the spring [N/m]
+  double contact_radius;  // a [m]: sqrt(R* delta) for Hertz-type laws, so tangential laws need not recompute it
 };
 
 struct TangentialInput {
@@ -31,6 +37,7 @@ struct TangentialInput {
   double m_eff;       // [kg]
   double normal_force;      // repulsive normal force that friction is capped by (>= 0) [N]
   double normal_stiffness;  // tangent normal stiffness from the normal model [N/m]
+  double contact_radius;    // sqrt(R* delta) [m]
   double dt;          // [s]
 };
 
@@ -45,7 +52,7 @@ struct RollingInput {
 
 // Removes the component of a stored tangential vector along the current normal and restores its length:
 // contact history must follow the contact plane as the pair rotates (objectivity).
-inline void rotate_onto_plane(Vec3& h, const Vec3& n) {
+DEMCAL_FORCE_INLINE void rotate_onto_plane(Vec3& h, const Vec3& n) {
   const double before2 = h.squaredNorm();
   if (before2 == 0.0) return;
   h -= h.dot(n) * n;

@@ -66,18 +66,19 @@ class ContactLoop final : public ForceEngine {
     double normal_force;
   };
 
-  Outcome contact(int pair, double overlap, const Vec3& n, double r_i, double r_j, double r_eff, double m_eff,
-                  double inertia_eff, const Vec3& v_rel, const Vec3& w_rel, double dt, double* history) const {
-    const double r_ci = r_i - 0.5 * overlap;  // lever arms to the contact point [m]
-    const double r_cj = r_j - 0.5 * overlap;
+  // r_ci, r_cj: lever arms from the centres to the contact point [m].
+  DEMCAL_FORCE_INLINE Outcome contact(int pair, double overlap, const Vec3& n, double r_i, double r_j, double r_ci,
+                                      double r_cj, double r_eff, double m_eff, double inv_inertia_sum,
+                                      const Vec3& v_rel, const Vec3& w_rel, double dt, double* history) const {
     const double v_n = v_rel.dot(n);
     const Vec3 v_t = v_rel - v_n * n;
     const NormalResult nr = Normal::force(normal_[pair], {overlap, v_n, r_i, r_j, r_eff, m_eff});
     const double repulsive = std::max(nr.force, 0.0);
     const Vec3 f_t = Tangential::force(tangential_[pair],
-                                       {v_t, n, overlap, r_eff, m_eff, repulsive, nr.stiffness, dt}, history);
+                                       {v_t, n, overlap, r_eff, m_eff, repulsive, nr.stiffness, nr.contact_radius, dt}, history);
     Outcome out{nr.force * n + f_t, -r_ci * n.cross(f_t), -r_cj * n.cross(f_t), nr.force};
     if constexpr (Rolling::kActive) {
+      const double inertia_eff = inv_inertia_sum > 0.0 ? 1.0 / inv_inertia_sum : 0.0;
       const Vec3 m_r = Rolling::torque(rolling_[pair], {w_rel, n, repulsive, r_eff, inertia_eff, dt},
                                        history + Tangential::kHistory);
       out.torque_i += m_r;
@@ -122,16 +123,15 @@ class ContactLoop final : public ForceEngine {
             continue;
           }
           const double dist = std::sqrt(dist2);
-          const Vec3 nrm = d / dist;
+          const Vec3 nrm = d * (1.0 / dist);
           const double overlap = r_sum - dist;
           const double r_ci = r_i - 0.5 * overlap, r_cj = r_j - 0.5 * overlap;
           const Vec3 w_j = P.angular_velocity.col(j);
           const Vec3 v_rel = v_i - P.velocity.col(j) - (r_ci * w_i + r_cj * w_j).cross(nrm);
           const double m_eff = 1.0 / (inv_m_i + P.inv_mass[j]);
-          const double inv_I_sum = inv_I_i + P.inv_inertia[j];
-          const double inertia_eff = inv_I_sum > 0.0 ? 1.0 / inv_I_sum : 0.0;
-          const Outcome o = contact(row_material + P.material[j], overlap, nrm, r_i, r_j, r_i * r_j / r_sum, m_eff,
-                                    inertia_eff, v_rel, w_i - w_j, dt, &L.history[size_t(k) * kStride]);
+          const Outcome o = contact(row_material + P.material[j], overlap, nrm, r_i, r_j, r_ci, r_cj, r_i * r_j / r_sum,
+                                    m_eff, inv_I_i + P.inv_inertia[j], v_rel, w_i - w_j, dt,
+                                    &L.history[size_t(k) * kStride]);
           L.touching[k] = 1;
           L.normal_force[k] = o.normal_force;
           L.overlap[k] = overlap;
@@ -215,11 +215,10 @@ class ContactLoop final : public ForceEngine {
           const Vec3 v_rel = P.velocity.col(i) - v_wall - (r_c * w_i).cross(nrm);
           const Vec3 w_wall = wall.motion.angular_speed * wall.motion.axis;
           const int pair = P.material[i] * n_materials_ + wall.material;
-          const double inertia_eff = P.inv_inertia[i] > 0.0 ? 1.0 / P.inv_inertia[i] : 0.0;
           const double m_eff = P.inv_mass[i] > 0.0 ? 1.0 / P.inv_mass[i] : P.mass[i];
           // A wall is a body of the particle's radius for the linear series rule, and of infinite
           // radius for Hertz (R* = r_i); see the sub-model headers.
-          const Outcome o = contact(pair, overlap, nrm, r_i, r_i, r_i, m_eff, inertia_eff, v_rel, w_i - w_wall, dt, h);
+          const Outcome o = contact(pair, overlap, nrm, r_i, r_i, r_c, r_c, r_i, m_eff, P.inv_inertia[i], v_rel, w_i - w_wall, dt, h);
           P.force.col(i) += o.force;
           P.torque.col(i) += o.torque_i;
           f_wall -= o.force;

@@ -23,12 +23,12 @@ struct Hertz {
   static Params resolve(const PairProperties& p) {
     return {p.e_star, hertz_damping_coefficient(p.interaction.restitution)};
   }
-  static NormalResult force(const Params& p, const NormalInput& in) {
+  DEMCAL_FORCE_INLINE static NormalResult force(const Params& p, const NormalInput& in) {
     const double a = std::sqrt(in.r_eff * in.overlap);  // contact radius [m]
     const double s_n = 2.0 * p.e_star * a;
     const double elastic = (2.0 / 3.0) * s_n * in.overlap;
     const double damping = -p.damping_coefficient * std::sqrt(in.m_eff * s_n) * in.v_n;
-    return {elastic + damping, elastic, s_n};
+    return {elastic + damping, elastic, s_n, a};
   }
 };
 

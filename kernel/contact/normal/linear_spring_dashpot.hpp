@@ -37,14 +37,14 @@ struct LinearSpringDashpot {
     return {p.interaction.normal_stiffness.value_or(0.0), p.a.young, p.b.young,
             linear_damping_ratio(p.interaction.restitution)};
   }
-  static double stiffness(const Params& p, double r_i, double r_j) {
+  DEMCAL_FORCE_INLINE static double stiffness(const Params& p, double r_i, double r_j) {
     return p.normal_stiffness > 0.0 ? p.normal_stiffness : series_stiffness(p.young_i, r_i, p.young_j, r_j);
   }
-  static NormalResult force(const Params& p, const NormalInput& in) {
+  DEMCAL_FORCE_INLINE static NormalResult force(const Params& p, const NormalInput& in) {
     const double k = stiffness(p, in.r_i, in.r_j);
     const double elastic = k * in.overlap;
     const double damping = -2.0 * p.damping_ratio * std::sqrt(in.m_eff * k) * in.v_n;
-    return {elastic + damping, elastic, k};
+    return {elastic + damping, elastic, k, std::sqrt(in.r_eff * in.overlap)};
   }
 };
 

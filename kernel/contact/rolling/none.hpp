@@ -13,7 +13,7 @@ struct None {
   static constexpr bool kActive = false;
   struct Params {};
   static Params resolve(const PairProperties&) { return {}; }
-  static Vec3 torque(const Params&, const RollingInput&, double*) { return Vec3::Zero(); }
+  DEMCAL_FORCE_INLINE static Vec3 torque(const Params&, const RollingInput&, double*) { return Vec3::Zero(); }
 };
 
 }  // namespace demcal::contact::rolling

@@ -22,7 +22,7 @@ struct LinearSpringCoulomb {
   static Params resolve(const PairProperties& p) {
     return {p.interaction.friction, p.interaction.tangential_stiffness_ratio};
   }
-  static Vec3 force(const Params& p, const TangentialInput& in, double* history) {
+  DEMCAL_FORCE_INLINE static Vec3 force(const Params& p, const TangentialInput& in, double* history) {
     Eigen::Map<Vec3> stored(history);
     Vec3 f = stored;
     rotate_onto_plane(f, in.n);

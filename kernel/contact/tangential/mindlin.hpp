@@ -26,12 +26,12 @@ struct Mindlin {
     return {p.g_star, p.interaction.friction,
             normal::hertz_damping_coefficient(p.interaction.restitution)};
   }
-  static Vec3 force(const Params& p, const TangentialInput& in, double* history) {
+  DEMCAL_FORCE_INLINE static Vec3 force(const Params& p, const TangentialInput& in, double* history) {
     Eigen::Map<Vec3> xi(history);
     Vec3 x = xi;
     rotate_onto_plane(x, in.n);
     x += in.v_t * in.dt;
-    const double k_t = 8.0 * p.g_star * std::sqrt(in.r_eff * in.overlap);
+    const double k_t = 8.0 * p.g_star * in.contact_radius;
     const Vec3 damping = -p.damping_coefficient * std::sqrt(in.m_eff * k_t) * in.v_t;
     Vec3 f = -k_t * x + damping;
     const double cap = p.friction * in.normal_force;
