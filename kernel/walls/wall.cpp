@@ -47,10 +47,8 @@ bool cylinder_contact(const Wall& w, const Vec3& c, double radius, double reach,
   const Vec3 rel = c - w.point;
   const double axial = rel.dot(w.axis_dir);
   if (axial < -reach - radius || axial > w.length + radius + reach) return false;
-  if (axial < 0.0 || axial > w.length) {
-    // Beyond the open ends a sphere touches the rim only; the rim's edge is not modelled.
-    if (reach == 0.0) return false;
-  }
+  // Beyond the open ends only candidates are kept (reach > 0); the rim's edge is not a contact.
+  if ((axial < 0.0 || axial > w.length) && reach == 0.0) return false;
   const Vec3 radial = rel - axial * w.axis_dir;
   const double rho = radial.norm();
   const double gap = w.cyl_radius - rho;  // distance from the centre to the surface
@@ -91,19 +89,16 @@ void wall_contacts(const Wall& w, const WallPose& pose, const Vec3& centre, doub
   WallContactPoint cp;
   switch (w.kind) {
     case WallKind::Plane:
-      if (plane_contact(w, c, radius, 0.0, cp)) {
+    case WallKind::Cylinder: {
+      const bool touching = w.kind == WallKind::Plane ? plane_contact(w, c, radius, 0.0, cp)
+                                                      : cylinder_contact(w, c, radius, 0.0, cp);
+      if (touching) {
         cp.point = to_world(w, pose, cp.point);
         cp.normal = pose.rotation * cp.normal;
         out.push_back(cp);
       }
       return;
-    case WallKind::Cylinder:
-      if (cylinder_contact(w, c, radius, 0.0, cp)) {
-        cp.point = to_world(w, pose, cp.point);
-        cp.normal = pose.rotation * cp.normal;
-        out.push_back(cp);
-      }
-      return;
+    }
     case WallKind::Mesh:
       scratch.clear();
       geometry::sphere_mesh_contacts(*w.mesh, c, radius, triangles, n_triangles, scratch);
