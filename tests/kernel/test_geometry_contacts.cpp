@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "geometry_test_shapes.hpp"
 #include "kernel/geometry/mesh_contacts.hpp"
 
 namespace demcal::geometry {
@@ -48,26 +49,9 @@ TriangleMesh hex_fan(double apex) {
   return TriangleMesh::from_triangles(soup);
 }
 
-// Cube [-0.5, 0.5]^3, each face split into n x n quads, wound outwards.
+// Cube [-0.5, 0.5]^3, each face split into n x n quads.
 TriangleMesh tessellated_cube(int n) {
-  Soup soup;
-  for (int axis = 0; axis < 3; ++axis)
-    for (int side = 0; side < 2; ++side) {
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      Vec3 outward = Vec3::Zero();
-      outward[axis] = side ? 1.0 : -1.0;
-      auto corner = [&](int i, int j) {
-        Vec3 p;
-        p[axis] = side - 0.5;
-        p[u] = -0.5 + static_cast<double>(i) / n;
-        p[v] = -0.5 + static_cast<double>(j) / n;
-        return p;
-      };
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j)
-          add_quad(soup, corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1), outward);
-    }
-  return TriangleMesh::from_triangles(soup);
+  return TriangleMesh::from_triangles(test_shapes::cube_soup(n, Vec3::Constant(-0.5), 1.0));
 }
 
 std::vector<MeshContact> contacts_of(const TriangleMesh& mesh, const Vec3& centre, double radius) {

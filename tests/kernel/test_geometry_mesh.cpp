@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "geometry_test_shapes.hpp"
 #include "kernel/geometry/triangle_mesh.hpp"
 
 namespace demcal::geometry {
@@ -14,33 +15,8 @@ namespace {
 
 using Soup = std::vector<std::array<Vec3, 3>>;
 
-// Cube [-size/2, size/2]^3, each face split into n x n quads of two triangles, wound outwards.
-Soup cube_soup(int n, double size = 1.0) {
-  Soup soup;
-  for (int axis = 0; axis < 3; ++axis)
-    for (int side = 0; side < 2; ++side) {
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      Vec3 outward = Vec3::Zero();
-      outward[axis] = side ? 1.0 : -1.0;
-      auto corner = [&](int i, int j) {
-        Vec3 p;
-        p[axis] = (side - 0.5) * size;
-        p[u] = (-0.5 + static_cast<double>(i) / n) * size;
-        p[v] = (-0.5 + static_cast<double>(j) / n) * size;
-        return p;
-      };
-      auto add = [&](const Vec3& a, Vec3 b, Vec3 c) {
-        if ((b - a).cross(c - a).dot(outward) < 0.0) std::swap(b, c);
-        soup.push_back({a, b, c});
-      };
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-          add(corner(i, j), corner(i + 1, j), corner(i + 1, j + 1));
-          add(corner(i, j), corner(i + 1, j + 1), corner(i, j + 1));
-        }
-    }
-  return soup;
-}
+// Cube [-size/2, size/2]^3, each face split into n x n quads.
+Soup cube_soup(int n, double size = 1.0) { return test_shapes::cube_soup(n, Vec3::Constant(-0.5 * size), size); }
 
 void expect_consistent_topology(const TriangleMesh& m) {
   ASSERT_EQ(m.triangle_edges.size(), m.triangles.size());

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry_test_shapes.hpp"
 #include "kernel/common/input_error.hpp"
 #include "kernel/geometry/stl_reader.hpp"
 
@@ -19,29 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Unit cube [0,1]^3 as 12 outward-wound triangles.
-std::vector<std::array<Vec3, 3>> cube_soup() {
-  std::vector<std::array<Vec3, 3>> soup;
-  for (int axis = 0; axis < 3; ++axis)
-    for (int side = 0; side < 2; ++side) {
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      Vec3 outward = Vec3::Zero();
-      outward[axis] = side ? 1.0 : -1.0;
-      auto corner = [&](int i, int j) {
-        Vec3 p;
-        p[axis] = side;
-        p[u] = i;
-        p[v] = j;
-        return p;
-      };
-      auto add = [&](const Vec3& a, Vec3 b, Vec3 c) {
-        if ((b - a).cross(c - a).dot(outward) < 0.0) std::swap(b, c);
-        soup.push_back({a, b, c});
-      };
-      add(corner(0, 0), corner(1, 0), corner(1, 1));
-      add(corner(0, 0), corner(1, 1), corner(0, 1));
-    }
-  return soup;
-}
+std::vector<std::array<Vec3, 3>> cube_soup() { return test_shapes::cube_soup(1, Vec3::Zero(), 1.0); }
 
 void expect_unit_cube(const TriangleMesh& m, double size = 1.0) {
   EXPECT_EQ(m.vertices.size(), 8u);
