@@ -41,8 +41,22 @@ struct TangentialInput {
   double dt;          // [s]
 };
 
+struct AdhesionInput {
+  double overlap;        // signed: < 0 for a touching pair pulled beyond contact [m]
+  double r_eff;          // [m]
+  double elastic_force;  // the normal model's spring force at max(overlap, 0) [N]
+  double repulsive;      // the normal model's total force clamped at >= 0 [N]
+};
+
+struct AdhesionResult {
+  double force;          // added to the normal force along n; < 0 attracts [N]
+  double friction_load;  // normal load that caps friction (>= 0) [N]
+};
+
 struct RollingInput {
   Vec3 w_rel;          // omega_i - omega_j [rad/s]
+  double r_i, r_j;     // radii [m] (a wall: r_j = r_i)
+  double tangential_stiffness;  // k_t from the tangential model [N/m]; 0 unless the rolling model asks
   Vec3 n;              // contact normal
   double normal_force; // repulsive normal force (>= 0) [N]
   double r_eff;        // [m]

@@ -13,10 +13,14 @@
 
 namespace demcal::contact {
 
-template <class Normal, class Tangential, class Rolling>
+template <class Normal, class Tangential, class Adhesion, class Rolling>
 class ContactLoop final : public ForceEngine {
  public:
-  static constexpr int kStride = Tangential::kHistory + Rolling::kHistory;
+  // Each sub-model's slice of a contact's history.
+  static constexpr int kTangentialAt = Normal::kHistory;
+  static constexpr int kAdhesionAt = kTangentialAt + Tangential::kHistory;
+  static constexpr int kRollingAt = kAdhesionAt + Adhesion::kHistory;
+  static constexpr int kStride = kRollingAt + Rolling::kHistory;
 
   explicit ContactLoop(const System& s) : n_materials_(s.materials.size()) {
     const int m = n_materials_;
@@ -26,6 +30,7 @@ class ContactLoop final : public ForceEngine {
         if (!s.materials.has_interaction(a, b)) {
           normal_.emplace_back();
           tangential_.emplace_back();
+          adhesion_.emplace_back();
           rolling_.emplace_back();
           continue;
         }
@@ -33,11 +38,17 @@ class ContactLoop final : public ForceEngine {
             make_pair_properties(s.materials.material(a), s.materials.material(b), s.materials.interaction(a, b));
         normal_.push_back(Normal::resolve(p));
         tangential_.push_back(Tangential::resolve(p));
+        adhesion_.push_back(Adhesion::resolve(p));
         rolling_.push_back(Rolling::resolve(p));
       }
+    if constexpr (Adhesion::kActsBeyondContact) {
+      const double r_max = s.particles.size() > 0 ? s.particles.radius.maxCoeff() : 0.0;
+      for (const auto& a : adhesion_) reach_ = std::max(reach_, Adhesion::reach(a, r_max));
+    }
   }
 
   int history_stride() const override { return kStride; }
+  double interaction_reach() const override { return reach_; }
 
   void compute(System& s) override {
     ParticleStore& P = s.particles;
@@ -72,15 +83,25 @@ class ContactLoop final : public ForceEngine {
                                       const Vec3& v_rel, const Vec3& w_rel, double dt, double* history) const {
     const double v_n = v_rel.dot(n);
     const Vec3 v_t = v_rel - v_n * n;
-    const NormalResult nr = Normal::force(normal_[pair], {overlap, v_n, r_i, r_j, r_eff, m_eff});
-    const double repulsive = std::max(nr.force, 0.0);
-    const Vec3 f_t = Tangential::force(tangential_[pair],
-                                       {v_t, n, overlap, r_eff, m_eff, repulsive, nr.stiffness, nr.contact_radius, dt}, history);
-    Outcome out{nr.force * n + f_t, -r_ci * n.cross(f_t), -r_cj * n.cross(f_t), nr.force};
+    // Adhesion beyond contact can hand the loop a negative overlap; the normal laws see only >= 0.
+    const double pressed = Adhesion::kActsBeyondContact ? std::max(overlap, 0.0) : overlap;
+    const NormalResult nr = Normal::force(normal_[pair], {pressed, v_n, r_i, r_j, r_eff, m_eff}, history);
+    double normal_force = nr.force;
+    double load = std::max(nr.force, 0.0);
+    if constexpr (Adhesion::kActive) {
+      const AdhesionResult ar = Adhesion::force(adhesion_[pair], {overlap, r_eff, nr.elastic_force, load}, history + kAdhesionAt);
+      normal_force += ar.force;
+      load = ar.friction_load;
+    }
+    const TangentialInput tin{v_t, n, pressed, r_eff, m_eff, load, nr.stiffness, nr.contact_radius, dt};
+    const Vec3 f_t = Tangential::force(tangential_[pair], tin, history + kTangentialAt);
+    Outcome out{normal_force * n + f_t, -r_ci * n.cross(f_t), -r_cj * n.cross(f_t), normal_force};
     if constexpr (Rolling::kActive) {
       const double inertia_eff = inv_inertia_sum > 0.0 ? 1.0 / inv_inertia_sum : 0.0;
-      const Vec3 m_r = Rolling::torque(rolling_[pair], {w_rel, n, repulsive, r_eff, inertia_eff, dt},
-                                       history + Tangential::kHistory);
+      double k_t = 0.0;
+      if constexpr (Rolling::kNeedsTangentialStiffness) k_t = Tangential::stiffness(tangential_[pair], tin);
+      const Vec3 m_r = Rolling::torque(rolling_[pair], {w_rel, r_i, r_j, k_t, n, load, r_eff, inertia_eff, dt},
+                                       history + kRollingAt);
       out.torque_i += m_r;
       out.torque_j -= m_r;
     }
@@ -113,7 +134,11 @@ class ContactLoop final : public ForceEngine {
           const double r_j = P.radius[j];
           const double r_sum = r_i + r_j;
           const double dist2 = d.squaredNorm();
-          if (dist2 >= r_sum * r_sum || inv_m_i + P.inv_mass[j] == 0.0) {
+          // A touching pair with adhesion acting beyond contact holds until its separation exceeds the reach.
+          const double hold = Adhesion::kActsBeyondContact && L.touching[k]
+                                  ? r_sum + Adhesion::reach(adhesion_[row_material + P.material[j]], r_i * r_j / r_sum)
+                                  : r_sum;
+          if (dist2 >= hold * hold || inv_m_i + P.inv_mass[j] == 0.0) {
             if (L.touching[k]) {
               L.touching[k] = 0;
               std::fill_n(&L.history[size_t(k) * kStride], kStride, 0.0);
@@ -253,8 +278,10 @@ class ContactLoop final : public ForceEngine {
   }
 
   int n_materials_;
+  double reach_ = 0.0;
   std::vector<typename Normal::Params> normal_;
   std::vector<typename Tangential::Params> tangential_;
+  std::vector<typename Adhesion::Params> adhesion_;
   std::vector<typename Rolling::Params> rolling_;
   std::vector<std::vector<Foreign>> foreign_;
 };

@@ -16,6 +16,8 @@ class ForceEngine {
   virtual void compute(System& s) = 0;
   // History doubles per contact for this combination.
   virtual int history_stride() const = 0;
+  // How far beyond contact a touching pair still interacts (JKR), added to the neighbour cutoff [m].
+  virtual double interaction_reach() const = 0;
 };
 
 // The engine of s.model, with its per-material-pair constants resolved from s.materials.

@@ -33,6 +33,11 @@ const std::vector<std::string>& slot_names();  // normal, tangential, adhesion, 
 std::optional<ModelDoc> find_model(const std::string& slot, const std::string& name);
 // "hertz, linear_spring_dashpot"
 std::string known_models(const std::string& slot);
+// The JSON name of each slot's choice.
+std::string model_name(const std::string& slot, int kind);
+// Every meaningful combination (normal x tangential x adhesion x rolling), in registry order.
+std::vector<ModelChoice> valid_combinations();
+
 // Material keys shared by every model.
 const std::vector<ParameterDoc>& material_parameters();
 

@@ -24,6 +24,11 @@ struct Interaction {
   double rolling_friction = 0.0;   // rolling friction coefficient mu_r [-]: torque = mu_r R* F_n
   std::optional<double> normal_stiffness;  // k_n [N/m] for linear normal models; derived when absent
   double tangential_stiffness_ratio = 2.0 / 7.0;  // k_t / k_n for linear_spring_coulomb [-]
+  double adhesion_force = 0.0;           // `constant` adhesion: attraction while in contact [N]
+  double cohesion_energy_density = 0.0;  // `linear_cohesion`: F = k_coh * contact area [J/m^3]
+  double surface_energy = 0.0;           // `jkr`: work of adhesion gamma of the pair (seed 000 convention) [J/m^2]
+  double rolling_stiffness_factor = 50.0;  // `epsd`: beta in k_theta = beta k_s r_i r_j (seed 002) [-]
+  double rolling_damping_ratio = 0.3;      // `epsd`: viscous rolling damping, fraction of critical [-]
 };
 
 // Everything a contact sub-model may derive its constants from, for one ordered pair of materials.

@@ -36,7 +36,8 @@ void read_interactions(JsonReader& r, const json& root, MaterialTable& table) {
     const json& e = (*list)[k];
     const std::string path = "/interactions/" + std::to_string(k);
     r.known_keys(e, path, {"between", "restitution", "friction", "rolling_friction", "normal_stiffness",
-                           "tangential_stiffness_ratio"});
+                           "tangential_stiffness_ratio", "adhesion_force", "cohesion_energy_density",
+                           "surface_energy", "rolling_stiffness_factor", "rolling_damping_ratio"});
     const json* between = r.member(e, path, "between", json::value_t::array, true);
     int a = -1, b = -1;
     if (between) {
@@ -61,6 +62,12 @@ void read_interactions(JsonReader& r, const json& root, MaterialTable& table) {
     in.rolling_friction = r.in_range(e, path, "rolling_friction", 0.0, 1e6, false, true, in.rolling_friction);
     if (e.contains("normal_stiffness")) in.normal_stiffness = r.positive(e, path, "normal_stiffness");
     in.tangential_stiffness_ratio = r.positive(e, path, "tangential_stiffness_ratio", in.tangential_stiffness_ratio);
+    in.adhesion_force = r.in_range(e, path, "adhesion_force", 0.0, 1e300, false, true, in.adhesion_force);
+    in.cohesion_energy_density =
+        r.in_range(e, path, "cohesion_energy_density", 0.0, 1e300, false, true, in.cohesion_energy_density);
+    in.surface_energy = r.in_range(e, path, "surface_energy", 0.0, 1e300, false, true, in.surface_energy);
+    in.rolling_stiffness_factor = r.positive(e, path, "rolling_stiffness_factor", in.rolling_stiffness_factor);
+    in.rolling_damping_ratio = r.in_range(e, path, "rolling_damping_ratio", 0.0, 1e6, false, true, in.rolling_damping_ratio);
     if (a >= 0 && b >= 0) table.set_interaction(a, b, in);
   }
 }
@@ -85,6 +92,10 @@ contact::ModelChoice read_model(JsonReader& r, const json& root) {
     if (slot == "tangential") choice.tangential = contact::TangentialKind(row->kind);
     if (slot == "adhesion") choice.adhesion = contact::AdhesionKind(row->kind);
     if (slot == "rolling") choice.rolling = contact::RollingKind(row->kind);
+  }
+  if (r.ok()) {
+    const std::string why = contact::invalid_combination_reason(choice);
+    if (!why.empty()) r.error("/model", "invalid combination: " + why);
   }
   return choice;
 }

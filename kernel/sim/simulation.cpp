@@ -99,7 +99,9 @@ void Simulation::rebuild(bool sort) {
   ParticleStore& P = s_.particles;
   const int n = P.size();
   const double r_max = n > 0 ? P.radius.maxCoeff() : 0.0;
-  const double cell = 2.0 * r_max + s_.settings.skin;
+  // Adhesion acting beyond contact (JKR) widens the cutoff by its reach.
+  const double cutoff_skin = s_.settings.skin + engine_->interaction_reach();
+  const double cell = 2.0 * r_max + cutoff_skin;
   const std::int64_t max_cells = 8 * std::int64_t(std::max(n, 1)) + 1000;
   std::vector<int> old_to_new(n);
   for (int i = 0; i < n; ++i) old_to_new[i] = i;
@@ -116,7 +118,7 @@ void Simulation::rebuild(bool sort) {
   }
   PairList fresh;
   fresh.stride = s_.pairs.stride;
-  build_pair_list(P.position, P.radius, s_.settings.skin, s_.grid, fresh);
+  build_pair_list(P.position, P.radius, cutoff_skin, s_.grid, fresh);
   if (!s_.pairs.offsets.empty()) carry_history(s_.pairs, old_to_new, fresh);
   s_.pairs = std::move(fresh);
   rebuild_wall_candidates();

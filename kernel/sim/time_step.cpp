@@ -48,7 +48,10 @@ CriticalStep critical_time_step(const System& s) {
     const Interaction& in = s.materials.interaction(a, b);
     const double k = in.normal_stiffness.value_or(contact::normal::series_stiffness(
         s.materials.material(a).young, r_a, s.materials.material(b).young, r_b));
-    best = std::min(best, std::sqrt(m_eff / k));
+    // Walton-Braun unloads with the stiffer k2 = k1 / e^2.
+    const double stiffest = s.model.normal == contact::NormalKind::HystereticLinearSpring
+                                ? k / (in.restitution * in.restitution) : k;
+    best = std::min(best, std::sqrt(m_eff / stiffest));
   };
   for (int a = 0; a < s.materials.size(); ++a) {
     if (!ext[a].used) continue;

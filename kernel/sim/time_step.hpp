@@ -2,7 +2,8 @@
 // The critical time step of a scene, from the stiffest contact it can have:
 //  - Hertz normal model: the Rayleigh time of the smallest particle of each material,
 //      t_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766)
-//  - linear normal model: sqrt(m* / k_n) for the lightest pair with the stiffest spring.
+//  - linear normal models: sqrt(m* / k) for the lightest pair with the stiffest spring
+//    (k = k_n, or Walton-Braun's unloading k2 = k1 / e^2).
 // A run uses factor * critical (default factor 0.2, i.e. 20 % of Rayleigh).
 #include <string>
 

@@ -80,7 +80,7 @@ std::string error_of(const json& scene) {
 TEST(CustomSceneInput, UnknownModelNameNamesSlotAndKnownModels) {
   json scene = falling_box(1, 0.2);
   scene["model"]["normal"] = "herz";
-  EXPECT_EQ(error_of(scene), "scene.json: /model/normal: unknown normal model 'herz'; known: hertz, linear_spring_dashpot");
+  EXPECT_EQ(error_of(scene), "scene.json: /model/normal: unknown normal model 'herz'; known: hertz, linear_spring_dashpot, hysteretic_linear_spring");
 }
 
 TEST(CustomSceneInput, NegativeRadiusNamesParticle) {

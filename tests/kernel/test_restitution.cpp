@@ -15,7 +15,7 @@ double measured_restitution(contact::NormalKind normal, double e, double impact_
   Interaction in;
   in.restitution = e;
   in.friction = 0.3;
-  System s = testing::one_material_system(testing::kGlass, in, {normal, contact::TangentialKind::Mindlin});
+  System s = testing::one_material_system(testing::kGlass, in, {normal, normal == contact::NormalKind::Hertz ? contact::TangentialKind::Mindlin : contact::TangentialKind::LinearSpringCoulomb});
   const double r = 0.005;
   s.particles.add_sphere(Vec3(-r - 1e-6, 0, 0), Vec3(impact_speed / 2, 0, 0), Vec3::Zero(), r, 2500.0, 0, false);
   s.particles.add_sphere(Vec3(r + 1e-6, 0, 0), Vec3(-impact_speed / 2, 0, 0), Vec3::Zero(), r, 2500.0, 0, false);

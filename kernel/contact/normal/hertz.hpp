@@ -16,6 +16,7 @@ namespace demcal::contact::normal {
 
 struct Hertz {
   static constexpr std::string_view kName = "hertz";
+  static constexpr int kHistory = 0;
   struct Params {
     double e_star;               // [Pa]
     double damping_coefficient;  // c_e [-], from the restitution
@@ -23,7 +24,7 @@ struct Hertz {
   static Params resolve(const PairProperties& p) {
     return {p.e_star, hertz_damping_coefficient(p.interaction.restitution)};
   }
-  DEMCAL_FORCE_INLINE static NormalResult force(const Params& p, const NormalInput& in) {
+  DEMCAL_FORCE_INLINE static NormalResult force(const Params& p, const NormalInput& in, double*) {
     const double a = std::sqrt(in.r_eff * in.overlap);  // contact radius [m]
     const double s_n = 2.0 * p.e_star * a;
     const double elastic = (2.0 / 3.0) * s_n * in.overlap;

@@ -28,6 +28,7 @@ inline double series_stiffness(double young_i, double r_i, double young_j, doubl
 
 struct LinearSpringDashpot {
   static constexpr std::string_view kName = "linear_spring_dashpot";
+  static constexpr int kHistory = 0;
   struct Params {
     double normal_stiffness;  // [N/m]; <= 0: derived per contact from the moduli and radii
     double young_i, young_j;  // [Pa], for the derived stiffness
@@ -40,7 +41,7 @@ struct LinearSpringDashpot {
   DEMCAL_FORCE_INLINE static double stiffness(const Params& p, double r_i, double r_j) {
     return p.normal_stiffness > 0.0 ? p.normal_stiffness : series_stiffness(p.young_i, r_i, p.young_j, r_j);
   }
-  DEMCAL_FORCE_INLINE static NormalResult force(const Params& p, const NormalInput& in) {
+  DEMCAL_FORCE_INLINE static NormalResult force(const Params& p, const NormalInput& in, double*) {
     const double k = stiffness(p, in.r_i, in.r_j);
     const double elastic = k * in.overlap;
     const double damping = -2.0 * p.damping_ratio * std::sqrt(in.m_eff * k) * in.v_n;

@@ -16,6 +16,7 @@ struct ConstantTorque {
   static constexpr std::string_view kName = "constant_torque";
   static constexpr int kHistory = 0;
   static constexpr bool kActive = true;
+  static constexpr bool kNeedsTangentialStiffness = false;
   struct Params {
     double rolling_friction;  // mu_r [-]
   };

@@ -11,6 +11,7 @@ struct None {
   static constexpr std::string_view kName = "none";
   static constexpr int kHistory = 0;
   static constexpr bool kActive = false;
+  static constexpr bool kNeedsTangentialStiffness = false;
   struct Params {};
   static Params resolve(const PairProperties&) { return {}; }
   DEMCAL_FORCE_INLINE static Vec3 torque(const Params&, const RollingInput&, double*) { return Vec3::Zero(); }

@@ -22,6 +22,9 @@ struct LinearSpringCoulomb {
   static Params resolve(const PairProperties& p) {
     return {p.interaction.friction, p.interaction.tangential_stiffness_ratio};
   }
+  DEMCAL_FORCE_INLINE static double stiffness(const Params& p, const TangentialInput& in) {
+    return p.stiffness_ratio * in.normal_stiffness;
+  }
   DEMCAL_FORCE_INLINE static Vec3 force(const Params& p, const TangentialInput& in, double* history) {
     Eigen::Map<Vec3> stored(history);
     Vec3 f = stored;

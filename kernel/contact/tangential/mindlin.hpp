@@ -26,6 +26,9 @@ struct Mindlin {
     return {p.g_star, p.interaction.friction,
             normal::hertz_damping_coefficient(p.interaction.restitution)};
   }
+  DEMCAL_FORCE_INLINE static double stiffness(const Params& p, const TangentialInput& in) {
+    return 8.0 * p.g_star * in.contact_radius;
+  }
   DEMCAL_FORCE_INLINE static Vec3 force(const Params& p, const TangentialInput& in, double* history) {
     Eigen::Map<Vec3> xi(history);
     Vec3 x = xi;

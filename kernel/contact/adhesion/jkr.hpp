@@ -1,0 +1,73 @@
+#pragma once
+// Johnson-Kendall-Roberts adhesion (seed 000 eq. 19-22), with gamma = `surface_energy` taken as the
+// work of adhesion of the pair, so that the pull-off force is exactly seed 000's eq. 22:
+//   delta(a) = a^2 / R* - sqrt(2 pi gamma a / E*),   F_JKR(a) = 4 E* a^3 / (3 R*) - sqrt(8 pi gamma E* a^3)
+//   pull-off (force control)  F_p = -1.5 pi gamma R*  at a_p = (9 pi gamma R*^2 / (8 E*))^(1/3)
+//   separation (displacement control) where d delta / da = 0:
+//     a_c = (pi gamma R*^2 / (8 E*))^(1/3),  delta_c = -3 a_c^2 / R*
+// (Seed 000 prints eq. 19 with sqrt(4 pi gamma a / E*) and eq. 20-21 for a_c, which hold for gamma as the
+// energy of ONE surface; with that reading eq. 22 would be 3 pi gamma R*. The issue fixes the convention
+// to the work of adhesion, and this header follows it throughout.)
+// Contact forms at delta = 0 and is kept to delta_c < 0. The model replaces the Hertz spring of the
+// `hertz` normal model by F_JKR (it returns F_JKR - F_Hertz); the Hertz dashpot stays. Friction is capped
+// by the repulsive part 4 E* a^3 / (3 R*), as seed 000 says.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string_view>
+
+#include "kernel/contact/contact_geometry.hpp"
+#include "kernel/materials/material.hpp"
+
+namespace demcal::contact::adhesion {
+
+struct Jkr {
+  static constexpr std::string_view kName = "jkr";
+  static constexpr int kHistory = 0;
+  static constexpr bool kActive = true;
+  static constexpr bool kActsBeyondContact = true;
+  struct Params {
+    double e_star;  // [Pa]
+    double gamma;   // work of adhesion [J/m^2]
+  };
+  static Params resolve(const PairProperties& p) { return {p.e_star, p.interaction.surface_energy}; }
+
+  static double separation_radius(const Params& p, double r_eff) {  // a_c [m]
+    return std::cbrt(std::numbers::pi * p.gamma * r_eff * r_eff / (8.0 * p.e_star));
+  }
+  // |delta_c|: how far beyond contact a touching pair still holds together [m].
+  static double reach(const Params& p, double r_eff) {
+    const double a_c = separation_radius(p, r_eff);
+    return 3.0 * a_c * a_c / r_eff;
+  }
+  static double pull_off_force(const Params& p, double r_eff) { return 1.5 * std::numbers::pi * p.gamma * r_eff; }
+  static double overlap_of(const Params& p, double r_eff, double a) {
+    return a * a / r_eff - std::sqrt(2.0 * std::numbers::pi * p.gamma * a / p.e_star);
+  }
+  static double force_of(const Params& p, double r_eff, double a) {
+    return 4.0 * p.e_star * a * a * a / (3.0 * r_eff) - std::sqrt(8.0 * std::numbers::pi * p.gamma * p.e_star * a * a * a);
+  }
+  // Contact radius on the stable branch a >= a_c: Newton on the convex, increasing delta(a).
+  static double contact_radius(const Params& p, double r_eff, double overlap) {
+    const double a_c = separation_radius(p, r_eff);
+    double a = std::max(std::sqrt(r_eff * std::max(overlap, 0.0)), 1.5 * a_c);
+    const double c = 2.0 * std::numbers::pi * p.gamma / p.e_star;
+    for (int it = 0; it < 50; ++it) {
+      const double f = a * a / r_eff - std::sqrt(c * a) - overlap;
+      const double df = 2.0 * a / r_eff - 0.5 * std::sqrt(c / a);
+      const double next = std::max(a - f / df, a_c);
+      if (std::abs(next - a) <= 1e-13 * a) return next;
+      a = next;
+    }
+    return a;
+  }
+  DEMCAL_FORCE_INLINE static AdhesionResult force(const Params& p, const AdhesionInput& in, double*) {
+    if (p.gamma <= 0.0) return {0.0, in.repulsive};
+    const double a = contact_radius(p, in.r_eff, in.overlap);
+    const double repulsive = 4.0 * p.e_star * a * a * a / (3.0 * in.r_eff);
+    const double total = repulsive - std::sqrt(8.0 * std::numbers::pi * p.gamma * p.e_star * a * a * a);
+    return {total - in.elastic_force, repulsive};
+  }
+};
+
+}  // namespace demcal::contact::adhesion

@@ -1,0 +1,29 @@
+#pragma once
+// EDEM-style linear cohesion: attraction proportional to the contact area,
+//   F = -k_coh A,  A = pi a^2 = pi R* delta,  k_coh = `cohesion_energy_density` [J/m^3 = N/m^2].
+// Friction is capped by the repulsive contact force alone.
+#include <numbers>
+#include <string_view>
+
+#include "kernel/contact/contact_geometry.hpp"
+#include "kernel/materials/material.hpp"
+
+namespace demcal::contact::adhesion {
+
+struct LinearCohesion {
+  static constexpr std::string_view kName = "linear_cohesion";
+  static constexpr int kHistory = 0;
+  static constexpr bool kActive = true;
+  static constexpr bool kActsBeyondContact = false;
+  struct Params {
+    double energy_density;  // [J/m^3]
+  };
+  static Params resolve(const PairProperties& p) { return {p.interaction.cohesion_energy_density}; }
+  static double reach(const Params&, double) { return 0.0; }
+  DEMCAL_FORCE_INLINE static AdhesionResult force(const Params& p, const AdhesionInput& in, double*) {
+    const double area = std::numbers::pi * in.r_eff * (in.overlap > 0.0 ? in.overlap : 0.0);
+    return {-p.energy_density * area, in.repulsive};
+  }
+};
+
+}  // namespace demcal::contact::adhesion

@@ -1,0 +1,53 @@
+#pragma once
+// Elastic-plastic spring-dashpot rolling resistance (Iwashita & Oda 1998; Ai et al. 2011 "type C";
+// seed 002 sec. 2.2.3):
+//   spring  M_k += -k_theta (w_r dt),   k_theta = beta k_s r_i r_j          (seed 002)
+//   limit   |M_k| <= M_max = f |F_n|,   f = epsilon r_mean, epsilon = `rolling_friction`
+//   dashpot M_d = -C_r w_r while the spring is below its limit, C_r = 2 eta_r sqrt(I_r k_theta),
+//           with I_r the pair's rolling inertia (inertia_eff) and eta_r = `rolling_damping_ratio`.
+// w_r is the rolling part of omega_i - omega_j (twist removed). History: the spring moment (3 doubles),
+// kept in the contact plane.
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+#include "kernel/contact/contact_geometry.hpp"
+#include "kernel/materials/material.hpp"
+
+namespace demcal::contact::rolling {
+
+struct Epsd {
+  static constexpr std::string_view kName = "epsd";
+  static constexpr int kHistory = 3;
+  static constexpr bool kActive = true;
+  static constexpr bool kNeedsTangentialStiffness = true;
+  struct Params {
+    double epsilon;           // rolling coefficient [-]: lever arm f = epsilon * r_mean
+    double stiffness_factor;  // beta [-]
+    double damping_ratio;     // eta_r [-]
+  };
+  static Params resolve(const PairProperties& p) {
+    return {p.interaction.rolling_friction, p.interaction.rolling_stiffness_factor, p.interaction.rolling_damping_ratio};
+  }
+  DEMCAL_FORCE_INLINE static Vec3 torque(const Params& p, const RollingInput& in, double* history) {
+    Eigen::Map<Vec3> stored(history);
+    const Vec3 w_r = in.w_rel - in.w_rel.dot(in.n) * in.n;
+    const double k_theta = p.stiffness_factor * in.tangential_stiffness * in.r_i * in.r_j;
+    Vec3 m = stored;
+    rotate_onto_plane(m, in.n);
+    m -= k_theta * in.dt * w_r;
+    const double limit = p.epsilon * 0.5 * (in.r_i + in.r_j) * in.normal_force;
+    const double m2 = m.squaredNorm();
+    Vec3 out;
+    if (m2 > limit * limit) {
+      m *= limit / std::sqrt(m2);  // plastic: full mobilisation, no damping
+      out = m;
+    } else {
+      out = m - 2.0 * p.damping_ratio * std::sqrt(in.inertia_eff * k_theta) * w_r;
+    }
+    stored = m;
+    return out;
+  }
+};
+
+}  // namespace demcal::contact::rolling

@@ -1,0 +1,36 @@
+#pragma once
+// Sliding friction only: F_t = -mu F_n v_t / |v_t|, no tangential spring and no history.
+// Regularised near zero slip: the force is limited to what stops the slip within one step,
+// |F_t| <= (2/7) m* |v_t| / dt (2/7 m* is the effective mass of a sphere's contact point in
+// tangential motion), so a sphere that stops sliding does not chatter in sign every step.
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+#include "kernel/contact/contact_geometry.hpp"
+#include "kernel/materials/material.hpp"
+
+namespace demcal::contact::tangential {
+
+struct Coulomb {
+  static constexpr std::string_view kName = "coulomb";
+  static constexpr int kHistory = 0;
+  struct Params {
+    double friction;         // mu [-]
+    double stiffness_ratio;  // k_t / k_n, only for rolling models that need a tangential stiffness [-]
+  };
+  static Params resolve(const PairProperties& p) {
+    return {p.interaction.friction, p.interaction.tangential_stiffness_ratio};
+  }
+  DEMCAL_FORCE_INLINE static double stiffness(const Params& p, const TangentialInput& in) {
+    return p.stiffness_ratio * in.normal_stiffness;
+  }
+  DEMCAL_FORCE_INLINE static Vec3 force(const Params& p, const TangentialInput& in, double*) {
+    const double slip = in.v_t.norm();
+    if (slip == 0.0) return Vec3::Zero();
+    const double f = std::min(p.friction * in.normal_force, (2.0 / 7.0) * in.m_eff * slip / in.dt);
+    return (-f / slip) * in.v_t;
+  }
+};
+
+}  // namespace demcal::contact::tangential

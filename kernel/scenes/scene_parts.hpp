@@ -1,0 +1,53 @@
+#pragma once
+// Pieces the built-in virtual tests (angle_of_repose, penetration) share: walls built in code, the
+// material of a wall named in the scene, the interaction check, output options and the cost record.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "kernel/json/json_reader.hpp"
+#include "kernel/scenes/scene_common.hpp"
+#include "kernel/sim/system.hpp"
+
+namespace demcal {
+
+WallState plane_wall(const std::string& name, const Vec3& point, const Vec3& normal, int material);
+// Contact on the inside surface; the axis runs from `point` along `axis` for `length`.
+WallState cylinder_wall(const std::string& name, const Vec3& point, const Vec3& axis, double radius, double length,
+                        int material);
+WallState mesh_wall(const std::string& name, std::shared_ptr<const geometry::TriangleMesh> mesh, int material);
+
+// A System with the scene's materials, model, gravity, watchdog and skin, and no particles or walls.
+System base_system(const SceneCommon& common);
+
+// obj[key] names a material; absent: `fallback`. Records an error for an unknown name.
+int material_named(JsonReader& r, const nlohmann::json& obj, const std::string& path, const std::string& key,
+                   const MaterialTable& table, int fallback);
+
+// Records an error for every pair of `particle_material` with itself and with each wall material that
+// has no interaction.
+void require_interactions(JsonReader& r, const MaterialTable& table, int particle_material,
+                          const std::vector<int>& wall_materials);
+
+struct SceneOutputSpec {
+  std::string vtk_dir;  // empty: no VTK
+  int vtk_every = 100;  // steps between frames
+  std::string csv;      // empty: no CSV (scenes that write curves)
+};
+// "output": {"vtk": {"dir", "every"}, "csv": path}; `csv_allowed` says whether the scene writes one.
+SceneOutputSpec read_scene_output(JsonReader& r, const nlohmann::json& root, bool csv_allowed);
+
+// {wall_seconds, steps, particles, particle_steps_per_second}.
+nlohmann::json cost_json(double wall_seconds, std::int64_t steps, int particles);
+
+struct Bed;
+struct BedSpec;
+nlohmann::json bed_json(const Bed& bed);
+
+// Resolves base.settings.time_step as if the bed's smallest sphere were in the system already (the
+// bed is inserted later, but its spheres set the critical step). Returns what resolve_time_step does.
+ResolvedStep resolve_bed_time_step(const std::string& file, const TimeStepSpec& spec, const BedSpec& bed, System& base);
+
+}  // namespace demcal
