@@ -152,7 +152,9 @@ class ContactLoop final : public ForceEngine {
           const double overlap = r_sum - dist;
           const double r_ci = r_i - 0.5 * overlap, r_cj = r_j - 0.5 * overlap;
           const Vec3 w_j = P.angular_velocity.col(j);
-          const Vec3 v_rel = v_i - P.velocity.col(j) - (r_ci * w_i + r_cj * w_j).cross(nrm);
+          // Named, not an expression temporary: GCC stops inlining Eigen's cross() of a sum here.
+          const Vec3 spin = r_ci * w_i + r_cj * w_j;
+          const Vec3 v_rel = v_i - P.velocity.col(j) - spin.cross(nrm);
           const double m_eff = 1.0 / (inv_m_i + P.inv_mass[j]);
           const Outcome o = contact(row_material + P.material[j], overlap, nrm, r_i, r_j, r_ci, r_cj, r_i * r_j / r_sum,
                                     m_eff, inv_I_i + P.inv_inertia[j], v_rel, w_i - w_j, dt,

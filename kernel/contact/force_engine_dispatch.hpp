@@ -16,15 +16,17 @@
 #include "kernel/contact/tangential/coulomb.hpp"
 #include "kernel/contact/tangential/linear_spring_coulomb.hpp"
 #include "kernel/contact/tangential/mindlin.hpp"
+#include "kernel/contact/tangential/mindlin_deresiewicz.hpp"
 
 namespace demcal::contact {
 
-// Compile-time mirror of invalid_combination_reason(): Mindlin's stiffness and JKR's contact radius are
-// Hertzian, so they pair only with the hertz normal model.
+// Compile-time mirror of invalid_combination_reason(): the Mindlin stiffnesses and JKR's contact radius
+// are Hertzian, so they pair only with the hertz normal model.
 template <class N, class T, class A>
 constexpr bool compiled_combination() {
   constexpr bool hertz = std::is_same_v<N, normal::Hertz>;
-  return (hertz || !std::is_same_v<T, tangential::Mindlin>) && (hertz || !std::is_same_v<A, adhesion::Jkr>);
+  constexpr bool mindlin = std::is_same_v<T, tangential::Mindlin> || std::is_same_v<T, tangential::MindlinDeresiewicz>;
+  return (hertz || !mindlin) && (hertz || !std::is_same_v<A, adhesion::Jkr>);
 }
 
 template <class N, class T, class A>
@@ -58,6 +60,7 @@ std::unique_ptr<ForceEngine> with_tangential(const System& s) {
     case TangentialKind::Mindlin: return with_adhesion<N, tangential::Mindlin>(s);
     case TangentialKind::LinearSpringCoulomb: return with_adhesion<N, tangential::LinearSpringCoulomb>(s);
     case TangentialKind::Coulomb: return with_adhesion<N, tangential::Coulomb>(s);
+    case TangentialKind::MindlinDeresiewicz: return with_adhesion<N, tangential::MindlinDeresiewicz>(s);
   }
   return nullptr;
 }

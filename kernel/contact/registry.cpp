@@ -45,6 +45,11 @@ const std::vector<ModelDoc>& model_registry() {
        "incremental linear spring k_t = ratio k_n with Coulomb cap (seed 002, eq. 6-12)",
        3,
        {friction, ratio}},
+      {"tangential", "mindlin_deresiewicz", int(TangentialKind::MindlinDeresiewicz),
+       "Mindlin-Deresiewicz micro-slip (Thornton & Yin 1991, constant-N form): k_t = 8 G* a theta, theta from "
+       "the loading, unloading or reloading branch, |F_t| <= mu F_n; hertz normal only",
+       9,
+       {friction}},
       {"tangential", "coulomb", int(TangentialKind::Coulomb),
        "sliding friction only, F_t = -mu F_n v_t/|v_t|, regularised so one step cannot reverse the slip",
        0,
@@ -92,8 +97,10 @@ std::string model_name(const std::string& slot, int kind) {
 
 std::string invalid_combination_reason(const ModelChoice& m) {
   const std::string normal = model_name("normal", int(m.normal));
-  if (m.tangential == TangentialKind::Mindlin && m.normal != NormalKind::Hertz)
-    return "tangential 'mindlin' needs the Hertz contact radius: use normal 'hertz', not '" + normal + "'";
+  if ((m.tangential == TangentialKind::Mindlin || m.tangential == TangentialKind::MindlinDeresiewicz) &&
+      m.normal != NormalKind::Hertz)
+    return "tangential '" + model_name("tangential", int(m.tangential)) +
+           "' needs the Hertz contact radius: use normal 'hertz', not '" + normal + "'";
   if (m.adhesion == AdhesionKind::Jkr && m.normal != NormalKind::Hertz)
     return "adhesion 'jkr' replaces the Hertz spring: use normal 'hertz', not '" + normal + "'";
   return "";

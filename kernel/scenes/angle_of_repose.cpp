@@ -108,10 +108,11 @@ AngleOfReposeScene read_angle_of_repose(const json& root, const std::string& fil
   r.throw_if_errors();
 
   add_rough_base(sc.base, mat, r_mean, sc.base_radius);
+  // The cylinder starts at the top of the base spheres, so the fixed spheres never touch it.
   sc.base_z = 2.0 * r_mean;
   sc.base.walls.push_back(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ(), mat));
   sc.cylinder_wall = int(sc.base.walls.size());
-  sc.base.walls.push_back(cylinder_wall("cylinder", Vec3(0, 0, 0), Vec3::UnitZ(), 0.5 * diameter, height, cyl_mat));
+  sc.base.walls.push_back(cylinder_wall("cylinder", Vec3(0, 0, sc.base_z), Vec3::UnitZ(), 0.5 * diameter, height, cyl_mat));
   const double R = 0.5 * diameter;
   sc.bed.region.lo = Vec3(-R, -R, sc.base_z);
   sc.bed.region.hi = Vec3(R, R, sc.base_z + height);
@@ -157,7 +158,8 @@ json run_angle_of_repose(const AngleOfReposeScene& sc) {
       if (vtk && sim.system().step % sc.output.vtk_every == 0) vtk->write_frame(sim.system());
     }
     if (!sim.status().stable) break;
-    const double cylinder_bottom = sim.system().walls[sc.cylinder_wall].pose.centre.z();
+    const WallState& cw = sim.system().walls[sc.cylinder_wall];
+    const double cylinder_bottom = cw.wall.point.z() + cw.pose.centre.z() - cw.wall.motion.pivot.z();
     if (cylinder_bottom < highest_top(sim.system(), bed.first_mobile) + d) continue;
     double ke = 0.0, pe = 0.0;
     heap_energies(sim.system(), bed.first_mobile, sc.base_z, sc.base_radius, ke, pe);

@@ -16,6 +16,7 @@
 #include "kernel/contact/adhesion/linear_cohesion.hpp"
 #include "kernel/contact/normal/hysteretic_linear_spring.hpp"
 #include "kernel/contact/registry.hpp"
+#include "kernel/contact/tangential/mindlin_deresiewicz.hpp"
 #include "kernel_test_support.hpp"
 
 namespace demcal {
@@ -217,8 +218,8 @@ TEST(Combinations, MindlinAndJkrNeedHertzAndTheRestAreValid) {
   EXPECT_EQ(contact::invalid_combination_reason({NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::Jkr}), "");
   EXPECT_NE(contact::invalid_combination_reason({NormalKind::LinearSpringDashpot, TangentialKind::Mindlin}), "");
   EXPECT_NE(contact::invalid_combination_reason({NormalKind::HystereticLinearSpring, TangentialKind::Coulomb, AdhesionKind::Jkr}), "");
-  // hertz: 3 tangential x 4 adhesion; each linear normal: 2 tangential x 3 adhesion; all x 3 rolling.
-  EXPECT_EQ(contact::valid_combinations().size(), size_t((12 + 6 + 6) * 3));
+  // hertz: 4 tangential x 4 adhesion; each linear normal: 2 tangential x 3 adhesion; all x 3 rolling.
+  EXPECT_EQ(contact::valid_combinations().size(), size_t((16 + 6 + 6) * 3));
 }
 
 // Every valid combination runs a small drop without going unstable: each compiled loop is exercised.
@@ -243,6 +244,74 @@ TEST(Combinations, EveryValidCombinationRunsADrop) {
                                      << contact::model_name("adhesion", int(c.adhesion)) << ' '
                                      << contact::model_name("rolling", int(c.rolling)) << ": " << sim.status().reason;
   }
+}
+
+}  // namespace
+}  // namespace demcal
+
+namespace demcal {
+namespace {
+
+// Mindlin-Deresiewicz at constant normal force N, pushed along x: against Mindlin's analytic curve
+//   T(d) = mu N [1 - (1 - 16 G* a d / (3 mu N))^(3/2)]   (full slip at d = 3 mu N / (16 G* a)),
+// within 2 % (the explicit increments lag the curve by O(step)); then a load-unload-reload loop
+// dissipates energy (positive loop area).
+TEST(MindlinDeresiewicz, MonotonicLoadingFollowsMindlinAndLoopsDissipate) {
+  using contact::tangential::MindlinDeresiewicz;
+  const MindlinDeresiewicz::Params p{1e9, 0.4};
+  const double N = 10.0, a = 1e-4, mu_n = p.friction * N;
+  const double slip = 3.0 * mu_n / (16.0 * p.g_star * a);
+  double h[MindlinDeresiewicz::kHistory] = {};
+  const int steps = 20000;
+  const double dt = 1e-6, v = slip / (steps * dt);
+  auto push = [&](double velocity) {
+    const contact::TangentialInput in{Vec3(velocity, 0, 0), Vec3::UnitZ(), 1e-6, 1e-3, 1e-3, N, 0.0, a, dt};
+    return -MindlinDeresiewicz::force(p, in, h).x();  // force opposes the displacement
+  };
+  double d = 0.0, worst = 0.0;
+  for (int k = 0; k < int(0.95 * steps); ++k) {
+    const double t = push(v);
+    d += v * dt;
+    const double analytic = mu_n * (1.0 - std::pow(1.0 - 16.0 * p.g_star * a * d / (3.0 * mu_n), 1.5));
+    if (d > 0.05 * slip) worst = std::max(worst, std::abs(t / analytic - 1.0));
+  }
+  EXPECT_LT(worst, 0.02);
+  // Loop: back to -0.95 slip and forward again to +0.95 slip; the work done on the contact is positive.
+  double work = 0.0, t = push(0.0);
+  for (int k = 0; k < int(1.9 * steps); ++k) {
+    const double t_next = push(-v);
+    work += 0.5 * (t + t_next) * (-v * dt);
+    t = t_next;
+  }
+  for (int k = 0; k < int(1.9 * steps); ++k) {
+    const double t_next = push(v);
+    work += 0.5 * (t + t_next) * (v * dt);
+    t = t_next;
+  }
+  EXPECT_GT(work, 0.0);
+}
+
+// At a turning point the contact is stiffer on unloading (theta = 1) than it was on virgin loading
+// just before (theta = (1 - T*/(mu N))^(1/3)), which is what makes the loop hysteretic.
+TEST(MindlinDeresiewicz, UnloadingStartsStifferThanLoadingEnded) {
+  using contact::tangential::MindlinDeresiewicz;
+  const MindlinDeresiewicz::Params p{1e9, 0.4};
+  const double N = 10.0, a = 1e-4, dt = 1e-6, v = 1e-3;
+  double h[MindlinDeresiewicz::kHistory] = {};
+  auto push = [&](double velocity) {
+    const contact::TangentialInput in{Vec3(velocity, 0, 0), Vec3::UnitZ(), 1e-6, 1e-3, 1e-3, N, 0.0, a, dt};
+    return -MindlinDeresiewicz::force(p, in, h).x();
+  };
+  double before = 0.0, t = 0.0;
+  while (t < 0.7 * p.friction * N) {
+    before = t;
+    t = push(v);
+  }
+  const double loading_step = t - before;
+  const double unloading_step = t - push(-v);
+  const double theta = std::cbrt(1.0 - t / (p.friction * N));
+  EXPECT_NEAR(loading_step / unloading_step, theta, 0.01);
+  EXPECT_NEAR(unloading_step, 8.0 * p.g_star * a * v * dt, 1e-9 * unloading_step + 1e-15);
 }
 
 }  // namespace
