@@ -1,10 +1,14 @@
 #include <cstdlib>
+#include <optional>
 #include <iomanip>
 #include <iostream>
 
 #include "app/commands.hpp"
 #include "bench/dense_bed.hpp"
 #include "kernel/common/input_error.hpp"
+#include "kernel/contact/registry.hpp"
+#include "kernel/json/json_reader.hpp"
+#include "kernel/scenes/scene_common.hpp"
 
 namespace demcal::app {
 
@@ -18,6 +22,21 @@ long parse_positive(const Args& args, size_t& k, const std::string& flag) {
     throw InputError("demcal bench: " + flag + ": expected a positive integer, got '" + v + "'");
   return x;
 }
+// "hertz,mindlin,jkr,epsd" -> a checked ModelChoice, with the same messages as scene files.
+contact::ModelChoice parse_model(const std::string& text) {
+  nlohmann::json model = nlohmann::json::object();
+  size_t start = 0;
+  for (const auto& slot : contact::slot_names()) {
+    const size_t comma = text.find(',', start);
+    model[slot] = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    start = comma == std::string::npos ? text.size() : comma + 1;
+  }
+  JsonReader r("--model");
+  const contact::ModelChoice choice = read_model(r, nlohmann::json{{"model", model}});
+  r.throw_if_errors();
+  return choice;
+}
+
 }  // namespace
 
 int bench(const Args& args) {
@@ -27,6 +46,7 @@ int bench(const Args& args) {
   bool as_json = false;
   std::string cache = ".demcal-bench";
   std::string liggghts_dir;
+  std::optional<contact::ModelChoice> model;  // default: hertz mindlin none constant_torque
   for (size_t k = 0; k < args.size(); ++k) {
     const std::string& a = args[k];
     if (a == "--n") sizes = {int(parse_positive(args, k, a))};
@@ -35,7 +55,8 @@ int bench(const Args& args) {
     else if (a == "--json") as_json = true;
     else if (a == "--cache" && k + 1 < args.size()) cache = args[++k];
     else if (a == "--liggghts-dir" && k + 1 < args.size()) liggghts_dir = args[++k];
-    else throw InputError("demcal bench: unknown option '" + a + "'; known: --n N, --threads T, --steps S, --json, --cache DIR, --liggghts-dir DIR");
+    else if (a == "--model" && k + 1 < args.size()) model = parse_model(args[++k]);
+    else throw InputError("demcal bench: unknown option '" + a + "'; known: --n N, --threads T, --steps S, --json, --cache DIR, --liggghts-dir DIR, --model NORMAL,TANGENTIAL,ADHESION,ROLLING");
   }
   if (!as_json)
     std::cout << std::left << std::setw(8) << "N" << std::setw(9) << "threads" << std::setw(8) << "steps" << std::setw(14)
@@ -44,7 +65,8 @@ int bench(const Args& args) {
   for (int n : sizes) {
     bench::BedSpec spec;
     spec.n = n;
-    const System bed = bench::settled_bed(spec, cache, true);
+    const System settled = bench::settled_bed(spec, cache, true);
+    const System bed = model ? bench::with_model(settled, spec, *model) : settled;
     if (!liggghts_dir.empty()) bench::write_liggghts_input(bed, spec, liggghts_dir + "/n" + std::to_string(n), steps);
     for (int t : threads) {
       const bench::BenchResult r = bench::run_bench(bed, t, steps);

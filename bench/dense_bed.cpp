@@ -131,6 +131,18 @@ System settled_bed(const BedSpec& spec, const std::string& cache_dir, bool verbo
   return settled;
 }
 
+System with_model(const System& bed, const BedSpec& spec, const contact::ModelChoice& model) {
+  System s = bed;
+  s.model = model;
+  Interaction in = s.materials.interaction(0, 0);
+  in.adhesion_force = 1e-3;
+  in.cohesion_energy_density = 1e3;
+  in.surface_energy = 0.01;
+  s.materials.set_interaction(0, 0, in);
+  s.settings.time_step = spec.step_factor * critical_time_step(s).seconds;
+  return s;
+}
+
 BenchResult run_bench(const System& bed, int threads, std::int64_t steps) {
   omp_set_num_threads(threads);
   Simulation sim(bed);

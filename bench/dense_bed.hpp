@@ -41,6 +41,11 @@ struct BenchResult {
 // the bed; otherwise settles it (minutes for 200k spheres) and stores it there.
 System settled_bed(const BedSpec& spec, const std::string& cache_dir, bool verbose);
 
+// The bed with another contact model: adhesion and rolling parameters set to moderate soil-like values
+// (constant 1 mN, cohesion 1 kJ/m^3, JKR gamma 0.01 J/m^2, epsd beta 50) and the step re-derived at the
+// same 20 % of the model's critical step.
+System with_model(const System& bed, const BedSpec& spec, const contact::ModelChoice& model);
+
 // Times `steps` steps after a short warm-up, on `threads` OpenMP threads.
 BenchResult run_bench(const System& bed, int threads, std::int64_t steps);
 
