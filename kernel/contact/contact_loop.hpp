@@ -35,7 +35,8 @@ class ContactLoop final : public ForceEngine {
           continue;
         }
         const PairProperties p =
-            make_pair_properties(s.materials.material(a), s.materials.material(b), s.materials.interaction(a, b));
+            make_pair_properties(s.materials.material(a), s.materials.material(b), s.materials.interaction(a, b),
+                                 s.settings.dimension);
         normal_.push_back(Normal::resolve(p));
         tangential_.push_back(Tangential::resolve(p));
         adhesion_.push_back(Adhesion::resolve(p));

@@ -106,6 +106,19 @@ std::string invalid_combination_reason(const ModelChoice& m) {
   return "";
 }
 
+std::string invalid_in_2d_reason(const ModelChoice& m) {
+  auto refuse = [](const std::string& slot, int kind) {
+    return slot + " model '" + model_name(slot, kind) + "' is 3D-only (Hertzian contact of spheres); 2D discs take "
+           "linear_spring_dashpot or hysteretic_linear_spring, linear_spring_coulomb or coulomb, none or constant, "
+           "and any rolling model";
+  };
+  if (m.normal == NormalKind::Hertz) return refuse("normal", int(m.normal));
+  if (m.tangential == TangentialKind::Mindlin || m.tangential == TangentialKind::MindlinDeresiewicz)
+    return refuse("tangential", int(m.tangential));
+  if (m.adhesion == AdhesionKind::Jkr || m.adhesion == AdhesionKind::LinearCohesion) return refuse("adhesion", int(m.adhesion));
+  return "";
+}
+
 std::vector<ModelChoice> valid_combinations() {
   std::vector<ModelChoice> out;
   const auto& rows = model_registry();

@@ -35,6 +35,8 @@ std::optional<ModelDoc> find_model(const std::string& slot, const std::string& n
 std::string known_models(const std::string& slot);
 // The JSON name of each slot's choice.
 std::string model_name(const std::string& slot, int kind);
+// Why a combination cannot run on 2D discs (Hertzian laws are 3D), or "".
+std::string invalid_in_2d_reason(const ModelChoice& m);
 // Every meaningful combination (normal x tangential x adhesion x rolling), in registry order.
 std::vector<ModelChoice> valid_combinations();
 

@@ -4,8 +4,9 @@
 
 namespace demcal {
 
-PairProperties make_pair_properties(const Material& a, const Material& b, const Interaction& i) {
+PairProperties make_pair_properties(const Material& a, const Material& b, const Interaction& i, int dimension) {
   PairProperties p{a, b, i};
+  p.dimension = dimension;
   p.e_star = 1.0 / ((1.0 - a.poisson * a.poisson) / a.young + (1.0 - b.poisson * b.poisson) / b.young);
   // Mindlin's effective shear modulus for two different elastic bodies.
   p.g_star = 1.0 / (2.0 * (2.0 - a.poisson) * (1.0 + a.poisson) / a.young +

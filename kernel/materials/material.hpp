@@ -29,6 +29,8 @@ struct Interaction {
   double surface_energy = 0.0;           // `jkr`: work of adhesion gamma of the pair (seed 000 convention) [J/m^2]
   double rolling_stiffness_factor = 50.0;  // `epsd`: beta in k_theta = beta k_s r_i r_j (seed 002) [-]
   double rolling_damping_ratio = 0.3;      // `epsd`: viscous rolling damping, fraction of critical [-]
+  // Linear normal dashpot as a fraction of critical, alpha_c (seed 002 eq. 4-5); overrides `restitution`.
+  std::optional<double> damping_ratio;
 };
 
 // Everything a contact sub-model may derive its constants from, for one ordered pair of materials.
@@ -38,9 +40,10 @@ struct PairProperties {
   Interaction interaction;
   double e_star = 0.0;    // effective modulus 1/E* = (1-nu_a^2)/E_a + (1-nu_b^2)/E_b [Pa]
   double g_star = 0.0;    // effective shear modulus 1/G* = 2(2-nu_a)(1+nu_a)/E_a + same for b [Pa]
+  int dimension = 3;      // 2: plane-strain discs of unit thickness (seed 002)
 };
 
-PairProperties make_pair_properties(const Material& a, const Material& b, const Interaction& i);
+PairProperties make_pair_properties(const Material& a, const Material& b, const Interaction& i, int dimension = 3);
 
 // The scene's materials and the interaction of every pair that can meet.
 class MaterialTable {

@@ -42,6 +42,17 @@ int ParticleStore::add_sphere(const Vec3& x, const Vec3& v, const Vec3& w, doubl
   return k;
 }
 
+int ParticleStore::add_disc(const Vec3& x, const Vec3& v, const Vec3& w, double r, double density,
+                            int material_index, bool is_fixed) {
+  const int k = add_sphere(x, v, w, r, density, material_index, is_fixed);
+  const double m = density * std::numbers::pi * r * r;  // per metre of thickness
+  mass[k] = m;
+  inertia[k] = 0.5 * m * r * r;
+  inv_mass[k] = is_fixed ? 0.0 : 1.0 / m;
+  inv_inertia[k] = is_fixed ? 0.0 : 1.0 / inertia[k];
+  return k;
+}
+
 namespace {
 template <class Matrix>
 void permute_columns(Matrix& m, const std::vector<int>& order) {

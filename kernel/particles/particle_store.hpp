@@ -32,6 +32,9 @@ struct ParticleStore {
   // Appends a solid sphere; returns its index. Caller has validated radius > 0 and density > 0.
   int add_sphere(const Vec3& x, const Vec3& v, const Vec3& w, double radius, double density,
                  int material, bool fixed);
+  // Appends a disc of unit thickness (1 m) in the x-y plane: m = rho pi r^2, I = m r^2 / 2.
+  int add_disc(const Vec3& x, const Vec3& v, const Vec3& w, double radius, double density, int material,
+               bool fixed);
   // Reorders every array by `order` (new index k holds old particle order[k]).
   void permute(const std::vector<int>& order);
 };

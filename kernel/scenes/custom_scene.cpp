@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include "kernel/common/input_error.hpp"
+#include "kernel/contact/registry.hpp"
 #include "kernel/geometry/stl_reader.hpp"
 #include "kernel/io/vtk_writer.hpp"
 #include "kernel/sim/contact_episodes.hpp"
@@ -36,7 +37,7 @@ int material_ref(JsonReader& r, const json& obj, const std::string& path, const 
   return idx;
 }
 
-void read_particles(JsonReader& r, const json& root, const MaterialTable& table, ParticleStore& P) {
+void read_particles(JsonReader& r, const json& root, const MaterialTable& table, bool discs, ParticleStore& P) {
   const json* list = r.member(root, "", "particles", json::value_t::array, true);
   if (!list) return;
   for (size_t k = 0; k < list->size(); ++k) {
@@ -53,7 +54,11 @@ void read_particles(JsonReader& r, const json& root, const MaterialTable& table,
     const Vec3 v = r.vec3(p, path, "velocity", Vec3::Zero());
     const Vec3 w = r.vec3(p, path, "angular_velocity", Vec3::Zero());
     const bool fixed = r.boolean(p, path, "fixed", false);
-    if (mat >= 0) P.add_sphere(x, v, w, radius, table.material(mat).density, mat, fixed);
+    if (discs && (x.z() != 0.0 || v.z() != 0.0 || w.x() != 0.0 || w.y() != 0.0))
+      r.error(path, "2D discs live in the x-y plane: position and velocity need z = 0, angular_velocity x = y = 0");
+    if (mat < 0) continue;
+    if (discs) P.add_disc(x, v, w, radius, table.material(mat).density, mat, fixed);
+    else P.add_sphere(x, v, w, radius, table.material(mat).density, mat, fixed);
   }
 }
 
@@ -201,7 +206,7 @@ CustomScene read_custom_scene(const json& root, const std::string& file) {
     r.throw_if_errors();
   }
   r.known_keys(root, "", {"test", "duration", "gravity", "time_step", "materials", "interactions", "model",
-                          "particles", "walls", "output", "watchdog", "neighbor_skin", "threads"});
+                          "particles", "walls", "output", "watchdog", "neighbor_skin", "threads", "dimension"});
   SceneCommon common = read_common(r, root);
   scene.duration = r.positive(root, "", "duration");
   System& s = scene.system;
@@ -212,7 +217,14 @@ CustomScene read_custom_scene(const json& root, const std::string& file) {
   s.settings.skin = common.skin;
   scene.threads = common.threads;
   scene.time_step = common.time_step;
-  read_particles(r, root, s.materials, s.particles);
+  const double dimension = r.number(root, "", "dimension", 3.0).value_or(3.0);
+  if (dimension != 2.0 && dimension != 3.0) r.error("/dimension", "expected 2 (plane-strain discs) or 3 (spheres)");
+  s.settings.dimension = dimension == 2.0 ? 2 : 3;
+  if (s.settings.dimension == 2 && r.ok()) {
+    const std::string why = contact::invalid_in_2d_reason(s.model);
+    if (!why.empty()) r.error("/model", why);
+  }
+  read_particles(r, root, s.materials, s.settings.dimension == 2, s.particles);
   read_walls(r, root, s.materials, fs::path(file).parent_path(), s.walls);
   scene.output = read_output(r, root);
   if (r.ok()) check_interactions(r, s);

@@ -47,6 +47,7 @@ Simulation::Simulation(System system) : s_(std::move(system)) {
   s_.pairs.stride = engine_->history_stride();
   rebuild(true);
   engine_->compute(s_);
+  constrain_to_plane();
   check_state();
 }
 
@@ -71,6 +72,14 @@ double Simulation::kinetic_energy() const {
     e += 0.5 * P.mass[i] * P.velocity.col(i).squaredNorm() + 0.5 * P.inertia[i] * P.angular_velocity.col(i).squaredNorm();
   }
   return e;
+}
+
+void Simulation::constrain_to_plane() {
+  if (s_.settings.dimension != 2) return;
+  // Plane strain: discs move in x-y and spin about z only.
+  s_.particles.force.row(2).setZero();
+  s_.particles.torque.row(0).setZero();
+  s_.particles.torque.row(1).setZero();
 }
 
 void Simulation::move_walls() {
@@ -255,6 +264,7 @@ bool Simulation::step() {
   const double t2 = omp_get_wtime();
   s_.timers.neighbor += t2 - t1;
   engine_->compute(s_);
+  constrain_to_plane();
   for (WallState& w : s_.walls) {
     w.force_sum += w.force;
     w.torque_sum += w.torque;

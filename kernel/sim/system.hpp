@@ -24,6 +24,7 @@ struct SimulationSettings {
   double time_step = 0.0;                // [s], resolved before the run (time_step.hpp)
   double skin = 0.0;                     // Verlet skin [m]; 0: 10 % of the smallest diameter
   int sort_every = 20;                   // re-sort particles in memory every this many list rebuilds
+  int dimension = 3;                     // 2: discs in the x-y plane, plane strain, unit thickness
   WatchdogLimits watchdog;
 };
 

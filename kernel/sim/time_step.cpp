@@ -42,16 +42,25 @@ CriticalStep critical_time_step(const System& s) {
     }
     return {best, "rayleigh"};
   }
-  // Linear springs: every pair of used particle materials, and each used material against every wall.
+  // Linear springs: every pair of used particle materials, and each used material against every wall,
+  // with the normal model's own stiffness rule. 3D: sqrt(m* / k). 2D (seed 002 eq. 16):
+  // dt_c = (2 / omega) (sqrt(1 + eta^2) - eta), omega = sqrt(k / m*), eta the damping ratio.
+  const bool plane = s.settings.dimension == 2;
   auto consider = [&](int a, int b, double m_eff, double r_a, double r_b) {
     if (!s.materials.has_interaction(a, b)) return;
     const Interaction& in = s.materials.interaction(a, b);
-    const double k = in.normal_stiffness.value_or(contact::normal::series_stiffness(
-        s.materials.material(a).young, r_a, s.materials.material(b).young, r_b));
+    const auto params = contact::normal::LinearSpringDashpot::resolve(
+        make_pair_properties(s.materials.material(a), s.materials.material(b), in, s.settings.dimension));
+    const double k = contact::normal::LinearSpringDashpot::stiffness(params, r_a, r_b);
     // Walton-Braun unloads with the stiffer k2 = k1 / e^2.
     const double stiffest = s.model.normal == contact::NormalKind::HystereticLinearSpring
                                 ? k / (in.restitution * in.restitution) : k;
-    best = std::min(best, std::sqrt(m_eff / stiffest));
+    if (plane) {
+      const double eta = params.damping_ratio, omega = std::sqrt(stiffest / m_eff);
+      best = std::min(best, 2.0 / omega * (std::sqrt(1.0 + eta * eta) - eta));
+    } else {
+      best = std::min(best, std::sqrt(m_eff / stiffest));
+    }
   };
   for (int a = 0; a < s.materials.size(); ++a) {
     if (!ext[a].used) continue;
@@ -59,6 +68,7 @@ CriticalStep critical_time_step(const System& s) {
       if (ext[b].used) consider(a, b, ext[a].m_min * ext[b].m_min / (ext[a].m_min + ext[b].m_min), ext[a].r_max, ext[b].r_max);
     for (const WallState& w : s.walls) consider(a, w.wall.material, ext[a].m_min, ext[a].r_max, ext[a].r_max);
   }
+  if (plane) return {best, "seed002_damped_linear"};
   return {best, "linear_spring"};
 }
 

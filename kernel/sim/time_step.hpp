@@ -3,7 +3,8 @@
 //  - Hertz normal model: the Rayleigh time of the smallest particle of each material,
 //      t_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766)
 //  - linear normal models: sqrt(m* / k) for the lightest pair with the stiffest spring
-//    (k = k_n, or Walton-Braun's unloading k2 = k1 / e^2).
+//    (k = k_n, or Walton-Braun's unloading k2 = k1 / e^2); for 2D discs seed 002's damped step
+//    (2 / omega) (sqrt(1 + eta^2) - eta).
 // A run uses factor * critical (default factor 0.2, i.e. 20 % of Rayleigh).
 #include <string>
 
@@ -13,7 +14,7 @@ namespace demcal {
 
 struct CriticalStep {
   double seconds = 0.0;
-  std::string rule;  // "rayleigh" or "linear_spring", for the output
+  std::string rule;  // "rayleigh", "linear_spring" or "seed002_damped_linear" (2D), for the output
 };
 
 double rayleigh_time(double radius, double density, double shear_modulus, double poisson);

@@ -22,17 +22,20 @@ struct HystereticLinearSpring {
     double normal_stiffness;  // k1 [N/m]; <= 0: derived per contact
     double young_i, young_j;  // [Pa]
     double unloading_ratio;   // k2 / k1 = 1 / e^2 [-]
+    bool plane_strain;        // 2D discs: k_i = E_i
   };
   static Params resolve(const PairProperties& p) {
     const double e = p.interaction.restitution;
-    return {p.interaction.normal_stiffness.value_or(0.0), p.a.young, p.b.young, 1.0 / (e * e)};
+    return {p.interaction.normal_stiffness.value_or(0.0), p.a.young, p.b.young, 1.0 / (e * e), p.dimension == 2};
   }
   // Plastic overlap left after unloading from delta_max.
   static double residual_overlap(double delta_max, double unloading_ratio) {
     return delta_max * (1.0 - 1.0 / unloading_ratio);
   }
   DEMCAL_FORCE_INLINE static NormalResult force(const Params& p, const NormalInput& in, double* history) {
-    const double k1 = p.normal_stiffness > 0.0 ? p.normal_stiffness : series_stiffness(p.young_i, in.r_i, p.young_j, in.r_j);
+    const double k1 = p.normal_stiffness > 0.0 ? p.normal_stiffness
+                      : p.plane_strain ? p.young_i * p.young_j / (p.young_i + p.young_j)
+                                       : series_stiffness(p.young_i, in.r_i, p.young_j, in.r_j);
     double& delta_max = history[0];
     if (in.overlap >= delta_max) {
       delta_max = in.overlap;

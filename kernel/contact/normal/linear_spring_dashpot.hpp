@@ -1,9 +1,11 @@
 #pragma once
 // Linear spring-dashpot: F_n = k_n delta - 2 zeta sqrt(m* k_n) v_n.
 // k_n is the interaction's `normal_stiffness` when given; otherwise seed 002's rule: each body is a
-// spring E A / d with A = pi r^2 and d = 2 r (so k = E pi r / 2), the two in series. A wall acts as a
-// body of the wall's material with the particle's radius.
-// zeta = -ln e / sqrt(pi^2 + ln^2 e) gives restitution e exactly for the linear oscillator.
+// spring E A / d, the two in series. In 3D A = pi r^2 and d = 2 r (k = E pi r / 2); for 2D discs of unit
+// thickness A = d * 1 m, so k = E [N/m per m of thickness]. A wall acts as a body of the wall's
+// material with the particle's radius.
+// zeta = -ln e / sqrt(pi^2 + ln^2 e) gives restitution e exactly for the linear oscillator; the
+// interaction's `damping_ratio` (seed 002's alpha_c) sets zeta directly instead.
 #include <cmath>
 #include <numbers>
 #include <string_view>
@@ -33,13 +35,15 @@ struct LinearSpringDashpot {
     double normal_stiffness;  // [N/m]; <= 0: derived per contact from the moduli and radii
     double young_i, young_j;  // [Pa], for the derived stiffness
     double damping_ratio;     // zeta [-]
+    bool plane_strain;        // 2D discs: k_i = E_i
   };
   static Params resolve(const PairProperties& p) {
     return {p.interaction.normal_stiffness.value_or(0.0), p.a.young, p.b.young,
-            linear_damping_ratio(p.interaction.restitution)};
+            p.interaction.damping_ratio.value_or(linear_damping_ratio(p.interaction.restitution)), p.dimension == 2};
   }
   DEMCAL_FORCE_INLINE static double stiffness(const Params& p, double r_i, double r_j) {
-    return p.normal_stiffness > 0.0 ? p.normal_stiffness : series_stiffness(p.young_i, r_i, p.young_j, r_j);
+    if (p.normal_stiffness > 0.0) return p.normal_stiffness;
+    return p.plane_strain ? p.young_i * p.young_j / (p.young_i + p.young_j) : series_stiffness(p.young_i, r_i, p.young_j, r_j);
   }
   DEMCAL_FORCE_INLINE static NormalResult force(const Params& p, const NormalInput& in, double*) {
     const double k = stiffness(p, in.r_i, in.r_j);
