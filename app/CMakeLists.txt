@@ -3,7 +3,7 @@ file(GLOB DEMCAL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 if(DEMCAL_APP_SOURCES)
   add_executable(demcal ${DEMCAL_APP_SOURCES})
   target_link_libraries(demcal PRIVATE demcal_kernel)
-  foreach(lib demcal_bench_lib)
+  foreach(lib demcal_bench_lib demcal_doe demcal_db demcal_calibration)
     if(TARGET ${lib})
       target_link_libraries(demcal PRIVATE ${lib})
     endif()

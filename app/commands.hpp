@@ -1,8 +1,11 @@
 #pragma once
 // The demcal verbs. Each takes the arguments after the verb and returns the process exit code.
 // Results a program reads go to stdout (JSON or CSV); what a person reads goes to stderr.
+#include <iosfwd>
 #include <string>
 #include <vector>
+
+#include "db/records.hpp"
 
 namespace demcal::app {
 
@@ -11,5 +14,13 @@ using Args = std::vector<std::string>;
 int simulate(const Args& args);
 int models(const Args& args);
 int bench(const Args& args);
+int validate(const Args& args);
+int run(const Args& args);
+int rank(const Args& args);
+int show(const Args& args);
+int export_results(const Args& args);
+
+// The ranking as an aligned table for people (run and rank print it).
+void print_ranking_table(std::ostream& out, const std::vector<db::RankingRow>& rows);
 
 }  // namespace demcal::app

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "db/db_error.hpp"
 #include "kernel/common/input_error.hpp"
 
 namespace {
@@ -13,7 +14,12 @@ void usage() {
   std::cerr << "usage: demcal <command> [options]\n"
                "  simulate SCENE.json        run one scene, print its result as JSON\n"
                "  models [--json] [--combinations]   list the contact sub-models and their parameters\n"
-               "  bench [--n N] [--threads T] [--steps S] [--json]   kernel benchmark on a settled bed\n";
+               "  bench [--n N] [--threads T] [--steps S] [--json]   kernel benchmark on a settled bed\n"
+               "  validate STUDY.json        check a study, print its size\n"
+               "  run STUDY.json [--db FILE] [--jobs N]   run (or resume) a campaign, print the ranking\n"
+               "  rank DB [--top N] [--csv|--json]        the ranking of a campaign's design points\n"
+               "  show DB POINT              all trials, measurements and scores of one point\n"
+               "  export DB --csv DIR        every table of a campaign's store as CSV\n";
 }
 
 }  // namespace
@@ -29,6 +35,11 @@ int main(int argc, char** argv) {
     if (verb == "simulate") return demcal::app::simulate(args);
     if (verb == "models") return demcal::app::models(args);
     if (verb == "bench") return demcal::app::bench(args);
+    if (verb == "validate") return demcal::app::validate(args);
+    if (verb == "run") return demcal::app::run(args);
+    if (verb == "rank") return demcal::app::rank(args);
+    if (verb == "show") return demcal::app::show(args);
+    if (verb == "export") return demcal::app::export_results(args);
     if (verb == "--help" || verb == "-h" || verb == "help") {
       usage();
       return 0;
@@ -37,6 +48,9 @@ int main(int argc, char** argv) {
     usage();
     return 2;
   } catch (const demcal::InputError& e) {
+    std::cerr << "demcal " << verb << ": " << e.what() << '\n';
+    return 2;
+  } catch (const demcal::db::DbError& e) {
     std::cerr << "demcal " << verb << ": " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {

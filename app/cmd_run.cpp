@@ -1,0 +1,80 @@
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+
+#include <unistd.h>
+
+#include "app/commands.hpp"
+#include "calibration/campaign.hpp"
+#include "calibration/study.hpp"
+#include "db/store.hpp"
+#include "kernel/common/input_error.hpp"
+
+namespace demcal::app {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+// First signal: stop claiming, let running trials finish and be stored. Second: leave at once;
+// trials still running are reset to pending by the next start.
+extern "C" void on_signal(int) {
+  if (g_stop.exchange(true)) _exit(130);
+  const char msg[] = "\ndemcal run: stopping after the running trials (signal again to leave them to the next run)\n";
+  const ssize_t ignored = write(2, msg, sizeof msg - 1);
+  (void)ignored;
+}
+
+int positive_flag(const Args& args, std::size_t& k, const std::string& flag) {
+  if (k + 1 >= args.size()) throw InputError(flag + ": expected a number after it");
+  const std::string& v = args[++k];
+  try {
+    std::size_t used = 0;
+    const int n = std::stoi(v, &used);
+    if (used == v.size() && n >= 1) return n;
+  } catch (const std::exception&) {
+  }
+  throw InputError(flag + ": expected a whole number >= 1, got '" + v + "'");
+}
+
+}  // namespace
+
+int run(const Args& args) {
+  std::string file, db_path;
+  int jobs = 0;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    if (args[k] == "--db" && k + 1 < args.size())
+      db_path = args[++k];
+    else if (args[k] == "--jobs")
+      jobs = positive_flag(args, k, "--jobs");
+    else if (file.empty() && !args[k].starts_with("--"))
+      file = args[k];
+    else
+      throw InputError("usage: demcal run STUDY.json [--db FILE] [--jobs N]; unexpected '" + args[k] + "'");
+  }
+  if (file.empty()) throw InputError("usage: demcal run STUDY.json [--db FILE] [--jobs N]");
+  const calibration::Study study = calibration::load_study(file);
+  for (const auto& skipped : study.skipped_combinations) std::cerr << "demcal run: skipped " << skipped << '\n';
+  if (db_path.empty()) db_path = std::filesystem::path(file).stem().string() + ".sqlite";
+
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  calibration::CampaignOptions opt;
+  opt.db_path = db_path;
+  opt.jobs = jobs;
+  opt.stop = &g_stop;
+  opt.log = &std::cerr;
+  const calibration::CampaignReport report = calibration::run_campaign(study, opt);
+  std::cerr << "demcal run: " << report.message << '\n';
+  const db::Store store = db::Store::open(db_path, db::OpenMode::read_only);
+  print_ranking_table(std::cout, store.ranking(study.ranking_top));
+  if (report.end == calibration::CampaignEnd::interrupted) return 130;
+  return 0;
+}
+
+}  // namespace demcal::app

@@ -1,0 +1,32 @@
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "calibration/plan.hpp"
+#include "calibration/study.hpp"
+#include "kernel/common/input_error.hpp"
+
+namespace demcal::app {
+
+int validate(const Args& args) {
+  if (args.size() != 1) throw InputError("usage: demcal validate STUDY.json");
+  const calibration::Study study = calibration::load_study(args[0]);
+  std::cout << study.name << ": " << study.tests.size() << " test scene(s), " << study.combinations.size()
+            << " model combination(s), " << study.parameters.size() << " parameter(s) ("
+            << study.range_parameters().size() << " with ranges), " << study.targets.size() << " target(s)"
+            << (study.criterion ? ", angle-and-ratio criterion" : "") << '\n';
+  for (const auto& skipped : study.skipped_combinations) std::cout << "skipped " << skipped << '\n';
+  if (study.optimizer) {
+    std::cout << "optimizer " << study.optimizer->method << ", at most " << study.optimizer->max_evaluations
+              << " evaluations x " << study.replicates << " replicate(s) per combination\n";
+  } else {
+    const calibration::Plan plan = calibration::plan_campaign(study);
+    const std::size_t per = plan.points.size() / std::max<std::size_t>(1, study.combinations.size());
+    std::cout << "design " << (study.design ? study.design->type : std::string("none")) << ": " << per
+              << " point(s) per combination, " << plan.points.size() << " point(s), " << plan.trials.size()
+              << " trial(s) (" << study.replicates << " replicate(s))\n";
+  }
+  std::cout << "study hash " << study.hash << '\n';
+  return 0;
+}
+
+}  // namespace demcal::app

@@ -1,0 +1,87 @@
+#include "calibration/plan.hpp"
+
+#include <stdexcept>
+
+#include "calibration/content_hash.hpp"
+#include "doe/box_behnken.hpp"
+#include "doe/central_composite.hpp"
+#include "doe/full_factorial.hpp"
+#include "doe/latin_hypercube.hpp"
+#include "doe/plackett_burman.hpp"
+#include "doe/sobol.hpp"
+
+namespace demcal::calibration {
+
+nlohmann::json PlannedPoint::parameters_json() const {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, v] : values) j[name] = v;
+  return j;
+}
+
+namespace {
+
+doe::Design unit_design(const DesignSpec& d, int dims) {
+  if (d.type == "full_factorial") return doe::full_factorial(d.levels);
+  if (d.type == "lhs") return doe::latin_hypercube(d.points, dims, d.seed, d.iterations);
+  if (d.type == "sobol") return doe::sobol(d.points, dims, d.seed, d.scramble);
+  if (d.type == "ccd") {
+    const doe::CcdKind kind = d.ccd_kind == "inscribed"      ? doe::CcdKind::inscribed
+                              : d.ccd_kind == "face_centred" ? doe::CcdKind::face_centred
+                                                             : doe::CcdKind::circumscribed;
+    return doe::central_composite(dims, d.center_points, kind);
+  }
+  if (d.type == "box_behnken") return doe::box_behnken(dims, d.center_points);
+  if (d.type == "plackett_burman") return doe::plackett_burman(dims);
+  throw std::invalid_argument("unknown design type '" + d.type + "'");
+}
+
+}  // namespace
+
+Eigen::MatrixXd design_values(const Study& study) {
+  const auto ranges = study.range_parameters();
+  const int dims = static_cast<int>(ranges.size());
+  if (dims == 0 || !study.design) return Eigen::MatrixXd(1, 0);
+  const DesignSpec& d = *study.design;
+  if (d.type == "list") {
+    Eigen::MatrixXd values(static_cast<Eigen::Index>(d.list.size()), dims);
+    for (std::size_t i = 0; i < d.list.size(); ++i)
+      for (int k = 0; k < dims; ++k) values(Eigen::Index(i), k) = d.list[i].at(ranges[k]->name);
+    return values;
+  }
+  std::vector<doe::ParameterRange> r;
+  for (const Parameter* p : ranges) r.push_back(p->range);
+  return doe::scale_design(unit_design(d, dims), r);
+}
+
+Plan plan_campaign(const Study& study) {
+  if (study.optimizer) throw std::invalid_argument("an optimizer study has no fixed design to enumerate");
+  const Eigen::MatrixXd rows = design_values(study);
+  const auto ranges = study.range_parameters();
+  nlohmann::json tests = nlohmann::json::array();
+  for (const TestSpec& t : study.tests) tests.push_back({{"name", t.name}, {"scene", t.scene}});
+  const std::string tests_hash = content_hash(tests);
+
+  Plan plan;
+  for (const ModelCombination& combo : study.combinations)
+    for (Eigen::Index i = 0; i < rows.rows(); ++i) {
+      PlannedPoint p;
+      p.models = combo;
+      for (const Parameter& q : study.parameters)
+        if (q.value) p.values[q.name] = *q.value;
+      for (std::size_t k = 0; k < ranges.size(); ++k) p.values[ranges[k]->name] = rows(i, Eigen::Index(k));
+      p.hash = content_hash({{"models", combo.to_json()}, {"parameters", p.parameters_json()}, {"tests", tests_hash}});
+      plan.points.push_back(std::move(p));
+    }
+  for (std::size_t i = 0; i < plan.points.size(); ++i)
+    for (int r = 0; r < study.replicates; ++r) {
+      PlannedTrial t;
+      t.point = i;
+      t.replicate = r + 1;
+      t.seed = seed_from_hash(content_hash({{"point", plan.points[i].hash}, {"replicate", r}}));
+      t.hash = content_hash({{"point", plan.points[i].hash}, {"replicate", r}, {"fidelity", 0}, {"seed", t.seed}});
+      plan.trials.push_back(std::move(t));
+    }
+  return plan;
+}
+
+}  // namespace demcal::calibration

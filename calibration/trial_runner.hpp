@@ -1,0 +1,26 @@
+#pragma once
+// Running one trial: every test scene of the study at one design point. Never throws for what a
+// simulation does: bad input or an exception becomes a `failed` trial with the reason, an
+// unstable run an `unstable` one, so that one bad point cannot end a campaign.
+#include <cstdint>
+#include <string>
+
+#include "calibration/plan.hpp"
+#include "calibration/study.hpp"
+#include "db/records.hpp"
+
+namespace demcal::calibration {
+
+struct TrialOutcome {
+  db::TrialStatus status = db::TrialStatus::complete;
+  std::string reason;
+  double wall_seconds = 0;
+  std::int64_t particles = 0;  // summed over the tests
+  std::int64_t steps = 0;
+  std::map<std::string, double> measurements;  // prefixed "<test>." when the study has several tests
+};
+
+// seed: the trial's packing seed (see patched_scene).
+TrialOutcome run_trial(const Study& study, const PlannedPoint& point, int threads, std::int64_t seed);
+
+}  // namespace demcal::calibration

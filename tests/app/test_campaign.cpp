@@ -1,0 +1,175 @@
+// `demcal run` as a user meets it: a campaign killed with SIGKILL in the middle and started again
+// ends with every trial complete exactly once and the same ranking as a run never interrupted.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kDir = fs::temp_directory_path() / "demcal_campaign_test";
+
+// Two beads bouncing on a floor for 0.2 s: about a tenth of a second per trial, long enough to be
+// killed in the middle of a campaign of eight. One thread per trial keeps results bitwise
+// reproducible, which is what lets the two rankings be compared exactly.
+const char* kStudy = R"({
+  "name": "kill_and_resume",
+  "tests": [{"test": "custom", "duration": 0.2, "threads": 1,
+    "materials": {"glass": {"density": 2500, "young": 5e7, "poisson": 0.25}},
+    "interactions": [{"between": ["glass","glass"], "restitution": 0.5, "friction": 0.3}],
+    "model": {"normal": "hertz", "tangential": "mindlin", "adhesion": "none", "rolling": "none"},
+    "particles": [{"material": "glass", "radius": 0.005, "position": [0,0,0.006], "velocity": [0.2,0,-0.5]},
+                  {"material": "glass", "radius": 0.005, "position": [0.02,0,0.006], "velocity": [-0.2,0,-0.5]}],
+    "walls": [{"name": "floor", "type": "plane", "point": [0,0,0], "normal": [0,0,1]}]}],
+  "models": {"normal": ["hertz"], "tangential": ["mindlin", "linear_spring_coulomb"]},
+  "parameters": {"friction": {"path": "/interactions/0/friction", "low": 0.1, "high": 0.7}},
+  "design": {"type": "full_factorial", "levels": 2},
+  "replicates": 2,
+  "targets": [{"measurement": "walls.floor.mean_force.x", "range": [-0.001, 0.001]},
+              {"measurement": "particles.max_speed", "value": 0.3, "tolerance": 0.1}],
+  "jobs": 2
+})";
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(DEMCAL_EXE) + " " + args + " 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), out};
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Starts `demcal run` with stderr into `log`; returns the child's pid.
+pid_t start_run(const fs::path& study, const fs::path& db, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 2);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    execl(DEMCAL_EXE, DEMCAL_EXE, "run", study.c_str(), "--db", db.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+void remove_db(const fs::path& db) {
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db.string() + suffix);
+}
+
+// The ranking without its wall-time column, which differs between any two runs.
+nlohmann::json ranking_without_times(const fs::path& db) {
+  const Result r = run("rank " + db.string() + " --json");
+  EXPECT_EQ(r.code, 0);
+  nlohmann::json rows = nlohmann::json::parse(r.out);
+  for (auto& row : rows) row.erase("wall_seconds");
+  return rows;
+}
+
+TEST(Campaign, KilledMidRunResumesToTheSameRanking) {
+  fs::create_directories(kDir);
+  const fs::path study = kDir / "study.json";
+  std::ofstream(study) << kStudy;
+  const fs::path killed = kDir / "killed.sqlite", whole = kDir / "whole.sqlite", log = kDir / "killed.log";
+  remove_db(killed);
+  remove_db(whole);
+
+  const pid_t pid = start_run(study, killed, log);
+  ASSERT_GT(pid, 0);
+  // Kill once two trials are stored: mid-campaign, with the other worker's trial running.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (read(log).find("[2/8]") == std::string::npos && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the campaign ended before it could be killed:\n" << read(log);
+  EXPECT_EQ(read(log).find("finished:"), std::string::npos) << read(log);
+
+  const Result resumed = run("run " + study.string() + " --db " + killed.string());
+  EXPECT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_EQ(run("run " + study.string() + " --db " + whole.string()).code, 0);
+
+  // Every point has its two replicates, each complete, each once.
+  const nlohmann::json ranking = ranking_without_times(killed);
+  ASSERT_EQ(ranking.size(), 4u);
+  int trials = 0;
+  for (const auto& row : ranking) {
+    EXPECT_EQ(row["replicates"], 2);
+    const std::string shown = run("show " + killed.string() + " " + std::to_string(row["point_id"].get<int>())).out;
+    const std::regex trial_line(R"(trial \d+ rep (\d): (\w+))");
+    std::set<std::string> reps;
+    for (auto it = std::sregex_iterator(shown.begin(), shown.end(), trial_line); it != std::sregex_iterator(); ++it) {
+      EXPECT_EQ((*it)[2], "complete") << shown;
+      EXPECT_TRUE(reps.insert((*it)[1]).second) << "replicate " << (*it)[1] << " twice:\n" << shown;
+      ++trials;
+    }
+  }
+  EXPECT_EQ(trials, 8);
+  EXPECT_EQ(ranking, ranking_without_times(whole));
+}
+
+TEST(Campaign, ValidatePrintsTheSizeOrEveryMistake) {
+  fs::create_directories(kDir);
+  const fs::path good = kDir / "study.json";
+  std::ofstream(good) << kStudy;
+  const Result ok = run("validate " + good.string());
+  EXPECT_EQ(ok.code, 0);
+  EXPECT_NE(ok.out.find("4 point(s), 8 trial(s)"), std::string::npos) << ok.out;
+
+  nlohmann::json bad = nlohmann::json::parse(kStudy);
+  bad["replicates"] = -1;
+  bad["models"]["normal"] = {"herz"};
+  const fs::path bad_file = kDir / "bad.json";
+  std::ofstream(bad_file) << bad.dump();
+  const std::string cmd = std::string(DEMCAL_EXE) + " validate " + bad_file.string() + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 2);
+  EXPECT_NE(out.find(bad_file.string() + ": /models/normal/0: unknown normal model 'herz'"), std::string::npos) << out;
+  EXPECT_NE(out.find(bad_file.string() + ": /replicates: expected an integer >= 1, got a number (-1)"),
+            std::string::npos)
+      << out;
+}
+
+TEST(Campaign, RankRefusesAFileThatIsNotAStore) {
+  fs::create_directories(kDir);
+  const fs::path junk = kDir / "junk.sqlite";
+  std::ofstream(junk) << "not a database";
+  const std::string before = read(junk);
+  EXPECT_EQ(run("rank " + junk.string()).code, 2);
+  EXPECT_EQ(read(junk), before);
+}
+
+}  // namespace
