@@ -8,7 +8,7 @@
 namespace demcal {
 
 void build_pair_list(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, double skin,
-                     const CellGrid& grid, PairList& out) {
+                     const CellGrid& grid, PairList& out, const std::vector<int>* body) {
   const int n = static_cast<int>(x.cols());
   const auto& start = grid.start();
   const auto& sorted = grid.sorted();
@@ -42,6 +42,7 @@ void build_pair_list(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, d
             for (int s = start[c]; s < start[c + 1]; ++s) {
               const int j = sorted[s];
               if (j <= i) continue;
+              if (body && (*body)[i] >= 0 && (*body)[i] == (*body)[j]) continue;
               const double reach = radius[i] + radius[j] + skin;
               if ((x.col(j) - xi).squaredNorm() < reach * reach) row.push_back(j);
             }

@@ -25,8 +25,9 @@ struct PairList {
 
 // Builds `out` with every pair i < j closer than r_i + r_j + skin, using `grid` (already built over
 // the same positions with a cell >= 2 r_max + skin). Deterministic; parallel over rows.
+// Members of one clump (equal `body` >= 0) are never paired.
 void build_pair_list(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, double skin,
-                     const CellGrid& grid, PairList& out);
+                     const CellGrid& grid, PairList& out, const std::vector<int>* body = nullptr);
 
 // Copies the history of every touching pair of `old` into `fresh`. `old_to_new[k]` is the new index of
 // the particle that had index k when `old` was built (identity when nothing was re-sorted).

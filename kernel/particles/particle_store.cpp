@@ -18,6 +18,8 @@ void ParticleStore::resize(int n) {
   material.resize(n);
   fixed.resize(n);
   id.resize(n);
+  body.resize(n, -1);
+  body_offset.conservativeResize(3, n);
 }
 
 int ParticleStore::add_sphere(const Vec3& x, const Vec3& v, const Vec3& w, double r, double density,
@@ -39,6 +41,8 @@ int ParticleStore::add_sphere(const Vec3& x, const Vec3& v, const Vec3& w, doubl
   material[k] = material_index;
   fixed[k] = is_fixed ? 1 : 0;
   id[k] = k;
+  body[k] = -1;
+  body_offset.col(k).setZero();
   return k;
 }
 
@@ -82,6 +86,8 @@ void ParticleStore::permute(const std::vector<int>& order) {
   permute_entries(material, order);
   permute_entries(fixed, order);
   permute_entries(id, order);
+  permute_entries(body, order);
+  permute_columns(body_offset, order);
 }
 
 }  // namespace demcal

@@ -25,6 +25,8 @@ struct ParticleStore {
   std::vector<int> material;          // index into the scene's material table
   std::vector<std::uint8_t> fixed;    // 1: position and velocity held
   std::vector<std::int32_t> id;       // the particle's input index; survives spatial re-sorting
+  std::vector<int> body;              // the clump this sphere belongs to, -1 for a free particle
+  Eigen::Matrix3Xd body_offset;       // clump members: centre in the clump's principal frame [m]
 
   int size() const { return static_cast<int>(radius.size()); }
 

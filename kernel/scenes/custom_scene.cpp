@@ -38,7 +38,7 @@ int material_ref(JsonReader& r, const json& obj, const std::string& path, const 
 }
 
 void read_particles(JsonReader& r, const json& root, const MaterialTable& table, bool discs, ParticleStore& P) {
-  const json* list = r.member(root, "", "particles", json::value_t::array, true);
+  const json* list = r.member(root, "", "particles", json::value_t::array, !root.contains("clumps"));
   if (!list) return;
   for (size_t k = 0; k < list->size(); ++k) {
     const json& p = (*list)[k];
@@ -59,6 +59,49 @@ void read_particles(JsonReader& r, const json& root, const MaterialTable& table,
     if (mat < 0) continue;
     if (discs) P.add_disc(x, v, w, radius, table.material(mat).density, mat, fixed);
     else P.add_sphere(x, v, w, radius, table.material(mat).density, mat, fixed);
+  }
+}
+
+// "clumps": [{"template": "triangle3", "radius": r} | {"spheres": [{"position", "radius"}, ...]},
+//             "material", "position" (centroid), "orientation" [w, x, y, z], "velocity", "angular_velocity"}]
+void read_clumps(JsonReader& r, const json& root, const MaterialTable& table, System& s) {
+  const json* list = r.member(root, "", "clumps", json::value_t::array, false);
+  if (!list) return;
+  for (size_t k = 0; k < list->size(); ++k) {
+    const json& c = (*list)[k];
+    const std::string path = "/clumps/" + std::to_string(k);
+    r.known_keys(c, path, {"template", "radius", "spheres", "material", "position", "orientation", "velocity",
+                           "angular_velocity"});
+    const int mat = material_ref(r, c, path, table, true);
+    ClumpShape shape;
+    if (c.contains("template")) {
+      const std::string name = r.string(c, path, "template").value_or("");
+      const double radius = r.positive(c, path, "radius");
+      try {
+        shape = clump_template(name, radius);
+      } catch (const std::invalid_argument& e) {
+        r.error(path + "/template", e.what());
+      }
+    } else if (const json* spheres = r.member(c, path, "spheres", json::value_t::array, true)) {
+      for (size_t m = 0; m < spheres->size(); ++m) {
+        const std::string sp = path + "/spheres/" + std::to_string(m);
+        shape.centres.push_back(r.vec3((*spheres)[m], sp, "position"));
+        shape.radii.push_back(r.positive((*spheres)[m], sp, "radius"));
+      }
+      if (spheres->empty()) r.error(path + "/spheres", "expected at least one sphere");
+    }
+    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+    if (const json* o = r.member(c, path, "orientation", json::value_t::array, false)) {
+      if (o->size() != 4 || !(*o)[0].is_number() || !(*o)[1].is_number() || !(*o)[2].is_number() || !(*o)[3].is_number())
+        r.error(path + "/orientation", "expected a quaternion [w, x, y, z], got " + o->dump());
+      else q = Eigen::Quaterniond((*o)[0].get<double>(), (*o)[1].get<double>(), (*o)[2].get<double>(), (*o)[3].get<double>());
+      if (q.norm() == 0.0) r.error(path + "/orientation", "must be a non-zero quaternion");
+    }
+    const Vec3 x = r.vec3(c, path, "position");
+    const Vec3 v = r.vec3(c, path, "velocity", Vec3::Zero());
+    const Vec3 w = r.vec3(c, path, "angular_velocity", Vec3::Zero());
+    if (mat >= 0 && !shape.centres.empty() && r.ok())
+      add_clump(s.clumps, s.particles, shape, x, q.normalized(), v, w, table.material(mat).density, mat);
   }
 }
 
@@ -206,7 +249,7 @@ CustomScene read_custom_scene(const json& root, const std::string& file) {
     r.throw_if_errors();
   }
   r.known_keys(root, "", {"test", "duration", "gravity", "time_step", "materials", "interactions", "model",
-                          "particles", "walls", "output", "watchdog", "neighbor_skin", "threads", "dimension"});
+                          "particles", "clumps", "walls", "output", "watchdog", "neighbor_skin", "threads", "dimension"});
   SceneCommon common = read_common(r, root);
   scene.duration = r.positive(root, "", "duration");
   System& s = scene.system;
@@ -225,10 +268,12 @@ CustomScene read_custom_scene(const json& root, const std::string& file) {
     if (!why.empty()) r.error("/model", why);
   }
   read_particles(r, root, s.materials, s.settings.dimension == 2, s.particles);
+  if (s.settings.dimension == 2 && root.contains("clumps")) r.error("/clumps", "clumps are 3D; 2D scenes take discs");
+  else read_clumps(r, root, s.materials, s);
   read_walls(r, root, s.materials, fs::path(file).parent_path(), s.walls);
   scene.output = read_output(r, root);
   if (r.ok()) check_interactions(r, s);
-  if (r.ok() && s.particles.size() == 0) r.error("/particles", "expected at least one particle");
+  if (r.ok() && s.particles.size() == 0) r.error("/particles", "expected at least one particle or clump");
   r.throw_if_errors();
   resolve_time_step(file, scene.time_step, s);
   return scene;
@@ -280,12 +325,27 @@ json run_custom_scene(CustomScene scene) {
   json particles = json::array();
   for (int id = 0; id < P.size(); ++id) {
     const int k = by_id[id];
-    particles.push_back({{"id", id},
-                         {"position", vec_json(P.position.col(k))},
-                         {"velocity", vec_json(P.velocity.col(k))},
-                         {"angular_velocity", vec_json(P.angular_velocity.col(k))}});
+    json p{{"id", id},
+           {"position", vec_json(P.position.col(k))},
+           {"velocity", vec_json(P.velocity.col(k))},
+           {"angular_velocity", vec_json(P.angular_velocity.col(k))}};
+    if (P.body[k] >= 0) p["clump"] = P.body[k];
+    particles.push_back(p);
   }
   out["particles"] = particles;
+  if (s.clumps.size() > 0) {
+    json clumps = json::array();
+    for (int c = 0; c < s.clumps.size(); ++c) {
+      const auto& q = s.clumps.orientation[c];
+      clumps.push_back({{"id", c},
+                        {"position", vec_json(s.clumps.position[c])},
+                        {"velocity", vec_json(s.clumps.velocity[c])},
+                        {"angular_velocity", vec_json(s.clumps.angular_velocity(c))},
+                        {"orientation", json::array({q.w(), q.x(), q.y(), q.z()})},
+                        {"mass", s.clumps.mass[c]}});
+    }
+    out["clumps"] = clumps;
+  }
   out["contacts"] = scene.output.contacts ? episodes.to_json(s) : json::array();
   if (episodes.truncated()) out["contacts_truncated"] = true;
   json walls = json::object();

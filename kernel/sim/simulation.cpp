@@ -43,11 +43,13 @@ Simulation::Simulation(System system) : s_(std::move(system)) {
   max_speed_ = s_.settings.watchdog.max_speed > 0.0 ? s_.settings.watchdog.max_speed : std::max(10.0 * v_ref, 1.0);
   s_.settings.watchdog.max_speed = max_speed_;
 
+  place_members(s_.clumps, P);
   engine_ = contact::make_force_engine(s_);
   s_.pairs.stride = engine_->history_stride();
   rebuild(true);
   engine_->compute(s_);
   constrain_to_plane();
+  gather_member_loads(s_.clumps, s_.particles);
   check_state();
 }
 
@@ -68,9 +70,11 @@ double Simulation::kinetic_energy() const {
   const ParticleStore& P = s_.particles;
   double e = 0.0;
   for (int i = 0; i < P.size(); ++i) {
-    if (P.fixed[i]) continue;
+    if (P.fixed[i] || P.body[i] >= 0) continue;  // clump members count through their clump
     e += 0.5 * P.mass[i] * P.velocity.col(i).squaredNorm() + 0.5 * P.inertia[i] * P.angular_velocity.col(i).squaredNorm();
   }
+  const ClumpStore& C = s_.clumps;
+  for (int c = 0; c < C.size(); ++c) e += 0.5 * C.mass[c] * C.velocity[c].squaredNorm() + C.rotational_energy(c);
   return e;
 }
 
@@ -127,7 +131,7 @@ void Simulation::rebuild(bool sort) {
   }
   PairList fresh;
   fresh.stride = s_.pairs.stride;
-  build_pair_list(P.position, P.radius, cutoff_skin, s_.grid, fresh);
+  build_pair_list(P.position, P.radius, cutoff_skin, s_.grid, fresh, s_.clumps.size() > 0 ? &P.body : nullptr);
   if (!s_.pairs.offsets.empty()) carry_history(s_.pairs, old_to_new, fresh);
   s_.pairs = std::move(fresh);
   rebuild_wall_candidates();
@@ -255,6 +259,11 @@ bool Simulation::step() {
     P.angular_velocity.col(i) += (0.5 * dt * P.inv_inertia[i]) * P.torque.col(i);
     P.position.col(i) += dt * P.velocity.col(i);
   }
+  if (s_.clumps.size() > 0) {
+    kick_clumps(s_.clumps, 0.5 * dt);
+    drift_clumps(s_.clumps, dt);
+    place_members(s_.clumps, P);
+  }
   s_.time += dt;
   ++s_.step;
   move_walls();
@@ -275,6 +284,11 @@ bool Simulation::step() {
   for (int i = 0; i < n; ++i) {
     P.velocity.col(i) += (0.5 * dt * P.inv_mass[i]) * P.force.col(i);
     P.angular_velocity.col(i) += (0.5 * dt * P.inv_inertia[i]) * P.torque.col(i);
+  }
+  if (s_.clumps.size() > 0) {
+    gather_member_loads(s_.clumps, P);
+    kick_clumps(s_.clumps, 0.5 * dt);
+    place_members(s_.clumps, P);
   }
   const bool ok = check_state();
   s_.timers.integration += omp_get_wtime() - t3;

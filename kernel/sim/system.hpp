@@ -9,6 +9,7 @@
 #include "kernel/materials/material.hpp"
 #include "kernel/neighbor/cell_grid.hpp"
 #include "kernel/neighbor/pair_list.hpp"
+#include "kernel/particles/clump.hpp"
 #include "kernel/particles/particle_store.hpp"
 #include "kernel/walls/wall.hpp"
 
@@ -63,6 +64,7 @@ struct StepTimers {
 
 struct System {
   ParticleStore particles;
+  ClumpStore clumps;  // rigid bodies whose members are particles with body >= 0
   MaterialTable materials;
   std::vector<WallState> walls;
   contact::ModelChoice model;
