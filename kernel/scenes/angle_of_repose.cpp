@@ -111,12 +111,14 @@ AngleOfReposeScene read_angle_of_repose(const json& root, const std::string& fil
   // The cylinder starts at the top of the base spheres, so the fixed spheres never touch it.
   sc.base_z = 2.0 * r_mean;
   sc.base.walls.push_back(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ(), mat));
-  sc.cylinder_wall = int(sc.base.walls.size());
-  sc.base.walls.push_back(cylinder_wall("cylinder", Vec3(0, 0, sc.base_z), Vec3::UnitZ(), 0.5 * diameter, height, cyl_mat));
   const double R = 0.5 * diameter;
   sc.bed.region.lo = Vec3(-R, -R, sc.base_z);
   sc.bed.region.hi = Vec3(R, R, sc.base_z + height);
   sc.bed.region.clip_radius = R;
+  // The wall also holds the loose inserted column while it settles, which stands taller than the bed.
+  const double wall_length = std::max(height, inserted_height(sc.bed) + d);
+  sc.cylinder_wall = int(sc.base.walls.size());
+  sc.base.walls.push_back(cylinder_wall("cylinder", Vec3(0, 0, sc.base_z), Vec3::UnitZ(), R, wall_length, cyl_mat));
   sc.fit.base_z = sc.base_z;
   sc.fit.toe_height = d;
   sc.critical_time_step = resolve_bed_time_step(file, common.time_step, sc.bed, sc.base).critical;

@@ -185,6 +185,15 @@ std::string bed_key(const System& base, const BedSpec& spec) {
   return hex16(fnv1a64(f.dump()));
 }
 
+double inserted_height(const BedSpec& spec) {
+  std::vector<Vec3> x;
+  std::vector<double> r;
+  insert_spheres(spec, x, r);
+  double top = spec.region.floor_z();
+  for (size_t k = 0; k < x.size(); ++k) top = std::max(top, x[k].z() + r[k]);
+  return top - spec.region.floor_z();
+}
+
 BedMetrics measure_bed(const System& s, int first_mobile, const BedRegion& region) {
   BedMetrics m;
   const ParticleStore& P = s.particles;

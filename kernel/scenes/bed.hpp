@@ -89,6 +89,10 @@ std::string bed_key(const System& base, const BedSpec& spec);
 // Inserts, settles and measures, or loads from the cache. `base.settings.time_step` must be resolved.
 Bed prepare_bed(const System& base, const BedSpec& spec);
 
+// Height above the floor of the top of the loose inserted column (before settling) [m]: containers
+// must reach this high, or spheres spill over the open top while the column collapses.
+double inserted_height(const BedSpec& spec);
+
 // Bulk density and porosity of the spheres with ids >= first_mobile, see BedMetrics.
 BedMetrics measure_bed(const System& s, int first_mobile, const BedRegion& region);
 

@@ -98,12 +98,13 @@ PenetrationScene read_penetration(const json& root, const std::string& file) {
 
   const double Rc = 0.5 * diameter;
   const double fill = sc.bed.particles.fill_height > 0.0 ? sc.bed.particles.fill_height : diameter;
-  sc.base.walls.push_back(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ(), wall_mat));
-  // Tall enough for the loose inserted column (about 1.5 times the settled height).
-  sc.base.walls.push_back(cylinder_wall("container", Vec3::Zero(), Vec3::UnitZ(), Rc, 2.5 * fill, wall_mat));
   sc.bed.region.lo = Vec3(-Rc, -Rc, 0.0);
   sc.bed.region.hi = Vec3(Rc, Rc, 2.5 * fill);
   sc.bed.region.clip_radius = Rc;
+  // Tall enough for the loose inserted column, which stands taller than the settled bed.
+  const double wall_length = std::max(2.5 * fill, inserted_height(sc.bed) + d);
+  sc.base.walls.push_back(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ(), wall_mat));
+  sc.base.walls.push_back(cylinder_wall("container", Vec3::Zero(), Vec3::UnitZ(), Rc, wall_length, wall_mat));
   sc.critical_time_step = resolve_bed_time_step(file, common.time_step, sc.bed, sc.base).critical;
   return sc;
 }

@@ -1,0 +1,49 @@
+#include "kernel/scenes/steady_window.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace demcal {
+
+SteadyWindow steady_window(const std::vector<double>& x, int batch) {
+  SteadyWindow w;
+  const int nb = int(x.size()) / batch;
+  if (nb < 4) return w;
+  std::vector<double> b(nb, 0.0);
+  for (int k = 0; k < nb; ++k) {
+    for (int j = 0; j < batch; ++j) b[k] += x[size_t(k) * batch + j];
+    b[k] /= batch;
+  }
+  int best = 0;
+  double best_value = std::numeric_limits<double>::infinity();
+  for (int d = 0; d <= nb - 2; ++d) {
+    double mean = 0.0;
+    for (int k = d; k < nb; ++k) mean += b[k];
+    mean /= nb - d;
+    double ss = 0.0;
+    for (int k = d; k < nb; ++k) ss += (b[k] - mean) * (b[k] - mean);
+    const double value = ss / double(nb - d) / double(nb - d);
+    if (value < best_value) {
+      best_value = value;
+      best = d;
+    }
+  }
+  w.found = best <= nb / 2;
+  w.first = best * batch;
+  const int n = int(x.size()) - w.first;
+  for (int i = w.first; i < int(x.size()); ++i) w.mean += x[i];
+  w.mean /= n;
+  double ss = 0.0;
+  for (int i = w.first; i < int(x.size()); ++i) ss += (x[i] - w.mean) * (x[i] - w.mean);
+  w.std = n > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
+  w.cv = w.mean != 0.0 ? w.std / std::abs(w.mean) : 0.0;
+  const int m = nb - best;
+  double bm = 0.0, bss = 0.0;
+  for (int k = best; k < nb; ++k) bm += b[k];
+  bm /= m;
+  for (int k = best; k < nb; ++k) bss += (b[k] - bm) * (b[k] - bm);
+  w.standard_error = m > 1 ? std::sqrt(bss / (m - 1) / m) : 0.0;
+  return w;
+}
+
+}  // namespace demcal
