@@ -52,6 +52,7 @@ class ContactLoop final : public ForceEngine {
   double interaction_reach() const override { return reach_; }
 
   void compute(System& s) override {
+    time_ = s.time;
     ParticleStore& P = s.particles;
     const int n = P.size();
     const Vec3 g = s.settings.gravity;
@@ -76,16 +77,42 @@ class ContactLoop final : public ForceEngine {
   struct Outcome {
     Vec3 force, torque_i, torque_j;
     double normal_force;
+    bool broke = false;  // a bond broke this step
   };
 
   // r_ci, r_cj: lever arms from the centres to the contact point [m].
   DEMCAL_FORCE_INLINE Outcome contact(int pair, double overlap, const Vec3& n, double r_i, double r_j, double r_ci,
                                       double r_cj, double r_eff, double m_eff, double inv_inertia_sum,
                                       const Vec3& v_rel, const Vec3& w_rel, double dt, double* history) const {
+    if constexpr (Adhesion::kBond) {
+      double* bond = history + kAdhesionAt;
+      Adhesion::maybe_form(adhesion_[pair], bond, time_, dt, overlap);
+      if (Adhesion::formed(bond)) {
+        const auto b = Adhesion::bond(adhesion_[pair], bond, n, r_i, r_j, r_ci, r_cj, v_rel, w_rel, dt);
+        if (!b.broke) return {b.force, b.torque_i, b.torque_j, b.normal_force, false};
+        if (overlap <= 0.0) return {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0, true};
+        // Broken while pressed together: the contact law takes over from this step on.
+        Outcome o = contact_law(pair, std::max(overlap, 0.0), overlap, n, r_i, r_j, r_ci, r_cj, r_eff, m_eff,
+                                inv_inertia_sum, v_rel, w_rel, dt, history);
+        o.broke = true;
+        return o;
+      }
+      if (overlap <= 0.0) return {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0, false};
+    }
+    const double pressed = Adhesion::kActsBeyondContact ? std::max(overlap, 0.0) : overlap;
+    return contact_law(pair, pressed, overlap, n, r_i, r_j, r_ci, r_cj, r_eff, m_eff, inv_inertia_sum, v_rel, w_rel, dt,
+                       history);
+  }
+
+  // Normal, adhesion, friction and rolling of an unbonded contact. `pressed` is the overlap the normal
+  // laws see (>= 0 when adhesion acts beyond contact), `overlap` the signed one.
+  DEMCAL_FORCE_INLINE Outcome contact_law(int pair, double pressed, double overlap, const Vec3& n, double r_i,
+                                          double r_j, double r_ci, double r_cj, double r_eff, double m_eff,
+                                          double inv_inertia_sum, const Vec3& v_rel, const Vec3& w_rel, double dt,
+                                          double* history) const {
     const double v_n = v_rel.dot(n);
     const Vec3 v_t = v_rel - v_n * n;
     // Adhesion beyond contact can hand the loop a negative overlap; the normal laws see only >= 0.
-    const double pressed = Adhesion::kActsBeyondContact ? std::max(overlap, 0.0) : overlap;
     const NormalResult nr = Normal::force(normal_[pair], {pressed, v_n, r_i, r_j, r_eff, m_eff}, history);
     double normal_force = nr.force;
     double load = std::max(nr.force, 0.0);
@@ -96,7 +123,7 @@ class ContactLoop final : public ForceEngine {
     }
     const TangentialInput tin{v_t, n, pressed, r_eff, m_eff, load, nr.stiffness, nr.contact_radius, dt};
     const Vec3 f_t = Tangential::force(tangential_[pair], tin, history + kTangentialAt);
-    Outcome out{normal_force * n + f_t, -r_ci * n.cross(f_t), -r_cj * n.cross(f_t), normal_force};
+    Outcome out{normal_force * n + f_t, -r_ci * n.cross(f_t), -r_cj * n.cross(f_t), normal_force, false};
     if constexpr (Rolling::kActive) {
       const double inertia_eff = inv_inertia_sum > 0.0 ? 1.0 / inv_inertia_sum : 0.0;
       double k_t = 0.0;
@@ -117,6 +144,7 @@ class ContactLoop final : public ForceEngine {
     const int threads = threads_for(n);
     foreign_.resize(threads);
     std::vector<double> worst(threads, 0.0);
+    std::vector<std::int64_t> broken(threads, 0);
 #pragma omp parallel num_threads(threads)
     {
       const int t = omp_get_thread_num();
@@ -124,6 +152,7 @@ class ContactLoop final : public ForceEngine {
       std::vector<Foreign>& foreign = foreign_[t];
       foreign.clear();
       double worst_t = 0.0;
+      std::int64_t broken_t = 0;
       for (int i = begin; i < end; ++i) {
         const Vec3 x_i = P.position.col(i), v_i = P.velocity.col(i), w_i = P.angular_velocity.col(i);
         const double r_i = P.radius[i], inv_m_i = P.inv_mass[i], inv_I_i = P.inv_inertia[i];
@@ -135,10 +164,15 @@ class ContactLoop final : public ForceEngine {
           const double r_j = P.radius[j];
           const double r_sum = r_i + r_j;
           const double dist2 = d.squaredNorm();
-          // A touching pair with adhesion acting beyond contact holds until its separation exceeds the reach.
-          const double hold = Adhesion::kActsBeyondContact && L.touching[k]
-                                  ? r_sum + Adhesion::reach(adhesion_[row_material + P.material[j]], r_i * r_j / r_sum)
-                                  : r_sum;
+          // A touching pair with adhesion acting beyond contact holds until its separation exceeds the reach;
+          // at the bond formation step, pairs within the bond gap are considered too.
+          double hold = r_sum;
+          if constexpr (Adhesion::kActsBeyondContact) {
+            const auto& ap = adhesion_[row_material + P.material[j]];
+            if (L.touching[k]) hold += Adhesion::reach(ap, r_i * r_j / r_sum);
+            else if constexpr (Adhesion::kBond)
+              if (time_ >= ap.time && time_ < ap.time + dt) hold += ap.gap;
+          }
           if (dist2 >= hold * hold || inv_m_i + P.inv_mass[j] == 0.0) {
             if (L.touching[k]) {
               L.touching[k] = 0;
@@ -161,6 +195,7 @@ class ContactLoop final : public ForceEngine {
                                     m_eff, inv_I_i + P.inv_inertia[j], v_rel, w_i - w_j, dt,
                                     &L.history[size_t(k) * kStride]);
           L.touching[k] = 1;
+          if constexpr (Adhesion::kBond) broken_t += o.broke ? 1 : 0;
           L.normal_force[k] = o.normal_force;
           L.overlap[k] = overlap;
           worst_t = std::max(worst_t, overlap / std::min(r_i, r_j));
@@ -177,7 +212,9 @@ class ContactLoop final : public ForceEngine {
         P.torque.col(i) += t_i;
       }
       worst[t] = worst_t;
+      broken[t] = broken_t;
     }
+    for (auto b : broken) s.broken_bonds += b;
     // Contributions to particles owned by a later thread, added in thread order: deterministic.
     for (const auto& list : foreign_)
       for (const Foreign& c : list) {
@@ -246,7 +283,9 @@ class ContactLoop final : public ForceEngine {
           const double m_eff = P.inv_mass[i] > 0.0 ? 1.0 / P.inv_mass[i] : P.mass[i];
           // A wall is a body of the particle's radius for the linear series rule, and of infinite
           // radius for Hertz (R* = r_i); see the sub-model headers.
-          const Outcome o = contact(pair, overlap, nrm, r_i, r_i, r_c, r_c, r_i, m_eff, P.inv_inertia[i], v_rel, w_i - w_wall, dt, h);
+          // Walls are never bonded: they take the contact law directly.
+          const Outcome o =
+              contact_law(pair, overlap, overlap, nrm, r_i, r_i, r_c, r_c, r_i, m_eff, P.inv_inertia[i], v_rel, w_i - w_wall, dt, h);
           P.force.col(i) += o.force;
           P.torque.col(i) += o.torque_i;
           f_wall -= o.force;
@@ -282,6 +321,7 @@ class ContactLoop final : public ForceEngine {
 
   int n_materials_;
   double reach_ = 0.0;
+  double time_ = 0.0;  // of the step being computed, for bond formation
   std::vector<typename Normal::Params> normal_;
   std::vector<typename Tangential::Params> tangential_;
   std::vector<typename Adhesion::Params> adhesion_;

@@ -4,6 +4,7 @@
 #include <memory>
 #include <type_traits>
 
+#include "kernel/contact/adhesion/bonded.hpp"
 #include "kernel/contact/adhesion/constant.hpp"
 #include "kernel/contact/adhesion/jkr.hpp"
 #include "kernel/contact/adhesion/linear_cohesion.hpp"
@@ -50,6 +51,7 @@ std::unique_ptr<ForceEngine> with_adhesion(const System& s) {
     case AdhesionKind::Constant: return with_rolling<N, T, adhesion::Constant>(s);
     case AdhesionKind::LinearCohesion: return with_rolling<N, T, adhesion::LinearCohesion>(s);
     case AdhesionKind::Jkr: return with_rolling<N, T, adhesion::Jkr>(s);
+    case AdhesionKind::Bonded: return with_rolling<N, T, adhesion::Bonded>(s);
   }
   return nullptr;
 }

@@ -7,7 +7,7 @@ namespace demcal::contact {
 
 enum class NormalKind { Hertz, LinearSpringDashpot, HystereticLinearSpring };
 enum class TangentialKind { Mindlin, LinearSpringCoulomb, Coulomb, MindlinDeresiewicz };
-enum class AdhesionKind { None, Constant, LinearCohesion, Jkr };
+enum class AdhesionKind { None, Constant, LinearCohesion, Jkr, Bonded };
 enum class RollingKind { None, ConstantTorque, Epsd };
 
 struct ModelChoice {

@@ -66,6 +66,18 @@ const std::vector<ModelDoc>& model_registry() {
        0,
        {{"surface_energy", "J/m^2", "0",
          "gamma in seed 000's convention: the work of adhesion of the pair (twice one surface's energy)"}}},
+      {"adhesion", "bonded", int(AdhesionKind::Bonded),
+       "parallel bonds (seed 000 eq. 14-18): formed at bond_time between pairs within bond_gap, incremental "
+       "normal/shear force and twist/bending torque, broken by tensile or shear stress; replaces the contact law "
+       "while intact",
+       10,
+       {{"bond_normal_stiffness", "N/m^3", "1e10", "S_n"},
+        {"bond_shear_stiffness", "N/m^3", "1e10", "S_t"},
+        {"bond_normal_strength", "Pa", "1e5", "tensile strength sigma_max"},
+        {"bond_shear_strength", "Pa", "1e5", "shear strength tau_max"},
+        {"bond_radius_ratio", "-", "1", "bond radius R_B / smaller particle radius"},
+        {"bond_gap", "m", "0", "largest surface gap bonded at formation"},
+        {"bond_time", "s", "0", "when bonds form"}}},
       {"rolling", "none", int(RollingKind::None), "no rolling resistance", 0, {}},
       {"rolling", "constant_torque", int(RollingKind::ConstantTorque),
        "constant directional torque M = -mu_r R* F_n w_r/|w_r| (EDEM type A, LIGGGHTS cdt), "
@@ -116,6 +128,8 @@ std::string invalid_in_2d_reason(const ModelChoice& m) {
   if (m.tangential == TangentialKind::Mindlin || m.tangential == TangentialKind::MindlinDeresiewicz)
     return refuse("tangential", int(m.tangential));
   if (m.adhesion == AdhesionKind::Jkr || m.adhesion == AdhesionKind::LinearCohesion) return refuse("adhesion", int(m.adhesion));
+  if (m.adhesion == AdhesionKind::Bonded)
+    return "adhesion model 'bonded' uses a 3D bond cross-section (pi R_B^2); 2D bonds are not implemented yet";
   return "";
 }
 

@@ -31,6 +31,15 @@ struct Interaction {
   double rolling_damping_ratio = 0.3;      // `epsd`: viscous rolling damping, fraction of critical [-]
   // Linear normal dashpot as a fraction of critical, alpha_c (seed 002 eq. 4-5); overrides `restitution`.
   std::optional<double> damping_ratio;
+  // `bonded` (seed 000 eq. 14-18): stiffness per area [N/m^3], strengths [Pa], bond radius / smaller
+  // particle radius, largest surface gap bonded [m], formation time [s].
+  double bond_normal_stiffness = 1e10;
+  double bond_shear_stiffness = 1e10;
+  double bond_normal_strength = 1e5;
+  double bond_shear_strength = 1e5;
+  double bond_radius_ratio = 1.0;
+  double bond_gap = 0.0;
+  double bond_time = 0.0;
 };
 
 // Everything a contact sub-model may derive its constants from, for one ordered pair of materials.

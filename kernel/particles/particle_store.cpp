@@ -29,8 +29,8 @@ int ParticleStore::add_sphere(const Vec3& x, const Vec3& v, const Vec3& w, doubl
   const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
   const double inertia_k = 0.4 * m * r * r;
   position.col(k) = x;
-  velocity.col(k) = is_fixed ? Vec3::Zero() : v;
-  angular_velocity.col(k) = is_fixed ? Vec3::Zero() : w;
+  velocity.col(k) = v;  // a fixed particle keeps its given velocity and spin (prescribed motion)
+  angular_velocity.col(k) = w;
   force.col(k).setZero();
   torque.col(k).setZero();
   radius[k] = r;

@@ -23,7 +23,7 @@ struct ParticleStore {
   Eigen::VectorXd inertia;            // [kg*m^2], solid sphere 2/5 m r^2
   Eigen::VectorXd inv_inertia;        // [1/(kg*m^2)]; 0 for fixed particles
   std::vector<int> material;          // index into the scene's material table
-  std::vector<std::uint8_t> fixed;    // 1: position and velocity held
+  std::vector<std::uint8_t> fixed;    // 1: velocity and spin held at their given values (0: held in place)
   std::vector<std::int32_t> id;       // the particle's input index; survives spatial re-sorting
   std::vector<int> body;              // the clump this sphere belongs to, -1 for a free particle
   Eigen::Matrix3Xd body_offset;       // clump members: centre in the clump's principal frame [m]

@@ -318,6 +318,7 @@ json run_custom_scene(CustomScene scene) {
   out["critical_time_step"] = crit.seconds;
   out["time_step_rule"] = crit.rule;
   out["time"] = s.time;
+  if (s.model.adhesion == contact::AdhesionKind::Bonded) out["broken_bonds"] = s.broken_bonds;
   // Particles in input order.
   const ParticleStore& P = s.particles;
   std::vector<int> by_id(P.size());

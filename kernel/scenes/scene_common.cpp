@@ -37,7 +37,9 @@ void read_interactions(JsonReader& r, const json& root, MaterialTable& table) {
     const std::string path = "/interactions/" + std::to_string(k);
     r.known_keys(e, path, {"between", "restitution", "friction", "rolling_friction", "normal_stiffness",
                            "tangential_stiffness_ratio", "adhesion_force", "cohesion_energy_density",
-                           "surface_energy", "rolling_stiffness_factor", "rolling_damping_ratio", "damping_ratio"});
+                           "surface_energy", "rolling_stiffness_factor", "rolling_damping_ratio", "damping_ratio",
+                           "bond_normal_stiffness", "bond_shear_stiffness", "bond_normal_strength",
+                           "bond_shear_strength", "bond_radius_ratio", "bond_gap", "bond_time"});
     const json* between = r.member(e, path, "between", json::value_t::array, true);
     int a = -1, b = -1;
     if (between) {
@@ -68,6 +70,13 @@ void read_interactions(JsonReader& r, const json& root, MaterialTable& table) {
     in.surface_energy = r.in_range(e, path, "surface_energy", 0.0, 1e300, false, true, in.surface_energy);
     in.rolling_stiffness_factor = r.positive(e, path, "rolling_stiffness_factor", in.rolling_stiffness_factor);
     in.rolling_damping_ratio = r.in_range(e, path, "rolling_damping_ratio", 0.0, 1e6, false, true, in.rolling_damping_ratio);
+    in.bond_normal_stiffness = r.positive(e, path, "bond_normal_stiffness", in.bond_normal_stiffness);
+    in.bond_shear_stiffness = r.positive(e, path, "bond_shear_stiffness", in.bond_shear_stiffness);
+    in.bond_normal_strength = r.positive(e, path, "bond_normal_strength", in.bond_normal_strength);
+    in.bond_shear_strength = r.positive(e, path, "bond_shear_strength", in.bond_shear_strength);
+    in.bond_radius_ratio = r.positive(e, path, "bond_radius_ratio", in.bond_radius_ratio);
+    in.bond_gap = r.in_range(e, path, "bond_gap", 0.0, 1e300, false, true, in.bond_gap);
+    in.bond_time = r.in_range(e, path, "bond_time", 0.0, 1e300, false, true, in.bond_time);
     if (e.contains("damping_ratio")) in.damping_ratio = r.in_range(e, path, "damping_ratio", 0.0, 1.0, false, true);
     if (a >= 0 && b >= 0) table.set_interaction(a, b, in);
   }

@@ -76,6 +76,7 @@ struct System {
   double time = 0.0;       // [s]
   std::int64_t step = 0;
   int rebuilds = 0;
+  std::int64_t broken_bonds = 0;  // bonds broken so far (`bonded` adhesion)
   double max_overlap_fraction_seen = 0.0;  // this step
   StepTimers timers;
 };

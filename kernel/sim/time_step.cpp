@@ -34,13 +34,30 @@ CriticalStep critical_time_step(const System& s) {
     e.m_min = std::min(e.m_min, P.mass[i]);
   }
   double best = std::numeric_limits<double>::infinity();
+  // Parallel bonds add a spring S A; their rotational mode (shear spring on a lever r against
+  // I = 0.4 m r^2 per sphere) is sqrt(5/2) faster than the translational one of the pair, so
+  // dt_c = sqrt(m_min / (5 max(S_n, S_t) A)).
+  auto bond_step = [](const System& sys, const std::vector<MaterialExtremes>& e) {
+    double out = std::numeric_limits<double>::infinity();
+    if (sys.model.adhesion != contact::AdhesionKind::Bonded) return out;
+    for (int a = 0; a < sys.materials.size(); ++a)
+      for (int b = a; b < sys.materials.size(); ++b) {
+        if (!e[a].used || !e[b].used || !sys.materials.has_interaction(a, b)) continue;
+        const Interaction& in = sys.materials.interaction(a, b);
+        const double r_b = in.bond_radius_ratio * std::min(e[a].r_max, e[b].r_max);
+        const double k = std::max(in.bond_normal_stiffness, in.bond_shear_stiffness) * std::numbers::pi * r_b * r_b;
+        out = std::min(out, std::sqrt(std::min(e[a].m_min, e[b].m_min) / (5.0 * k)));
+      }
+    return out;
+  };
   if (s.model.normal == contact::NormalKind::Hertz) {
     for (int a = 0; a < s.materials.size(); ++a) {
       if (!ext[a].used) continue;
       const Material& m = s.materials.material(a);
       best = std::min(best, rayleigh_time(ext[a].r_min, m.density, m.shear_modulus(), m.poisson));
     }
-    return {best, "rayleigh"};
+    const double bond = bond_step(s, ext);
+    return bond < best ? CriticalStep{bond, "bond_spring"} : CriticalStep{best, "rayleigh"};
   }
   // Linear springs: every pair of used particle materials, and each used material against every wall,
   // with the normal model's own stiffness rule. 3D: sqrt(m* / k). 2D (seed 002 eq. 16):
@@ -69,7 +86,7 @@ CriticalStep critical_time_step(const System& s) {
     for (const WallState& w : s.walls) consider(a, w.wall.material, ext[a].m_min, ext[a].r_max, ext[a].r_max);
   }
   if (plane) return {best, "seed002_damped_linear"};
-  return {best, "linear_spring"};
+  return {std::min(best, bond_step(s, ext)), "linear_spring"};
 }
 
 }  // namespace demcal

@@ -218,8 +218,8 @@ TEST(Combinations, MindlinAndJkrNeedHertzAndTheRestAreValid) {
   EXPECT_EQ(contact::invalid_combination_reason({NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::Jkr}), "");
   EXPECT_NE(contact::invalid_combination_reason({NormalKind::LinearSpringDashpot, TangentialKind::Mindlin}), "");
   EXPECT_NE(contact::invalid_combination_reason({NormalKind::HystereticLinearSpring, TangentialKind::Coulomb, AdhesionKind::Jkr}), "");
-  // hertz: 4 tangential x 4 adhesion; each linear normal: 2 tangential x 3 adhesion; all x 3 rolling.
-  EXPECT_EQ(contact::valid_combinations().size(), size_t((16 + 6 + 6) * 3));
+  // hertz: 4 tangential x 5 adhesion; each linear normal: 2 tangential x 4 adhesion; all x 3 rolling.
+  EXPECT_EQ(contact::valid_combinations().size(), size_t((20 + 8 + 8) * 3));
 }
 
 // Every valid combination runs a small drop without going unstable: each compiled loop is exercised.

@@ -12,6 +12,7 @@ struct Constant {
   static constexpr std::string_view kName = "constant";
   static constexpr int kHistory = 0;
   static constexpr bool kActive = true;
+  static constexpr bool kBond = false;
   static constexpr bool kActsBeyondContact = false;
   struct Params {
     double force;  // [N]

@@ -25,6 +25,7 @@ struct Jkr {
   static constexpr std::string_view kName = "jkr";
   static constexpr int kHistory = 0;
   static constexpr bool kActive = true;
+  static constexpr bool kBond = false;
   static constexpr bool kActsBeyondContact = true;
   struct Params {
     double e_star;  // [Pa]

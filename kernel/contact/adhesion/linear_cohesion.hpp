@@ -14,6 +14,7 @@ struct LinearCohesion {
   static constexpr std::string_view kName = "linear_cohesion";
   static constexpr int kHistory = 0;
   static constexpr bool kActive = true;
+  static constexpr bool kBond = false;
   static constexpr bool kActsBeyondContact = false;
   struct Params {
     double energy_density;  // [J/m^3]

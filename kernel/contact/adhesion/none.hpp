@@ -11,6 +11,7 @@ struct None {
   static constexpr std::string_view kName = "none";
   static constexpr int kHistory = 0;
   static constexpr bool kActive = false;
+  static constexpr bool kBond = false;
   static constexpr bool kActsBeyondContact = false;
   struct Params {};
   static Params resolve(const PairProperties&) { return {}; }

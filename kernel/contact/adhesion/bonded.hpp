@@ -1,0 +1,98 @@
+#pragma once
+// Parallel bonds (seed 000 eq. 14-18; EDEM's Hertz-Mindlin with bonding; Potyondy & Cundall 2004).
+// At the formation time `bond_time` every listed pair closer than `bond_gap` (surface gap, m) is bonded
+// by a cylinder of radius R_B = `bond_radius_ratio` x the smaller radius, A = pi R_B^2, J = pi R_B^4 / 2.
+// While a bond is intact it replaces the contact law (seed 000: "the force ... is set to 0 and
+// calculated using the following formulas"), incrementally:
+//   dF_n = -v_n S_n A dt      (eq. 14; F_n > 0 compresses)     dF_t = -v_t S_t A dt      (eq. 15)
+//   dM_n = -w_n S_t J dt      (eq. 16, twist)                  dM_t = -w_t S_n J/2 dt    (bending)
+// Seed 000 prints eq. 17 with S_t; we use S_n, with which a bonded chain has the bending stiffness
+// E I = S_n (J/2) x (segment length) of Euler-Bernoulli beam theory (Potyondy & Cundall's form).
+// It breaks when (eq. 18) the tensile stress -F_n/A + |M_t| R_B / (J/2) exceeds `bond_normal_strength`
+// or the shear stress |F_t|/A + |M_n| R_B / J exceeds `bond_shear_strength`; a broken bond never
+// re-forms and the pair interacts through the contact law again. S_n, S_t in N/m^3.
+// History (10 doubles): formed, broken, F_n, F_t (3), M_n, M_t (3).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string_view>
+
+#include "kernel/contact/contact_geometry.hpp"
+#include "kernel/materials/material.hpp"
+
+namespace demcal::contact::adhesion {
+
+struct Bonded {
+  static constexpr std::string_view kName = "bonded";
+  static constexpr int kHistory = 10;
+  static constexpr bool kActive = false;            // no extra normal force on unbonded contacts
+  static constexpr bool kActsBeyondContact = true;  // a bond holds across a gap
+  static constexpr bool kBond = true;
+  struct Params {
+    double normal_stiffness;  // S_n [N/m^3]
+    double shear_stiffness;   // S_t [N/m^3]
+    double normal_strength;   // sigma_max [Pa]
+    double shear_strength;    // tau_max [Pa]
+    double radius_ratio;      // R_B / min(r_i, r_j) [-]
+    double gap;               // largest surface gap bonded at formation [m]
+    double time;              // formation time [s]
+  };
+  static Params resolve(const PairProperties& p) {
+    const Interaction& i = p.interaction;
+    return {i.bond_normal_stiffness, i.bond_shear_stiffness, i.bond_normal_strength, i.bond_shear_strength,
+            i.bond_radius_ratio, i.bond_gap, i.bond_time};
+  }
+  // Pairs stay listed up to this separation; bonds break long before in any sensible parameter set.
+  static double reach(const Params& p, double r_eff) { return std::max(p.gap, 2.0 * r_eff); }
+  DEMCAL_FORCE_INLINE static AdhesionResult force(const Params&, const AdhesionInput& in, double*) {
+    return {0.0, in.repulsive};
+  }
+
+  struct Outcome {
+    Vec3 force, torque_i, torque_j;
+    double normal_force;
+    bool broke;
+  };
+  static bool formed(const double* h) { return h[0] != 0.0; }
+  // Forms the bond if this step is the formation step and the pair is close enough.
+  static void maybe_form(const Params& p, double* h, double time, double dt, double overlap) {
+    if (h[0] != 0.0 || h[1] != 0.0) return;
+    if (time >= p.time && time < p.time + dt && overlap >= -p.gap) {
+      std::fill_n(h, kHistory, 0.0);
+      h[0] = 1.0;
+    }
+  }
+  DEMCAL_FORCE_INLINE static Outcome bond(const Params& p, double* h, const Vec3& n, double r_i, double r_j,
+                                          double r_ci, double r_cj, const Vec3& v_rel, const Vec3& w_rel, double dt) {
+    const double r_b = p.radius_ratio * std::min(r_i, r_j);
+    const double area = std::numbers::pi * r_b * r_b;
+    const double polar = 0.5 * std::numbers::pi * r_b * r_b * r_b * r_b;  // J
+    Eigen::Map<Vec3> f_t_stored(h + 3), m_t_stored(h + 7);
+    Vec3 f_t = f_t_stored, m_t = m_t_stored;
+    double& f_n = h[2];
+    double& m_n = h[6];
+    rotate_onto_plane(f_t, n);
+    rotate_onto_plane(m_t, n);
+    const double v_n = v_rel.dot(n);
+    const Vec3 v_t = v_rel - v_n * n;
+    const double w_n = w_rel.dot(n);
+    const Vec3 w_t = w_rel - w_n * n;
+    f_n -= v_n * p.normal_stiffness * area * dt;
+    f_t -= v_t * p.shear_stiffness * area * dt;
+    m_n -= w_n * p.shear_stiffness * polar * dt;
+    m_t -= w_t * p.normal_stiffness * 0.5 * polar * dt;
+    const double tension = -f_n / area + m_t.norm() * r_b / (0.5 * polar);
+    const double shear = f_t.norm() / area + std::abs(m_n) * r_b / polar;
+    if (tension > p.normal_strength || shear > p.shear_strength) {
+      h[0] = 0.0;
+      h[1] = 1.0;  // broken for good
+      return {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0, true};
+    }
+    f_t_stored = f_t;
+    m_t_stored = m_t;
+    const Vec3 twist_bend = m_n * n + m_t;
+    return {f_n * n + f_t, -r_ci * n.cross(f_t) + twist_bend, -r_cj * n.cross(f_t) - twist_bend, f_n, false};
+  }
+};
+
+}  // namespace demcal::contact::adhesion
