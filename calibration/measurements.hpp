@@ -2,7 +2,7 @@
 // Flattening a scene's result JSON into the named scalars that targets and criteria refer to.
 //
 // A scene that reports a "measurements" object (angle_of_repose: repose_angle_deg, heap_height,
-// ...) gives each number in it under its own name, nested objects joined with dots.
+// ...; penetration) gives each number in it under its own name, nested objects joined with dots.
 //
 // The custom scene reports, for every wall NAME and axis A in x, y, z:
 //   walls.NAME.force.A, walls.NAME.torque.A             final step [N], [N m]

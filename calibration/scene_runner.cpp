@@ -6,6 +6,7 @@
 #include "kernel/common/input_error.hpp"
 #include "kernel/scenes/angle_of_repose.hpp"
 #include "kernel/scenes/custom_scene.hpp"
+#include "kernel/scenes/penetration.hpp"
 #include "kernel/scenes/scene_dispatch.hpp"
 
 namespace demcal::calibration {
@@ -28,7 +29,7 @@ std::string test_of(const nlohmann::json& scene, const std::string& file) {
 }  // namespace
 
 const std::vector<std::string>& known_tests() {
-  static const std::vector<std::string> tests{"custom", "angle_of_repose"};
+  static const std::vector<std::string> tests{"custom", "angle_of_repose", "penetration"};
   return tests;
 }
 
@@ -41,6 +42,7 @@ void check_scene(const nlohmann::json& scene, const std::string& file) {
   const std::string test = test_of(scene, file);
   if (test == "custom") read_custom_scene(scene, file);
   if (test == "angle_of_repose") read_angle_of_repose(scene, file);
+  if (test == "penetration") read_penetration(scene, file);
 }
 
 nlohmann::json run_scene(const nlohmann::json& scene, const std::string& file) {

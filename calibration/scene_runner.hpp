@@ -1,6 +1,6 @@
 #pragma once
 // The one place calibration knows which virtual tests exist: it dispatches a scene object on its
-// "test" key (custom, angle_of_repose; the penetration and draft-force scenes join here).
+// "test" key (custom, angle_of_repose, penetration; the draft-force scene joins here).
 #include <optional>
 #include <string>
 #include <vector>

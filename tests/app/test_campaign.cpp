@@ -23,7 +23,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kDir = fs::temp_directory_path() / "demcal_campaign_test";
+// Per process: builds in other directories may run this suite at the same time.
+const fs::path kDir = fs::temp_directory_path() / ("demcal_campaign_test_" + std::to_string(getpid()));
 
 // Two beads bouncing on a floor for 0.2 s: about a tenth of a second per trial, long enough to be
 // killed in the middle of a campaign of eight. One thread per trial keeps results bitwise
@@ -70,6 +71,7 @@ std::string read(const fs::path& p) {
 
 // Starts `demcal run` with stderr into `log`; returns the child's pid.
 pid_t start_run(const fs::path& study, const fs::path& db, const fs::path& log) {
+  fs::remove(log);  // an old log would satisfy the wait for progress before the child starts
   const pid_t pid = fork();
   if (pid == 0) {
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -114,6 +116,13 @@ TEST(Campaign, KilledMidRunResumesToTheSameRanking) {
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the campaign ended before it could be killed:\n" << read(log);
   EXPECT_EQ(read(log).find("finished:"), std::string::npos) << read(log);
+  // Killed in the middle: some trials stored, not all.
+  const nlohmann::json partial = ranking_without_times(killed);
+  ASSERT_GE(partial.size(), 1u) << read(log);
+  int stored = 0;
+  for (const auto& row : partial) stored += row["replicates"].get<int>();
+  EXPECT_GE(stored, 2);
+  EXPECT_LT(stored, 8);
 
   const Result resumed = run("run " + study.string() + " --db " + killed.string());
   EXPECT_EQ(resumed.code, 0) << resumed.out;
@@ -136,6 +145,35 @@ TEST(Campaign, KilledMidRunResumesToTheSameRanking) {
   }
   EXPECT_EQ(trials, 8);
   EXPECT_EQ(ranking, ranking_without_times(whole));
+}
+
+TEST(Campaign, SigtermStopsAfterTheRunningTrialsAndExits130) {
+  fs::create_directories(kDir);
+  const fs::path study = kDir / "study.json";
+  std::ofstream(study) << kStudy;
+  const fs::path db = kDir / "term.sqlite", log = kDir / "term.log";
+  remove_db(db);
+  const pid_t pid = start_run(study, db, log);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (read(log).find("[1/8]") == std::string::npos && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << read(log);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << read(log);
+  const std::string text = read(log);
+  EXPECT_NE(text.find("interrupted; "), std::string::npos) << text;
+  EXPECT_EQ(text.find("finished:"), std::string::npos) << text;
+  // Nothing was left running: the next start has no trial to reset, and finishes the rest.
+  const std::string cmd = std::string(DEMCAL_EXE) + " run " + study.string() + " --db " + db.string() + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 0) << out;
+  EXPECT_EQ(out.find("will run again"), std::string::npos) << out;
+  EXPECT_NE(out.find("finished: 8 complete"), std::string::npos) << out;
 }
 
 TEST(Campaign, ValidatePrintsTheSizeOrEveryMistake) {

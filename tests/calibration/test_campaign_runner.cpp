@@ -5,6 +5,8 @@
 #include <atomic>
 #include <filesystem>
 
+#include <unistd.h>
+
 #include "calibration/campaign.hpp"
 #include "db/store.hpp"
 #include "study_fixture.hpp"
@@ -16,7 +18,8 @@ namespace fs = std::filesystem;
 using testing::tiny_study;
 
 fs::path fresh_db(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "demcal_campaign_runner_test";
+  // Per process: builds in other directories may run this suite at the same time.
+  const fs::path dir = fs::temp_directory_path() / ("demcal_campaign_runner_test_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const fs::path p = dir / name;
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);

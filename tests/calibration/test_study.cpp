@@ -76,7 +76,7 @@ TEST(Study, UnknownTestListsKnownOnes) {
   s["tests"][0]["test"] = "repose";
   std::string known;
   for (const auto& t : known_tests()) known += (known.empty() ? "" : ", ") + t;
-  EXPECT_EQ(known.rfind("custom, angle_of_repose", 0), 0u);
+  EXPECT_EQ(known.rfind("custom, angle_of_repose, penetration", 0), 0u);
   EXPECT_EQ(study_errors(s), "study.json: /tests/0/test: unknown test 'repose'; known: " + known);
 }
 
