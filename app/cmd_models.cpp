@@ -24,7 +24,7 @@ int print_combinations(bool as_json) {
     std::cout << nlohmann::json{{"count", valid.size()}, {"combinations", list}}.dump(2) << '\n';
     return 0;
   }
-  std::cout << valid.size() << " valid combinations (normal tangential adhesion rolling); refused: mindlin and jkr "
+  std::cout << valid.size() << " valid combinations (normal tangential adhesion rolling); refused: mindlin, mindlin_deresiewicz and jkr "
                "with a non-Hertz normal model\n";
   for (const auto& c : valid) {
     const auto n = names(c);
