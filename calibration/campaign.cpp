@@ -39,16 +39,16 @@ class WorkerPool {
     for (int j = 0; j < jobs; ++j)
       workers_.emplace_back([this, &study, &plan, threads] {
         omp_set_num_threads(threads);
-        while (auto task = todo.pop())
+        while (auto task = tasks.pop())
           done.push({*task, run_trial(study, plan.points[task->point], threads, task->trial.seed)});
       });
   }
   // Lets every worker finish the trial it holds, then joins; also on an exception in the writer.
   ~WorkerPool() {
-    todo.close();
+    tasks.close();
     for (auto& w : workers_) w.join();
   }
-  WorkQueue<Task> todo;
+  WorkQueue<Task> tasks;
   WorkQueue<Done> done;
 
  private:
@@ -154,7 +154,7 @@ CampaignReport run_campaign(const Study& study, const CampaignOptions& opt) {
         const auto idx = point_index.find(trial->point_id);
         if (idx == point_index.end())
           throw InputError(store.path() + ": trial " + std::to_string(trial->id) + " belongs to no point of this study");
-        pool.todo.push({*trial, idx->second});
+        pool.tasks.push({*trial, idx->second});
         ++in_flight;
       }
       if (in_flight == 0) break;
