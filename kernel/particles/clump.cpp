@@ -54,16 +54,27 @@ Vec3 ClumpStore::angular_velocity(int c) const {
   return R * (R.transpose() * angular_momentum[c]).cwiseQuotient(inertia[c]);
 }
 
+Mat3 principal_axes(const MassProperties& mp) {
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(mp.inertia);
+  Mat3 axes = eig.eigenvectors();  // columns: principal axes in the shape frame
+  if (axes.determinant() < 0) axes.col(2) *= -1.0;
+  return axes;
+}
+
 int add_clump(ClumpStore& clumps, ParticleStore& particles, const ClumpShape& shape, const Vec3& position,
               const Eigen::Quaterniond& orientation, const Vec3& velocity, const Vec3& angular_velocity,
               double density, int material) {
   const MassProperties mp = mass_properties(shape);
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(mp.inertia);
-  Mat3 axes = eig.eigenvectors();  // columns: principal axes in the shape frame
-  if (axes.determinant() < 0) axes.col(2) *= -1.0;
+  return add_clump(clumps, particles, shape, mp, principal_axes(mp), position, orientation, velocity,
+                   angular_velocity, density, material);
+}
+
+int add_clump(ClumpStore& clumps, ParticleStore& particles, const ClumpShape& shape, const MassProperties& mp,
+              const Mat3& axes, const Vec3& position, const Eigen::Quaterniond& orientation, const Vec3& velocity,
+              const Vec3& angular_velocity, double density, int material) {
   const int c = clumps.size();
   const double mass = density * mp.volume;
-  const Vec3 inertia = density * eig.eigenvalues();
+  const Vec3 inertia = density * (axes.transpose() * mp.inertia * axes).diagonal();
   const Eigen::Quaterniond q = (orientation * Eigen::Quaterniond(axes)).normalized();
   clumps.position.push_back(position);
   clumps.velocity.push_back(velocity);

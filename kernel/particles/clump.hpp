@@ -54,6 +54,15 @@ int add_clump(ClumpStore& clumps, ParticleStore& particles, const ClumpShape& sh
               const Eigen::Quaterniond& orientation, const Vec3& velocity, const Vec3& angular_velocity,
               double density, int material);
 
+// The principal axes of `mp` as the columns of a proper rotation (shape frame -> principal frame).
+Mat3 principal_axes(const MassProperties& mp);
+
+// As above with the mass properties and principal axes already known: beds add thousands of clumps of
+// a few templates, and mass_properties costs a 160^3 grid walk per call.
+int add_clump(ClumpStore& clumps, ParticleStore& particles, const ClumpShape& shape, const MassProperties& mp,
+              const Mat3& axes, const Vec3& position, const Eigen::Quaterniond& orientation, const Vec3& velocity,
+              const Vec3& angular_velocity, double density, int material);
+
 // Members' positions, velocities and spins from their clumps' state.
 void place_members(const ClumpStore& clumps, ParticleStore& particles);
 // Sums the members' forces and torques (about the centroid) into their clumps.

@@ -1,6 +1,8 @@
 #include "kernel/scenes/bed.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +11,9 @@
 #include <sstream>
 
 #include "kernel/common/input_error.hpp"
+#include "kernel/scenes/bed_bodies.hpp"
+#include "kernel/scenes/bed_cache.hpp"
+#include "kernel/scenes/bed_compaction.hpp"
 
 namespace demcal {
 
@@ -39,105 +44,46 @@ std::string hex16(std::uint64_t h) {
   return buf;
 }
 
-// Mean volume of a sphere whose radius is uniform in [lo, hi]: 4/3 pi E[r^3].
-double mean_sphere_volume(double lo, double hi) {
-  const double r3 = hi > lo ? (std::pow(hi, 4) - std::pow(lo, 4)) / (4.0 * (hi - lo)) : lo * lo * lo;
-  return 4.0 / 3.0 * M_PI * r3;
-}
-
-int target_count(const BedSpec& spec) {
-  if (spec.particles.count > 0) return spec.particles.count;
-  constexpr double packing = 0.6;  // random packing of settled frictional spheres, for sizing only
-  const double v = mean_sphere_volume(spec.particles.r_lo, spec.particles.r_hi);
-  return std::max(1, int(std::lround(packing * spec.region.footprint_area() * spec.particles.fill_height / v)));
-}
-
-// Jittered-lattice insertion (see bed.hpp). Returns centres and radii in insertion order.
-void insert_spheres(const BedSpec& spec, std::vector<Vec3>& x, std::vector<double>& r) {
-  const BedParticles& p = spec.particles;
-  const BedRegion& g = spec.region;
-  const int n = target_count(spec);
-  const double cell = 2.0 * p.r_hi * 1.05;
-  const int nx = int((g.hi.x() - g.lo.x()) / cell), ny = int((g.hi.y() - g.lo.y()) / cell);
-  if (nx < 1 || ny < 1) throw InputError("bed region is narrower than one particle cell (" + std::to_string(cell) + " m)");
-  const double x0 = g.lo.x() + 0.5 * (g.hi.x() - g.lo.x() - nx * cell);
-  const double y0 = g.lo.y() + 0.5 * (g.hi.y() - g.lo.y() - ny * cell);
-  std::mt19937_64 rng(spec.seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  int layers_without_room = 0;
-  for (int iz = 0; int(x.size()) < n; ++iz) {
-    const size_t before = x.size();
-    for (int iy = 0; iy < ny && int(x.size()) < n; ++iy)
-      for (int ix = 0; ix < nx && int(x.size()) < n; ++ix) {
-        const double rad = p.r_lo + (p.r_hi - p.r_lo) * unit(rng);
-        const double play = 0.5 * cell - rad;  // the centre may move this far within its cell
-        const Vec3 c(x0 + (ix + 0.5) * cell + play * (2.0 * unit(rng) - 1.0),
-                     y0 + (iy + 0.5) * cell + play * (2.0 * unit(rng) - 1.0),
-                     g.lo.z() + (iz + 0.5) * cell + play * (2.0 * unit(rng) - 1.0));
-        if (g.clip_radius > 0.0 && std::hypot(c.x() - g.clip_axis.x(), c.y() - g.clip_axis.y()) > g.clip_radius - 1.02 * rad)
-          continue;
-        x.push_back(c);
-        r.push_back(rad);
-      }
-    if (x.size() == before && ++layers_without_room > 2) throw InputError("bed region holds no particle cell");
-  }
-}
-
-// Potential energy above the floor and kinetic energy of the mobile spheres [J].
-void energies(const System& s, int first_mobile, double floor_z, double& ke, double& pe) {
+// Potential energy above the floor and kinetic energy of the mobile bodies [J]; a clump counts as one
+// rigid body (its members' velocities are not independent).
+void energies(const System& s, int first_mobile, int first_clump, double floor_z, double& ke, double& pe) {
   const ParticleStore& P = s.particles;
   const double g = -s.settings.gravity.z();
   ke = pe = 0.0;
   for (int i = 0; i < P.size(); ++i) {
-    if (P.id[i] < first_mobile || P.fixed[i]) continue;
+    if (P.id[i] < first_mobile || P.fixed[i] || P.body[i] >= 0) continue;
     ke += 0.5 * P.mass[i] * P.velocity.col(i).squaredNorm() + 0.5 * P.inertia[i] * P.angular_velocity.col(i).squaredNorm();
     pe += P.mass[i] * g * (P.position(2, i) - floor_z);
   }
-}
-
-System with_spheres(const System& base, const BedSpec& spec, const std::vector<Vec3>& x, const std::vector<double>& r) {
-  System s = base;
-  const double density = s.materials.material(spec.particles.material).density;
-  for (size_t k = 0; k < x.size(); ++k)
-    s.particles.add_sphere(x[k], Vec3::Zero(), Vec3::Zero(), r[k], density, spec.particles.material, false);
-  return s;
-}
-
-bool load_cache(const std::string& file, const std::string& key, std::vector<Vec3>& x, std::vector<double>& r) {
-  std::ifstream in(file);
-  if (!in) return false;
-  std::string magic, version, word, stored_key;
-  long n = -1;
-  in >> magic >> version >> word >> stored_key >> word >> n;
-  if (!in || magic != "demcal-bed" || version != "1" || stored_key != key || n < 0) return false;
-  x.resize(n);
-  r.resize(n);
-  for (long k = 0; k < n; ++k) in >> x[k].x() >> x[k].y() >> x[k].z() >> r[k];
-  return bool(in);
-}
-
-// Written to a temporary name and renamed, so concurrent trials never read half a file.
-void store_cache(const std::string& file, const std::string& key, const std::vector<Vec3>& x, const std::vector<double>& r) {
-  std::error_code ec;
-  fs::create_directories(fs::path(file).parent_path(), ec);
-  const std::string tmp = file + ".tmp" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
-  {
-    std::ofstream out(tmp);
-    if (!out) return;  // a read-only cache folder only costs the reuse
-    out.precision(17);
-    out << "demcal-bed 1\nkey " << key << "\nparticles " << x.size() << '\n';
-    for (size_t k = 0; k < x.size(); ++k) out << x[k].x() << ' ' << x[k].y() << ' ' << x[k].z() << ' ' << r[k] << '\n';
-    if (!out) return;
+  const ClumpStore& C = s.clumps;
+  for (int c = first_clump; c < C.size(); ++c) {
+    ke += 0.5 * C.mass[c] * C.velocity[c].squaredNorm() + C.rotational_energy(c);
+    pe += C.mass[c] * g * (C.position[c].z() - floor_z);
   }
-  fs::rename(tmp, file, ec);
-  if (ec) fs::remove(tmp, ec);
+}
+
+// Runs until the kinetic energy falls below ke_fraction of the potential (checked every check_every
+// once the simulated time passes `wait`) or the settle time is used up. True when settled.
+bool settle(Simulation& sim, const BedSpec& spec, int first_mobile, int first_clump, double wait) {
+  const double dt = sim.system().settings.time_step;
+  const std::int64_t check = std::max<std::int64_t>(1, std::llround(spec.settle.check_every / dt));
+  const std::int64_t max_steps = sim.system().step + std::llround(std::ceil(spec.settle.max_time / dt));
+  while (sim.system().step < max_steps) {
+    sim.run(std::min(check, max_steps - sim.system().step));
+    if (!sim.status().stable) return false;
+    if (sim.system().time < wait) continue;
+    double ke = 0.0, pe = 0.0;
+    energies(sim.system(), first_mobile, first_clump, spec.region.floor_z(), ke, pe);
+    if (ke < spec.settle.ke_fraction * pe) return true;
+  }
+  return false;
 }
 
 }  // namespace
 
 std::string bed_key(const System& base, const BedSpec& spec) {
   json f;
-  f["format"] = 1;
+  f["format"] = 2;
   const MaterialTable& m = base.materials;
   for (int a = 0; a < m.size(); ++a) {
     const Material& mat = m.material(a);
@@ -177,7 +123,11 @@ std::string bed_key(const System& base, const BedSpec& spec) {
     f["base_particles"] = {P.size(), hex16(fnv1a64(o.str()))};
   }
   const BedParticles& p = spec.particles;
-  f["particles"] = {p.material, p.r_lo, p.r_hi, p.count, p.fill_height};
+  f["particles"] = {p.material, p.count, p.fill_height};
+  for (const SizeFraction& z : p.size_list()) f["sizes"].push_back({z.r_lo, z.r_hi, z.mass_fraction});
+  for (const ShapeFraction& z : p.shape_list()) f["shapes"].push_back({z.shape, z.fraction});
+  const CompactionSpec& c = spec.compaction;
+  if (c.bulk_density > 0.0) f["compaction"] = {c.bulk_density, c.speed, c.max_pressure, c.lid_material};
   const BedRegion& g = spec.region;
   f["region"] = {vec_json(g.lo), vec_json(g.hi), g.clip_radius, vec_json(g.clip_axis)};
   f["settle"] = {spec.settle.ke_fraction, spec.settle.max_time, spec.settle.check_every};
@@ -186,11 +136,9 @@ std::string bed_key(const System& base, const BedSpec& spec) {
 }
 
 double inserted_height(const BedSpec& spec) {
-  std::vector<Vec3> x;
-  std::vector<double> r;
-  insert_spheres(spec, x, r);
+  const std::vector<BodyTemplate> templates = body_templates(spec.particles);
   double top = spec.region.floor_z();
-  for (size_t k = 0; k < x.size(); ++k) top = std::max(top, x[k].z() + r[k]);
+  for (const BedBody& b : insert_bodies(spec, templates)) top = std::max(top, body_top(b, templates));
   return top - spec.region.floor_z();
 }
 
@@ -198,11 +146,17 @@ BedMetrics measure_bed(const System& s, int first_mobile, const BedRegion& regio
   BedMetrics m;
   const ParticleStore& P = s.particles;
   double r_sum = 0.0, volume = 0.0, mass = 0.0;
+  std::vector<char> clump_seen(size_t(s.clumps.size()), 0);
   for (int i = 0; i < P.size(); ++i) {
     if (P.id[i] < first_mobile) continue;
     ++m.particles;
+    if (P.body[i] < 0) ++m.bodies;
+    else if (!clump_seen[P.body[i]]) {
+      clump_seen[P.body[i]] = 1;
+      ++m.bodies;
+    }
     r_sum += P.radius[i];
-    volume += 4.0 / 3.0 * M_PI * std::pow(P.radius[i], 3);
+    volume += P.mass[i] / s.materials.material(P.material[i]).density;
     mass += P.mass[i];
   }
   if (m.particles == 0) return m;
@@ -251,84 +205,176 @@ Bed prepare_bed(const System& base, const BedSpec& spec) {
   const auto start = std::chrono::steady_clock::now();
   Bed bed;
   bed.first_mobile = base.particles.size();
+  const int first_clump = base.clumps.size();
   bed.key = bed_key(base, spec);
   if (!spec.cache_dir.empty()) bed.cache_file = (fs::path(spec.cache_dir) / (bed.key + ".bed")).string();
-  std::vector<Vec3> x;
-  std::vector<double> r;
-  if (!bed.cache_file.empty() && load_cache(bed.cache_file, bed.key, x, r)) {
+  const std::vector<BodyTemplate> templates = body_templates(spec.particles);
+  std::vector<BedBody> bodies;
+  const auto finish = [&] {
+    bed.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return bed;
+  };
+  if (!bed.cache_file.empty() && load_bed_cache(bed.cache_file, bed.key, bodies, bed.compaction)) {
     bed.from_cache = true;
     bed.settled = true;
   } else {
-    x.clear();
-    r.clear();
-    insert_spheres(spec, x, r);
-    const double top = [&] {
-      double t = spec.region.floor_z();
-      for (size_t k = 0; k < x.size(); ++k) t = std::max(t, x[k].z() + r[k]);
-      return t;
-    }();
-    Simulation sim(with_spheres(base, spec, x, r));
-    const double dt = sim.system().settings.time_step;
+    bodies = insert_bodies(spec, templates);
+    double top = spec.region.floor_z();
+    for (const BedBody& b : bodies) top = std::max(top, body_top(b, templates));
     const double g = std::max(1e-12, -base.settings.gravity.z());
     const double t_fall = std::sqrt(2.0 * (top - spec.region.floor_z()) / g);
-    const std::int64_t check = std::max<std::int64_t>(1, std::llround(spec.settle.check_every / dt));
-    const std::int64_t max_steps = std::llround(std::ceil(spec.settle.max_time / dt));
-    while (sim.system().step < max_steps) {
-      sim.run(std::min(check, max_steps - sim.system().step));
-      if (!sim.status().stable) break;
-      if (sim.system().time < t_fall) continue;
-      double ke = 0.0, pe = 0.0;
-      energies(sim.system(), bed.first_mobile, spec.region.floor_z(), ke, pe);
-      if (ke < spec.settle.ke_fraction * pe) {
-        bed.settled = true;
-        break;
+    auto sim = std::make_unique<Simulation>(with_bodies(base, spec, templates, bodies));
+    bed.settled = settle(*sim, spec, bed.first_mobile, first_clump, t_fall);
+    bed.status = sim->status();
+    bed.settle_time = sim->system().time;
+    bed.settle_steps = sim->system().step;
+    if (bed.status.stable && spec.compaction.bulk_density > 0.0) {
+      System released = compact_bed(sim->system(), spec, bed.first_mobile, bed.compaction, bed.status);
+      bed.settle_steps += bed.compaction.steps;
+      if (bed.status.stable) {
+        sim = std::make_unique<Simulation>(std::move(released));
+        bed.settled = settle(*sim, spec, bed.first_mobile, first_clump, 0.0);
+        bed.status = sim->status();
+        bed.settle_time += sim->system().time;
+        bed.settle_steps += sim->system().step;
       }
     }
-    bed.status = sim.status();
-    bed.settle_time = sim.system().time;
-    bed.settle_steps = sim.system().step;
     if (!bed.status.stable) {
       bed.system = base;
-      bed.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      return bed;
+      return finish();
     }
-    const ParticleStore& P = sim.system().particles;
-    for (int k = 0; k < P.size(); ++k) {
-      const int id = P.id[k];
-      if (id < bed.first_mobile) continue;
-      x[id - bed.first_mobile] = P.position.col(k);
-      r[id - bed.first_mobile] = P.radius[k];
-    }
-    if (bed.settled && !bed.cache_file.empty()) store_cache(bed.cache_file, bed.key, x, r);
+    read_back_bodies(sim->system(), bed.first_mobile, first_clump, templates, bodies);
+    if (bed.settled && !bed.cache_file.empty()) store_bed_cache(bed.cache_file, bed.key, bodies, bed.compaction);
   }
-  bed.system = with_spheres(base, spec, x, r);
+  bed.system = with_bodies(base, spec, templates, bodies);
   bed.metrics = measure_bed(bed.system, bed.first_mobile, spec.region);
-  bed.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return bed;
+  return finish();
 }
+
+std::vector<SizeFraction> BedParticles::size_list() const {
+  return sizes.empty() ? std::vector<SizeFraction>{{r_lo, r_hi, 1.0}} : sizes;
+}
+
+std::vector<ShapeFraction> BedParticles::shape_list() const {
+  return shapes.empty() ? std::vector<ShapeFraction>{{"sphere", 1.0}} : shapes;
+}
+
+double BedParticles::mean_diameter() const {
+  if (sizes.empty()) return r_lo + r_hi;
+  // Number probabilities as in the insertion draw: mass fraction / mean r^3.
+  double sum_w = 0.0, sum_d = 0.0;
+  for (const SizeFraction& f : sizes) {
+    const double r3 = f.r_hi > f.r_lo ? (std::pow(f.r_hi, 4) - std::pow(f.r_lo, 4)) / (4.0 * (f.r_hi - f.r_lo)) : std::pow(f.r_lo, 3);
+    const double w = f.mass_fraction / r3;
+    sum_w += w;
+    sum_d += w * (f.r_lo + f.r_hi);
+  }
+  return sum_d / sum_w;
+}
+
+bool BedParticles::has_clumps() const {
+  for (const ShapeFraction& f : shapes)
+    if (f.shape != "sphere") return true;
+  return false;
+}
+
+namespace {
+
+SizeFraction read_size(JsonReader& rd, const json& obj, const std::string& path) {
+  SizeFraction f;
+  if (obj.contains("radius") == obj.contains("radius_range")) {
+    rd.error(path, "give either 'radius' [m] or 'radius_range' [lo, hi] [m]");
+  } else if (obj.contains("radius")) {
+    f.r_lo = f.r_hi = rd.positive(obj, path, "radius", 0.001);
+  } else {
+    const json& rr = obj["radius_range"];
+    if (!rr.is_array() || rr.size() != 2 || !rr[0].is_number() || !rr[1].is_number() || !(rr[0].get<double>() > 0.0) ||
+        rr[1].get<double>() < rr[0].get<double>())
+      rd.error(path + "/radius_range", "expected [lo, hi] with 0 < lo <= hi [m], got " + rr.dump());
+    else {
+      f.r_lo = rr[0].get<double>();
+      f.r_hi = rr[1].get<double>();
+    }
+  }
+  return f;
+}
+
+std::string read_shape(JsonReader& rd, const json& obj, const std::string& path) {
+  const std::string name = rd.string(obj, path, "shape").value_or("sphere");
+  if (name == "sphere") return name;
+  const auto& known = clump_template_names();
+  if (std::find(known.begin(), known.end(), name) == known.end()) {
+    std::string list = "sphere";
+    for (const std::string& k : known) list += ", " + k;
+    rd.error(path + "/shape", "unknown shape '" + name + "'; known: " + list);
+    return "sphere";
+  }
+  return name;
+}
+
+}  // namespace
 
 BedSpec read_bed_spec(JsonReader& rd, const json& root, const MaterialTable& materials) {
   BedSpec spec;
   if (const json* p = rd.member(root, "", "particles", json::value_t::object, true)) {
-    rd.known_keys(*p, "/particles", {"material", "radius", "radius_range", "count", "fill_height"});
+    rd.known_keys(*p, "/particles",
+                  {"material", "radius", "radius_range", "fractions", "shape", "shapes", "count", "fill_height"});
     if (!p->contains("material") && materials.size() == 1) {
       spec.particles.material = 0;
     } else if (const auto name = rd.string(*p, "/particles", "material")) {
       spec.particles.material = materials.find(*name);
       if (spec.particles.material < 0) rd.error("/particles/material", "unknown material '" + *name + "'");
     }
-    if (p->contains("radius") == p->contains("radius_range")) {
-      rd.error("/particles", "give either 'radius' [m] or 'radius_range' [lo, hi] [m]");
-    } else if (p->contains("radius")) {
-      spec.particles.r_lo = spec.particles.r_hi = rd.positive(*p, "/particles", "radius", 0.001);
+    const int size_keys = int(p->contains("radius")) + int(p->contains("radius_range")) + int(p->contains("fractions"));
+    if (size_keys != 1) {
+      rd.error("/particles", "give one of 'radius' [m], 'radius_range' [lo, hi] [m] or 'fractions' [{\"radius\" | "
+                             "\"radius_range\", \"mass_fraction\"}, ...]");
+    } else if (p->contains("fractions")) {
+      const json& list = (*p)["fractions"];
+      if (!list.is_array() || list.empty())
+        rd.error("/particles/fractions", "expected a non-empty array of size fractions, got " + list.dump());
+      else
+        for (size_t k = 0; k < list.size(); ++k) {
+          const std::string path = "/particles/fractions/" + std::to_string(k);
+          if (!list[k].is_object()) {
+            rd.error(path, "expected {\"radius\" | \"radius_range\", \"mass_fraction\"}, got " + list[k].dump());
+            continue;
+          }
+          rd.known_keys(list[k], path, {"radius", "radius_range", "mass_fraction"});
+          SizeFraction f = read_size(rd, list[k], path);
+          f.mass_fraction = rd.positive(list[k], path, "mass_fraction", 1.0);
+          spec.particles.sizes.push_back(f);
+        }
     } else {
-      const json& rr = (*p)["radius_range"];
-      if (!rr.is_array() || rr.size() != 2 || !rr[0].is_number() || !rr[1].is_number() || !(rr[0].get<double>() > 0.0) ||
-          rr[1].get<double>() < rr[0].get<double>())
-        rd.error("/particles/radius_range", "expected [lo, hi] with 0 < lo <= hi [m], got " + rr.dump());
-      else {
-        spec.particles.r_lo = rr[0].get<double>();
-        spec.particles.r_hi = rr[1].get<double>();
+      spec.particles.sizes.push_back(read_size(rd, *p, "/particles"));
+    }
+    if (p->contains("shape") && p->contains("shapes")) rd.error("/particles", "give either 'shape' or 'shapes', not both");
+    if (p->contains("shapes")) {
+      const json& list = (*p)["shapes"];
+      if (!list.is_array() || list.empty())
+        rd.error("/particles/shapes", "expected a non-empty array of {\"shape\", \"fraction\"}, got " + list.dump());
+      else
+        for (size_t k = 0; k < list.size(); ++k) {
+          const std::string path = "/particles/shapes/" + std::to_string(k);
+          if (!list[k].is_object()) {
+            rd.error(path, "expected {\"shape\", \"fraction\"}, got " + list[k].dump());
+            continue;
+          }
+          rd.known_keys(list[k], path, {"shape", "fraction"});
+          ShapeFraction f;
+          f.shape = read_shape(rd, list[k], path);
+          f.fraction = rd.positive(list[k], path, "fraction", 1.0);
+          spec.particles.shapes.push_back(f);
+        }
+    } else {
+      spec.particles.shapes.push_back({p->contains("shape") ? read_shape(rd, *p, "/particles") : "sphere", 1.0});
+    }
+    if (!spec.particles.sizes.empty()) {
+      spec.particles.r_lo = spec.particles.sizes[0].r_lo;
+      spec.particles.r_hi = spec.particles.sizes[0].r_hi;
+      for (const SizeFraction& f : spec.particles.sizes) {
+        spec.particles.r_lo = std::min(spec.particles.r_lo, f.r_lo);
+        spec.particles.r_hi = std::max(spec.particles.r_hi, f.r_hi);
       }
     }
     if (p->contains("count") && p->contains("fill_height"))
@@ -342,6 +388,24 @@ BedSpec read_bed_spec(JsonReader& rd, const json& root, const MaterialTable& mat
     spec.settle.ke_fraction = rd.positive(*s, "/settle", "ke_fraction", spec.settle.ke_fraction);
     spec.settle.max_time = rd.positive(*s, "/settle", "max_time", spec.settle.max_time);
     spec.settle.check_every = rd.positive(*s, "/settle", "check_every", spec.settle.check_every);
+  }
+  if (const json* c = rd.member(root, "", "compact", json::value_t::object, false)) {
+    rd.known_keys(*c, "/compact", {"bulk_density", "speed", "max_pressure", "lid_material"});
+    CompactionSpec& k = spec.compaction;
+    k.bulk_density = rd.positive(*c, "/compact", "bulk_density", 0.0);
+    k.speed = rd.positive(*c, "/compact", "speed", k.speed);
+    k.max_pressure = rd.positive(*c, "/compact", "max_pressure", k.max_pressure);
+    if (const auto name = rd.string(*c, "/compact", "lid_material", "")) {
+      if (!name->empty()) {
+        k.lid_material = materials.find(*name);
+        if (k.lid_material < 0) rd.error("/compact/lid_material", "unknown material '" + *name + "'");
+      }
+    }
+    if (!c->contains("bulk_density")) rd.error("/compact", "expected 'bulk_density' [kg/m^3], the target of the lid");
+    const int lid = k.lid_material >= 0 ? k.lid_material : spec.particles.material;
+    if (k.lid_material >= 0 && spec.particles.material >= 0 && !materials.has_interaction(spec.particles.material, lid))
+      rd.error("/compact/lid_material", "no interaction between '" + materials.material(spec.particles.material).name +
+                                           "' and '" + materials.material(lid).name + "'; add one to /interactions");
   }
   if (root.contains("cache")) {
     const json& c = root["cache"];

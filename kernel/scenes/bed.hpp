@@ -1,23 +1,34 @@
 #pragma once
-// Bed preparation shared by the virtual tests: spheres of one material inserted without overlap into a
-// region of a container, settled under gravity, measured (bulk density, porosity) and cached on disk.
+// Bed preparation shared by the virtual tests: spheres or multi-sphere clumps of one material inserted
+// without overlap into a region of a container, settled under gravity, optionally compacted by a lid,
+// measured (bulk density, porosity) and cached on disk.
 //
-// Insertion: a cubic lattice of cells with side 2 r_max (1 + gap) filling the region from the bottom
-// up; each cell gets one sphere with a radius drawn uniformly from [r_lo, r_hi] and its centre jittered
-// inside the cell, so no two spheres overlap whatever the draw. All draws come from one mt19937_64
-// seeded with `seed`, so a seed fixes the bed.
+// Sizes: one radius, a uniform radius range, or size fractions (each a radius or a range with its mass
+// fraction, as a sieve analysis gives them); the draw per body picks a fraction with probability
+// proportional to mass fraction / mean body volume, so the bed's mass splits as stated.
+// Shapes: spheres, or clump templates (kernel/particles/clump.hpp: single, triangle3, chain4) with number
+// fractions; a clump's radius is its member radius, its orientation uniformly random.
+// Insertion: a cubic lattice of cells with side 2 R_max (1 + gap), R_max the largest body's bounding
+// radius, filling the region from the bottom up; each cell gets one body with its centre jittered inside
+// the cell, so no two bodies overlap whatever the draw. All draws come from one mt19937_64 seeded with
+// `seed`, so a seed fixes the bed.
 // Settling: run until the kinetic energy is below `ke_fraction` of the bed's potential energy above the
 // floor (sum m g (z - floor_z)), checked every `check_every` seconds after the free-fall time of the
 // inserted column, or until `max_time`. A bed that hits max_time is kept but reported as not settled.
+// Compaction (optional, bed_compaction.cpp): a flat lid comes down at `speed` until the bulk density
+// under it reaches the target or its pressure reaches `max_pressure`; the lid is then removed and the
+// bed settles again, so what is reported is the density after spring-back.
 // Cache: `<cache_dir>/<key>.bed`, key = FNV-1a 64 of a canonical JSON dump of everything that shaped
 // the bed (materials, interactions, model, gravity, time step, container walls, fixed particles,
-// particle spec, region, seed, settle criteria). Both the fresh and the cached path rebuild the returned
-// System from the stored positions and radii (velocities zero, no contact history), so a cache hit is
-// bit-identical to a miss.
+// particle spec, region, seed, settle and compaction criteria). Both the fresh and the cached path
+// rebuild the returned System from the stored body records (velocities zero, no contact history), so a
+// cache hit is bit-identical to a miss.
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "kernel/json/json_reader.hpp"
@@ -25,14 +36,30 @@
 
 namespace demcal {
 
-struct BedParticles {
-  int material = 0;
-  double r_lo = 0.0, r_hi = 0.0;  // [m]; equal for a monodisperse bed
-  int count = 0;                  // spheres to insert; 0: from fill_height
-  double fill_height = 0.0;       // [m] settled height aimed at, assuming a packing fraction of 0.6
-  double mean_diameter() const { return r_lo + r_hi; }
+struct SizeFraction {
+  double r_lo = 0.0, r_hi = 0.0;  // [m]; equal for one size
+  double mass_fraction = 1.0;     // of the bed's mass; fractions are normalised to sum to 1
 };
 
+struct ShapeFraction {
+  std::string shape = "sphere";  // "sphere" or a clump template name
+  double fraction = 1.0;         // of the bodies, by number; normalised to sum to 1
+};
+
+struct BedParticles {
+  int material = 0;
+  double r_lo = 0.0, r_hi = 0.0;  // [m]: smallest and largest (member) radius over all fractions
+  std::vector<SizeFraction> sizes;   // empty: one fraction [r_lo, r_hi]
+  std::vector<ShapeFraction> shapes; // empty: spheres
+  int count = 0;                  // bodies to insert; 0: from fill_height
+  double fill_height = 0.0;       // [m] settled height aimed at, assuming a packing fraction of 0.6
+  // Mean (member) sphere diameter by number over the size fractions [m]: the length scale scenes size
+  // their containers and sampling intervals by.
+  double mean_diameter() const;
+  bool has_clumps() const;
+  std::vector<SizeFraction> size_list() const;    // `sizes`, or the one fraction [r_lo, r_hi]
+  std::vector<ShapeFraction> shape_list() const;  // `shapes`, or spheres
+};
 // Insertion region: a box, optionally clipped to a vertical cylinder (for cylindrical containers).
 struct BedRegion {
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // [m]; hi.z caps the lattice only when count is given
@@ -48,10 +75,27 @@ struct SettleCriteria {
   double check_every = 0.01;  // [s] simulated
 };
 
+// A lid pressing the settled bed to a target bulk density [kg/m^3] (seed 001: 1200 kg/m^3).
+struct CompactionSpec {
+  double bulk_density = 0.0;   // target; 0: no compaction
+  double speed = 0.05;         // of the lid [m/s]
+  double max_pressure = 50e3;  // [Pa]: the lid stops here whether or not the target is reached
+  int lid_material = -1;       // -1: the bed's own material
+};
+
+struct CompactionResult {
+  bool done = false;            // compaction was asked for and ran
+  bool target_reached = false;  // under the lid, before release
+  double lid_density = 0.0;     // bulk density under the lid when it stopped [kg/m^3]
+  double lid_pressure = 0.0;    // [Pa] when it stopped
+  std::int64_t steps = 0;
+};
+
 struct BedSpec {
   BedParticles particles;
   BedRegion region;
   SettleCriteria settle;
+  CompactionSpec compaction;
   std::uint64_t seed = 1;
   std::string cache_dir = ".demcal-cache/beds";  // empty: no cache
 };
@@ -60,7 +104,17 @@ struct BedMetrics {
   double surface_height = 0.0;  // [m], mean over footprint columns of the highest sphere top
   double bulk_density = 0.0;    // [kg/m^3], sphere mass over footprint area x (surface - floor)
   double porosity = 0.0;        // 1 - sphere volume / that bulk volume
-  int particles = 0;            // mobile spheres
+  int particles = 0;            // mobile spheres (clump members counted one by one)
+  int bodies = 0;               // mobile spheres and clumps
+};
+
+// One inserted body as stored in the cache: a sphere (shape -1) or a clump of shape template `shape`
+// (index into BedParticles::shapes) with member radius `radius` and shape-frame orientation.
+struct BedBody {
+  Vec3 position = Vec3::Zero();  // sphere centre or clump centroid [m]
+  double radius = 0.0;           // [m]
+  int shape = -1;
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 };
 
 struct Bed {
@@ -75,11 +129,15 @@ struct Bed {
   std::int64_t settle_steps = 0;
   double wall_seconds = 0.0;   // preparation wall time
   RunStatus status;            // unstable settling is reported here, with the bed left empty
+  CompactionResult compaction;
 };
 
 // Reads `particles`, `seed`, `settle` and `cache` of a scene file. The region is the scene's to set.
-// Recognised: "particles": {"material", "radius" | "radius_range": [lo, hi], "count" | "fill_height"},
-// "seed", "settle": {"ke_fraction", "max_time", "check_every"}, "cache": {"dir"} or false.
+// Recognised: "particles": {"material", "radius" | "radius_range": [lo, hi] | "fractions": [{"radius" |
+// "radius_range", "mass_fraction"}, ...], "shape": "sphere" | TEMPLATE | "shapes": [{"shape",
+// "fraction"}, ...], "count" | "fill_height"}, "seed", "settle": {"ke_fraction", "max_time",
+// "check_every"}, "compact": {"bulk_density", "speed", "max_pressure", "lid_material"},
+// "cache": {"dir"} or false.
 BedSpec read_bed_spec(JsonReader& r, const nlohmann::json& root, const MaterialTable& materials);
 
 // The cache key of a bed built on `base` (which holds materials, model, settings incl. time step,
@@ -93,7 +151,8 @@ Bed prepare_bed(const System& base, const BedSpec& spec);
 // must reach this high, or spheres spill over the open top while the column collapses.
 double inserted_height(const BedSpec& spec);
 
-// Bulk density and porosity of the spheres with ids >= first_mobile, see BedMetrics.
+// Bulk density and porosity of the particles with ids >= first_mobile, see BedMetrics. Solid volume is
+// mass / density, so overlapping clump members count once.
 BedMetrics measure_bed(const System& s, int first_mobile, const BedRegion& region);
 
 std::uint64_t fnv1a64(const std::string& bytes);

@@ -111,6 +111,12 @@ json bed_json(const Bed& bed) {
             {"settle_steps", bed.settle_steps},
             {"wall_seconds", bed.wall_seconds},
             {"key", bed.key}};
+  j["bodies"] = bed.metrics.bodies;
+  if (bed.compaction.done)
+    j["compaction"] = {{"target_reached", bed.compaction.target_reached},
+                       {"lid_density", bed.compaction.lid_density},
+                       {"lid_pressure", bed.compaction.lid_pressure},
+                       {"steps", bed.compaction.steps}};
   if (!bed.cache_file.empty()) j["cache_file"] = bed.cache_file;
   return j;
 }

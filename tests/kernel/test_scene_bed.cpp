@@ -1,10 +1,15 @@
 // Bed preparation: deterministic by seed, cached on disk and reused bit for bit, and any parameter
-// that shapes the bed changes the cache key.
+// that shapes the bed changes the cache key; size fractions split the mass as stated; clump beds settle
+// and cache like sphere beds; a compaction lid raises the bulk density; bad particle specs are named.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
+#include "kernel/json/json_reader.hpp"
+
 #include "kernel/scenes/bed.hpp"
+#include "kernel/scenes/bed_bodies.hpp"
 #include "kernel/scenes/scene_parts.hpp"
 #include "kernel_test_support.hpp"
 
@@ -120,6 +125,123 @@ TEST(Bed, ChangedParameterMissesCache) {
   EXPECT_FALSE(changed.from_cache);
   EXPECT_NE(changed.key, key);
   EXPECT_TRUE(prepare_bed(base, spec(dir)).from_cache);
+}
+
+TEST(Bed, SizeFractionsSplitTheMassAsStated) {
+  // Insertion only (no settling): 2000 bodies, 30 % of the mass in r = 2 mm and 70 % in r = 4 mm, so by
+  // number p_small = (0.3/8) / (0.3/8 + 0.7/64) = 0.774. The sampled mass fraction of the small size has
+  // a binomial spread of about 0.012 at this count; 0.04 is over three of those.
+  BedSpec b = spec("");
+  b.particles.sizes = {{0.002, 0.002, 0.3}, {0.004, 0.004, 0.7}};
+  b.particles.r_lo = 0.002;
+  b.particles.r_hi = 0.004;
+  b.particles.count = 2000;
+  b.region.hi = Vec3(0.2, 0.2, 1.0);
+  const auto templates = body_templates(b.particles);
+  const std::vector<BedBody> bodies = insert_bodies(b, templates);
+  ASSERT_EQ(bodies.size(), 2000u);
+  double small = 0.0, total = 0.0;
+  for (const BedBody& body : bodies) {
+    const double m = std::pow(body.radius, 3);
+    total += m;
+    if (body.radius < 0.003) small += m;
+  }
+  EXPECT_NEAR(small / total, 0.3, 0.04);
+  // Number-weighted mean diameter: 2 (0.774 x 2 mm + 0.226 x 4 mm) = 4.90 mm.
+  const double p_small = (0.3 / 8.0) / (0.3 / 8.0 + 0.7 / 64.0);
+  EXPECT_NEAR(b.particles.mean_diameter(), 2.0 * (p_small * 0.002 + (1.0 - p_small) * 0.004), 1e-12);
+}
+
+TEST(Bed, ClumpBedSettlesAndIsCachedBitForBit) {
+  const std::string dir = fresh_dir("clumps");
+  const System base = box_base(0.5);
+  BedSpec b = spec(dir);
+  b.particles.r_lo = b.particles.r_hi = 0.003;
+  b.particles.shapes = {{"chain4", 1.0}, {"triangle3", 1.0}, {"sphere", 1.0}};
+  b.particles.count = 60;
+  const Bed first = prepare_bed(base, b);
+  ASSERT_TRUE(first.status.stable) << first.status.reason;
+  EXPECT_TRUE(first.settled);
+  EXPECT_EQ(first.metrics.bodies, 60);
+  EXPECT_GT(first.system.clumps.size(), 25);  // about 40 of the 60 are clumps
+  EXPECT_GT(first.metrics.particles, 60 + 2 * first.system.clumps.size() - 1);
+  // Solid volume counts overlapping members once: porosity stays a physical packing value.
+  EXPECT_GT(first.metrics.porosity, 0.3);
+  EXPECT_LT(first.metrics.porosity, 0.75);
+  for (int i = 0; i < first.system.particles.size(); ++i) EXPECT_GT(first.system.particles.position(2, i), 0.0);
+  const Bed second = prepare_bed(base, b);
+  EXPECT_TRUE(second.from_cache);
+  expect_same_spheres(first.system, second.system);
+  ASSERT_EQ(second.system.clumps.size(), first.system.clumps.size());
+  for (int c = 0; c < first.system.clumps.size(); ++c) {
+    EXPECT_EQ(second.system.clumps.position[c], first.system.clumps.position[c]);
+    EXPECT_EQ(second.system.clumps.orientation[c].coeffs(), first.system.clumps.orientation[c].coeffs());
+  }
+  BedSpec other = b;
+  other.particles.shapes = {{"chain4", 1.0}};
+  EXPECT_NE(bed_key(base, other), first.key);
+}
+
+TEST(Bed, CompactionLidRaisesTheBulkDensity) {
+  const System base = box_base(0.3);
+  const Bed loose = prepare_bed(base, spec(""));
+  ASSERT_TRUE(loose.settled);
+  // A target 5 % above the loose bed: reachable for soft (5 MPa) spheres at this friction.
+  BedSpec pressed = spec("");
+  pressed.compaction.bulk_density = 1.05 * loose.metrics.bulk_density;
+  pressed.compaction.speed = 0.05;
+  pressed.compaction.max_pressure = 1e6;
+  const Bed dense = prepare_bed(base, pressed);
+  ASSERT_TRUE(dense.status.stable) << dense.status.reason;
+  EXPECT_TRUE(dense.compaction.done);
+  EXPECT_TRUE(dense.compaction.target_reached);
+  EXPECT_GE(dense.compaction.lid_density, pressed.compaction.bulk_density);
+  EXPECT_TRUE(dense.settled);
+  // After the lid is lifted the bed springs back a little but stays denser than it was poured.
+  EXPECT_GT(dense.metrics.bulk_density, 1.01 * loose.metrics.bulk_density);
+  EXPECT_NE(bed_key(base, pressed), loose.key);
+
+  // A solid-density target cannot be reached: the lid stops at its pressure cap, and the run stays stable.
+  BedSpec impossible = spec("");
+  impossible.compaction.bulk_density = 2600.0;
+  impossible.compaction.max_pressure = 2e3;
+  const Bed capped = prepare_bed(base, impossible);
+  ASSERT_TRUE(capped.status.stable) << capped.status.reason;
+  EXPECT_FALSE(capped.compaction.target_reached);
+  EXPECT_GE(capped.compaction.lid_pressure, 2e3);
+}
+
+std::string bed_spec_errors(const std::string& text) {
+  MaterialTable table;
+  table.add_material(kSoil);
+  JsonReader r("bed.json");
+  read_bed_spec(r, nlohmann::json::parse(text), table);
+  try {
+    r.throw_if_errors();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Bed, BadParticleSpecsAreNamed) {
+  EXPECT_NE(bed_spec_errors(R"({"particles": {"radius": 0.002, "shape": "cube", "count": 5}})")
+                .find("bed.json: /particles/shape: unknown shape 'cube'; known: sphere, single, triangle3, chain4"),
+            std::string::npos);
+  EXPECT_NE(bed_spec_errors(R"({"particles": {"fractions": [{"radius": 0.002, "mass_fraction": -1}], "count": 5}})")
+                .find("bed.json: /particles/fractions/0/mass_fraction"),
+            std::string::npos);
+  EXPECT_NE(bed_spec_errors(R"({"particles": {"radius": 0.002, "radius_range": [0.001, 0.002], "count": 5}})")
+                .find("bed.json: /particles: give one of 'radius'"),
+            std::string::npos);
+  EXPECT_NE(bed_spec_errors(R"({"particles": {"radius": 0.002, "count": 5}, "compact": {"speed": 0.1}})")
+                .find("bed.json: /compact: expected 'bulk_density'"),
+            std::string::npos);
+  EXPECT_EQ(bed_spec_errors(R"({"particles": {"fractions": [{"radius": 0.002, "mass_fraction": 0.4},
+                                {"radius_range": [0.003, 0.004], "mass_fraction": 0.6}],
+                                "shapes": [{"shape": "chain4", "fraction": 1}], "count": 5},
+                                "compact": {"bulk_density": 1500}})"),
+            "");
 }
 
 }  // namespace
