@@ -69,6 +69,7 @@ int run(const Args& args) {
   opt.jobs = jobs;
   opt.stop = &g_stop;
   opt.log = &std::cerr;
+  opt.progress_bar = isatty(STDERR_FILENO) != 0;  // a log file or a test gets plain lines
   const calibration::CampaignReport report = calibration::run_campaign(study, opt);
   std::cerr << "demcal run: " << report.message << '\n';
   const db::Store store = db::Store::open(db_path, db::OpenMode::read_only);

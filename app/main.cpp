@@ -19,7 +19,8 @@ void usage() {
                "  run STUDY.json [--db FILE] [--jobs N]   run (or resume) a campaign, print the ranking\n"
                "  rank DB [--top N] [--csv|--json]        the ranking of a campaign's design points\n"
                "  show DB POINT              all trials, measurements and scores of one point\n"
-               "  export DB --csv DIR        every table of a campaign's store as CSV\n";
+               "  export DB --csv DIR        every table of a campaign's store as CSV\n"
+               "  analyze DB [--json]        main effects, response surfaces and Sobol indices per measurement\n";
 }
 
 }  // namespace
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
     if (verb == "rank") return demcal::app::rank(args);
     if (verb == "show") return demcal::app::show(args);
     if (verb == "export") return demcal::app::export_results(args);
+    if (verb == "analyze") return demcal::app::analyze(args);
     if (verb == "--help" || verb == "-h" || verb == "help") {
       usage();
       return 0;

@@ -20,6 +20,7 @@ struct CampaignOptions {
   int cores = 0;  // 0: what the hardware reports; workers x OpenMP threads stay within it
   const std::atomic<bool>* stop = nullptr;  // when set, stop claiming and finish running trials
   std::ostream* log = nullptr;              // progress lines; nullptr: none
+  bool progress_bar = false;                // log is a terminal: one line redrawn in place
 };
 
 enum class CampaignEnd { finished, interrupted, budget };
@@ -31,8 +32,12 @@ struct CampaignReport {
   db::TrialCounts counts;    // the store's trials at the end
 };
 
-// Throws InputError for an optimizer study or a store holding a different study, db::DbError for
+// An optimizer study runs its optimiser once per model combination (optimizer_campaign.hpp).
+// Throws InputError for a store holding a different study, db::DbError for
 // a file that is not a demcal store.
 CampaignReport run_campaign(const Study& study, const CampaignOptions& options);
+
+// "host:pid", the worker name stored with claimed trials.
+std::string worker_name();
 
 }  // namespace demcal::calibration

@@ -53,34 +53,47 @@ Eigen::MatrixXd design_values(const Study& study) {
   return doe::scale_design(unit_design(d, dims), r);
 }
 
+std::string tests_hash(const Study& study) {
+  nlohmann::json tests = nlohmann::json::array();
+  for (const TestSpec& t : study.tests) tests.push_back({{"name", t.name}, {"scene", t.scene}});
+  return content_hash(tests);
+}
+
+PlannedPoint plan_point(const Study& study, const ModelCombination& combo, const Eigen::VectorXd& range_values,
+                        const std::string& tests_hash) {
+  const auto ranges = study.range_parameters();
+  PlannedPoint p;
+  p.models = combo;
+  for (const Parameter& q : study.parameters)
+    if (q.value) p.values[q.name] = *q.value;
+  for (std::size_t k = 0; k < ranges.size(); ++k) p.values[ranges[k]->name] = range_values[Eigen::Index(k)];
+  p.hash = content_hash({{"models", combo.to_json()}, {"parameters", p.parameters_json()}, {"tests", tests_hash}});
+  return p;
+}
+
+std::vector<PlannedTrial> plan_trials(const Study& study, const PlannedPoint& p, std::size_t point) {
+  std::vector<PlannedTrial> trials;
+  for (int r = 0; r < study.replicates; ++r) {
+    PlannedTrial t;
+    t.point = point;
+    t.replicate = r + 1;
+    t.seed = seed_from_hash(content_hash({{"point", p.hash}, {"replicate", r}}));
+    t.hash = content_hash({{"point", p.hash}, {"replicate", r}, {"fidelity", 0}, {"seed", t.seed}});
+    trials.push_back(std::move(t));
+  }
+  return trials;
+}
+
 Plan plan_campaign(const Study& study) {
   if (study.optimizer) throw std::invalid_argument("an optimizer study has no fixed design to enumerate");
   const Eigen::MatrixXd rows = design_values(study);
-  const auto ranges = study.range_parameters();
-  nlohmann::json tests = nlohmann::json::array();
-  for (const TestSpec& t : study.tests) tests.push_back({{"name", t.name}, {"scene", t.scene}});
-  const std::string tests_hash = content_hash(tests);
-
+  const std::string tests = tests_hash(study);
   Plan plan;
   for (const ModelCombination& combo : study.combinations)
-    for (Eigen::Index i = 0; i < rows.rows(); ++i) {
-      PlannedPoint p;
-      p.models = combo;
-      for (const Parameter& q : study.parameters)
-        if (q.value) p.values[q.name] = *q.value;
-      for (std::size_t k = 0; k < ranges.size(); ++k) p.values[ranges[k]->name] = rows(i, Eigen::Index(k));
-      p.hash = content_hash({{"models", combo.to_json()}, {"parameters", p.parameters_json()}, {"tests", tests_hash}});
-      plan.points.push_back(std::move(p));
-    }
+    for (Eigen::Index i = 0; i < rows.rows(); ++i)
+      plan.points.push_back(plan_point(study, combo, rows.row(i).transpose(), tests));
   for (std::size_t i = 0; i < plan.points.size(); ++i)
-    for (int r = 0; r < study.replicates; ++r) {
-      PlannedTrial t;
-      t.point = i;
-      t.replicate = r + 1;
-      t.seed = seed_from_hash(content_hash({{"point", plan.points[i].hash}, {"replicate", r}}));
-      t.hash = content_hash({{"point", plan.points[i].hash}, {"replicate", r}, {"fidelity", 0}, {"seed", t.seed}});
-      plan.trials.push_back(std::move(t));
-    }
+    for (PlannedTrial& t : plan_trials(study, plan.points[i], i)) plan.trials.push_back(std::move(t));
   return plan;
 }
 

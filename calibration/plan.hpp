@@ -38,6 +38,18 @@ struct Plan {
 // design cannot be built for this many parameters (e.g. Box-Behnken needs 3 to 7).
 Eigen::MatrixXd design_values(const Study& study);
 
+// The content hash of the study's test scenes as written, part of every point's hash.
+std::string tests_hash(const Study& study);
+
+// The design point of `combo` with the range parameters at `range_values` (physical values, in
+// range_parameters() order) and the fixed ones at theirs. Design and optimizer studies both make
+// their points here, so the same values always give the same hash.
+PlannedPoint plan_point(const Study& study, const ModelCombination& combo, const Eigen::VectorXd& range_values,
+                        const std::string& tests_hash);
+
+// The point's replicate trials, each with `point` as its index into a Plan's points.
+std::vector<PlannedTrial> plan_trials(const Study& study, const PlannedPoint& p, std::size_t point);
+
 // Throws std::invalid_argument for an optimizer study, whose points are not known in advance.
 Plan plan_campaign(const Study& study);
 

@@ -393,6 +393,9 @@ void read_optimizer(JsonReader& r, const json& root, Study& s) {
   if (s.range_parameters().empty())
     r.error("/optimizer", "an optimizer needs at least one parameter with a range (low, high)");
   if (root.contains("design")) r.error("/optimizer", "expected either \"design\" or \"optimizer\", got both");
+  // The criterion's bands pass or fail; only targets give an optimiser a value to minimise.
+  if (!root.contains("targets") || !root["targets"].is_array() || root["targets"].empty())
+    r.error("/optimizer", "an optimizer needs at least one target (\"targets\") to minimise, got none");
   s.optimizer = spec;
 }
 
@@ -598,6 +601,9 @@ Study read_study(const json& root, const std::string& file) {
   // the job count must resume the same campaign, not start another.
   json identity = root;
   for (const char* key : {"budget", "jobs", "ranking", "description", "comment"}) identity.erase(key);
+  // An optimiser's path does not depend on how far it may go: a replay with a larger
+  // max_evaluations retraces the stored evaluations and continues.
+  if (identity.contains("optimizer") && identity["optimizer"].is_object()) identity["optimizer"].erase("max_evaluations");
   s.hash = content_hash({{"study", identity}, {"tests", tests}});
   return s;
 }

@@ -157,4 +157,19 @@ struct PointMeasurements {
   std::map<std::string, std::int64_t> counts;  // finite values behind each mean
 };
 
+// What an optimiser did on one model combination of an optimizer study (table optimizer_runs).
+struct OptimizerRunRecord {
+  std::string normal;
+  std::string tangential;
+  std::string adhesion;
+  std::string rolling;
+  std::string method;                      // "nlopt:LN_BOBYQA", "ceres"
+  std::string status;                      // converged | max_evaluations | stopped | failed
+  std::string message;                     // the optimiser's own words; empty: NULL
+  int evaluations = 0;                     // distinct design points evaluated
+  std::optional<std::int64_t> best_point_id;
+  std::optional<double> best_objective;
+  nlohmann::json result = nlohmann::json::object();  // history, best parameters, covariance
+};
+
 }  // namespace demcal::db

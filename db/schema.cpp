@@ -137,15 +137,40 @@ WHERE t.status = 'complete'
 GROUP BY t.point_id, m.name;
 )sql";
 
+// Version 2: optimizer campaigns. One row per study and model combination that an optimiser ran
+// on; rewritten as the optimiser goes (its evaluations themselves are ordinary points and
+// trials). Derived data: replaying the campaign rebuilds it from the stored trials.
+constexpr const char* kVersion2 = R"sql(
+CREATE TABLE optimizer_runs (
+  id             INTEGER PRIMARY KEY,
+  study_id       INTEGER NOT NULL REFERENCES study(id),
+  normal         TEXT NOT NULL,
+  tangential     TEXT NOT NULL,
+  adhesion       TEXT NOT NULL,
+  rolling        TEXT NOT NULL,
+  method         TEXT NOT NULL,
+  status         TEXT NOT NULL
+                 CHECK (status IN ('converged', 'max_evaluations', 'stopped', 'failed')),
+  message        TEXT,
+  evaluations    INTEGER NOT NULL CHECK (evaluations >= 0),
+  best_point_id  INTEGER REFERENCES points(id),
+  best_objective REAL,
+  result         TEXT NOT NULL CHECK (json_valid(result)),
+  updated_at     REAL NOT NULL DEFAULT )sql" DEMCAL_NOW R"sql(,
+  UNIQUE (study_id, normal, tangential, adhesion, rolling)
+);
+)sql";
+
 #undef DEMCAL_NOW
 
 void migrate_0_to_1(Connection& connection) { connection.exec(kVersion1); }
+void migrate_1_to_2(Connection& connection) { connection.exec(kVersion2); }
 
 using Migration = void (*)(Connection&);
 
 // Entry i takes a store from version i to version i + 1. Version 2 is one more entry here and
 // never an edit of an existing one: files written by older builds must migrate the same way.
-constexpr std::array<Migration, 1> kMigrations = {&migrate_0_to_1};
+constexpr std::array<Migration, 2> kMigrations = {&migrate_0_to_1, &migrate_1_to_2};
 static_assert(kMigrations.size() == kSchemaVersion, "one migration per schema version");
 
 std::int64_t read_pragma_int(Connection& connection, const char* pragma) {

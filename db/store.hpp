@@ -60,6 +60,10 @@ class Store {
   // runner is not retried before the rest of the campaign has progressed.
   std::optional<TrialRecord> claim_next_trial(const std::string& worker, double lease_seconds,
                                               double now);
+  // Marks one given trial running (as claim_next_trial does), for a runner that decides itself
+  // which trials come next (an optimiser's batch). Throws unless the trial is pending or running.
+  TrialRecord claim_trial(std::int64_t trial_id, const std::string& worker, double lease_seconds,
+                          double now);
   // Throws when the trial is not running.
   void renew_lease(std::int64_t trial_id, double until);
   // On resume after a crash: every running trial becomes pending again. Returns how many.
@@ -77,6 +81,10 @@ class Store {
                                 const std::vector<CriterionScore>& scores,
                                 const PointSummary& summary);
 
+  // Inserts or replaces the optimizer_runs row of (study, combination): derived data, rewritten
+  // as the optimiser goes and rebuilt when a campaign is replayed.
+  void write_optimizer_run(std::int64_t study_id, const OptimizerRunRecord& run);
+
   // --- queries ---------------------------------------------------------------------------------
   // The first `top` rows of the ranking view (all rows when top < 0).
   std::vector<RankingRow> ranking(int top) const;
@@ -89,6 +97,8 @@ class Store {
   // Per point with complete trials: parameters and measurement means, by point id.
   std::vector<PointMeasurements> point_measurement_means() const;
   std::vector<SeriesRecord> series_of(std::int64_t trial_id) const;
+  // Every optimizer_runs row, by id.
+  std::vector<OptimizerRunRecord> optimizer_runs() const;
   // Writes ranking.csv, study.csv, points.csv, trials.csv, measurements.csv, series.csv,
   // scores.csv and point_scores.csv into `directory` (created if missing), from one snapshot.
   void export_csv(const std::string& directory) const;

@@ -1,0 +1,194 @@
+// Optimizer campaigns against a real store and a real (tiny) scene. Twin experiment: a sphere
+// launched sliding on a plane decelerates at mu g (test_friction.cpp checks that law), so its
+// mean speed after 0.04 s is a monotone function of the friction coefficient. The scene is run
+// once at mu = 0.3, its speed becomes the target, and NLopt and Ceres must recover mu = 0.3
+// within 5 % from a search over [0.1, 0.5]. A campaign stopped by its budget and resumed stores
+// no evaluation twice and ends where an uninterrupted one does.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <unistd.h>
+
+#include "calibration/campaign.hpp"
+#include "calibration/optimizer_campaign.hpp"
+#include "calibration/scene_runner.hpp"
+#include "calibration/measurements.hpp"
+#include "db/store.hpp"
+#include "study_fixture.hpp"
+
+namespace demcal::calibration {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kTrueFriction = 0.3;
+
+fs::path fresh_db(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("demcal_optimizer_campaign_test_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);
+  return p;
+}
+
+// One glass sphere (r = 5 mm) launched at 1 m/s along x, resting at its static Hertz overlap on
+// the floor. Sliding lasts 2 v0 / (7 mu g) = 0.058 s at mu = 0.5, longer than the 0.04 s run, so
+// over the whole search range the speed at the end is v0 - mu g t.
+nlohmann::json sliding_sphere(double friction) {
+  const double r = 0.005, rho = 2500, young = 5e7, nu = 0.25, g = 9.81;
+  const double m = rho * 4.0 / 3.0 * M_PI * r * r * r;
+  const double e_star = young / (2.0 * (1.0 - nu * nu));  // sphere on a wall of the same material
+  const double overlap = std::pow(m * g / (4.0 / 3.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
+  nlohmann::json scene = testing::tiny_scene(0.04);
+  scene["interactions"][0]["friction"] = friction;
+  scene["interactions"][0]["restitution"] = 0.3;
+  scene["particles"] = nlohmann::json::array(
+      {{{"material", "glass"}, {"radius", r}, {"position", {0, 0, r - overlap}}, {"velocity", {1.0, 0, 0}}}});
+  return scene;
+}
+
+double measured_speed(double friction) {
+  const auto m = scene_measurements(run_scene(sliding_sphere(friction), "twin.json"));
+  return m.at("particles.mean_speed");
+}
+
+nlohmann::json twin_study(const std::string& method, double target_speed) {
+  nlohmann::json s;
+  s["name"] = "twin";
+  s["tests"] = nlohmann::json::array({sliding_sphere(0.2)});  // the friction is set per point
+  s["models"] = {{"normal", {"hertz"}}, {"tangential", {"mindlin"}}};
+  s["parameters"] = {{"friction", {{"path", "/interactions/0/friction"}, {"low", 0.1}, {"high", 0.5}}}};
+  s["optimizer"] = {{"method", method}, {"max_evaluations", 40}, {"xtol_rel", 1e-4}};
+  // Tolerance: 0.1 % of the speed, the size of a friction error of about 0.003 (the speed moves
+  // by g t = 0.39 m/s per unit of mu).
+  s["targets"] = nlohmann::json::array({{{"name", "speed"},
+                                         {"measurement", "particles.mean_speed"},
+                                         {"value", target_speed},
+                                         {"tolerance", 1e-3 * target_speed}}});
+  return s;
+}
+
+CampaignOptions options(const fs::path& db) {
+  CampaignOptions o;
+  o.db_path = db.string();
+  o.jobs = 2;
+  o.cores = 2;
+  return o;
+}
+
+double best_friction(const db::Store& store) {
+  const auto runs = store.optimizer_runs();
+  EXPECT_EQ(runs.size(), 1u);
+  return runs.at(0).result.at("best").at("friction").get<double>();
+}
+
+TEST(TwinExperiment, SpeedDependsOnFrictionAsSlidingPredicts) {
+  // The premise of the twin: at mu the speed is v0 - mu g t (to 1 %: the sphere's small bounce
+  // at the start and the tangential spring's elastic stage).
+  for (double mu : {0.1, 0.3, 0.5}) EXPECT_NEAR((1.0 - measured_speed(mu)) / (mu * 9.81 * 0.04), 1.0, 0.01) << mu;
+}
+
+TEST(TwinExperiment, NloptBobyqaRecoversTheFriction) {
+  const fs::path db = fresh_db("nlopt.sqlite");
+  const Study s = read_study(twin_study("nlopt:LN_BOBYQA", measured_speed(kTrueFriction)), "twin.json");
+  const CampaignReport r = run_campaign(s, options(db));
+  EXPECT_EQ(r.end, CampaignEnd::finished) << r.message;
+  const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+  // 5 %: the bar. The speed is near-linear in mu, so the optimiser lands far closer.
+  EXPECT_NEAR(best_friction(store) / kTrueFriction, 1.0, 0.05);
+  const auto top = store.ranking(1);
+  ASSERT_EQ(top.size(), 1u);
+  EXPECT_NEAR(top[0].parameters["friction"].get<double>() / kTrueFriction, 1.0, 0.05);
+  EXPECT_EQ(top[0].point_id, *store.optimizer_runs()[0].best_point_id);
+}
+
+TEST(TwinExperiment, CeresRecoversTheFrictionWithAStandardError) {
+  const fs::path db = fresh_db("ceres.sqlite");
+  auto j = twin_study("ceres", measured_speed(kTrueFriction));
+  j["optimizer"]["relative_step"] = 0.02;
+  const Study s = read_study(j, "twin.json");
+  const CampaignReport r = run_campaign(s, options(db));
+  EXPECT_EQ(r.end, CampaignEnd::finished) << r.message;
+  const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+  EXPECT_NEAR(best_friction(store) / kTrueFriction, 1.0, 0.05);
+  const auto run = store.optimizer_runs().at(0);
+  ASSERT_TRUE(run.result.contains("standard_errors")) << run.result.dump();
+  // The residual is (speed - target) / tol with d speed / d mu = -g t, so the friction's standard
+  // error is tol / (g t) = 1e-3 x 0.88 / 0.39 = 2.2e-3; 10 %: the slope from differences of a
+  // sampled DEM run.
+  const double se = run.result["standard_errors"]["friction"].get<double>();
+  const double expected = 1e-3 * measured_speed(kTrueFriction) / (9.81 * 0.04);
+  EXPECT_NEAR(se / expected, 1.0, 0.1) << run.result.dump();
+  EXPECT_DOUBLE_EQ(run.result["correlation"][0][0].get<double>(), 1.0);
+}
+
+TEST(OptimizerCampaign, ResumeAfterTheBudgetStoresNoEvaluationTwice) {
+  const double target = measured_speed(kTrueFriction);
+  auto j = twin_study("nlopt:LN_BOBYQA", target);
+  j["replicates"] = 2;
+  const fs::path whole = fresh_db("whole.sqlite"), split = fresh_db("split.sqlite");
+  const CampaignReport uninterrupted = run_campaign(read_study(j, "twin.json"), options(whole));
+  ASSERT_EQ(uninterrupted.end, CampaignEnd::finished) << uninterrupted.message;
+
+  j["budget"] = {{"max_trials", 6}};
+  const CampaignReport first = run_campaign(read_study(j, "twin.json"), options(split));
+  EXPECT_EQ(first.end, CampaignEnd::budget) << first.message;
+  EXPECT_EQ(first.ran, 6);
+  j.erase("budget");
+  const CampaignReport second = run_campaign(read_study(j, "twin.json"), options(split));
+  EXPECT_EQ(second.end, CampaignEnd::finished) << second.message;
+  EXPECT_EQ(first.ran + second.ran, uninterrupted.ran);
+  // A third run has nothing left to run: the whole path is replayed from the store.
+  const CampaignReport third = run_campaign(read_study(j, "twin.json"), options(split));
+  EXPECT_EQ(third.ran, 0);
+
+  const db::Store a = db::Store::open(whole.string(), db::OpenMode::read_only);
+  const db::Store b = db::Store::open(split.string(), db::OpenMode::read_only);
+  EXPECT_EQ(a.trial_counts().complete, b.trial_counts().complete);
+  EXPECT_EQ(b.trial_counts().total(), b.trial_counts().complete);
+  // Every trial was claimed once, and each point has exactly its two replicates.
+  const auto rows = b.ranking(-1);
+  std::set<std::string> seen;
+  for (const auto& row : rows) {
+    EXPECT_TRUE(seen.insert(row.parameters.dump()).second) << "point evaluated twice: " << row.parameters.dump();
+    const db::PointDetail d = b.show_point(row.point_id);
+    ASSERT_EQ(d.trials.size(), 2u);
+    for (const auto& t : d.trials) EXPECT_EQ(t.trial.attempts, 1);
+  }
+  // The same path, so the same ranking and the same optimiser summary.
+  const auto rows_a = a.ranking(-1);
+  ASSERT_EQ(rows_a.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows_a[i].parameters, rows[i].parameters);
+    EXPECT_EQ(rows_a[i].objective, rows[i].objective);
+  }
+  EXPECT_EQ(a.optimizer_runs().at(0).result["history"], b.optimizer_runs().at(0).result["history"]);
+  EXPECT_EQ(a.optimizer_runs().at(0).evaluations, b.optimizer_runs().at(0).evaluations);
+}
+
+TEST(OptimizerCampaign, TargetResiduals) {
+  Target value;
+  value.value = 2.0;
+  value.tolerance = 0.5;
+  EXPECT_DOUBLE_EQ(target_residual(value, 3.0), 2.0);
+  Target range;
+  range.low = 1.0;
+  range.high = 3.0;
+  EXPECT_DOUBLE_EQ(target_residual(range, 2.5), 0.0);
+  EXPECT_DOUBLE_EQ(target_residual(range, 4.0), 1.0);
+  EXPECT_DOUBLE_EQ(target_residual(range, 0.5), -0.5);
+}
+
+TEST(OptimizerCampaign, StudyNeedsATarget) {
+  auto j = twin_study("nlopt:LN_BOBYQA", 0.9);
+  j.erase("targets");
+  EXPECT_EQ(testing::study_errors(j),
+            "study.json: /optimizer: an optimizer needs at least one target (\"targets\") to minimise, got none")
+      << testing::study_errors(j);
+}
+
+}  // namespace
+}  // namespace demcal::calibration
