@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdlib>
 #include <optional>
 #include <iomanip>
@@ -8,18 +9,19 @@
 #include "kernel/common/input_error.hpp"
 #include "kernel/contact/registry.hpp"
 #include "kernel/json/json_reader.hpp"
+#include "kernel/particles/clump.hpp"
 #include "kernel/scenes/scene_common.hpp"
 
 namespace demcal::app {
 
 namespace {
 long parse_positive(const Args& args, size_t& k, const std::string& flag) {
-  if (k + 1 >= args.size()) throw InputError("demcal bench: " + flag + " needs a value");
+  if (k + 1 >= args.size()) throw InputError("" + flag + " needs a value");
   const std::string& v = args[++k];
   char* end = nullptr;
   const long x = std::strtol(v.c_str(), &end, 10);
   if (end == v.c_str() || *end != '\0' || x <= 0)
-    throw InputError("demcal bench: " + flag + ": expected a positive integer, got '" + v + "'");
+    throw InputError("" + flag + ": expected a positive integer, got '" + v + "'");
   return x;
 }
 // "hertz,mindlin,jkr,epsd" -> a checked ModelChoice, with the same messages as scene files.
@@ -47,6 +49,7 @@ int bench(const Args& args) {
   std::string cache = ".demcal-bench";
   std::string liggghts_dir;
   std::optional<contact::ModelChoice> model;  // default: hertz mindlin none constant_torque
+  std::string shape;                          // empty: spheres; else a clump template
   for (size_t k = 0; k < args.size(); ++k) {
     const std::string& a = args[k];
     if (a == "--n") sizes = {int(parse_positive(args, k, a))};
@@ -56,7 +59,19 @@ int bench(const Args& args) {
     else if (a == "--cache" && k + 1 < args.size()) cache = args[++k];
     else if (a == "--liggghts-dir" && k + 1 < args.size()) liggghts_dir = args[++k];
     else if (a == "--model" && k + 1 < args.size()) model = parse_model(args[++k]);
-    else throw InputError("demcal bench: unknown option '" + a + "'; known: --n N, --threads T, --steps S, --json, --cache DIR, --liggghts-dir DIR, --model NORMAL,TANGENTIAL,ADHESION,ROLLING");
+    else if (a == "--shape" && k + 1 < args.size()) shape = args[++k];
+    else throw InputError("unknown option '" + a + "'; known: --n N, --threads T, --steps S, --json, --cache DIR, --liggghts-dir DIR, --model NORMAL,TANGENTIAL,ADHESION,ROLLING, --shape TEMPLATE");
+  }
+  if (!shape.empty()) {
+    const auto& known = clump_template_names();
+    if (std::find(known.begin(), known.end(), shape) == known.end())
+    {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError("--shape: unknown clump template '" + shape + "'; known: " + list);
+    }
+    if (!liggghts_dir.empty())
+      throw InputError("--liggghts-dir writes sphere beds only; leave out --shape for the LIGGGHTS comparison");
   }
   if (!as_json)
     std::cout << std::left << std::setw(8) << "N" << std::setw(9) << "threads" << std::setw(8) << "steps" << std::setw(14)
@@ -65,7 +80,7 @@ int bench(const Args& args) {
   for (int n : sizes) {
     bench::BedSpec spec;
     spec.n = n;
-    const System settled = bench::settled_bed(spec, cache, true);
+    const System settled = shape.empty() ? bench::settled_bed(spec, cache, true) : bench::settled_clump_bed(spec, shape, cache);
     const System bed = model ? bench::with_model(settled, spec, *model) : settled;
     if (!liggghts_dir.empty()) bench::write_liggghts_input(bed, spec, liggghts_dir + "/n" + std::to_string(n), steps);
     for (int t : threads) {

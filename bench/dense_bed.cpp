@@ -10,6 +10,8 @@
 
 #include <omp.h>
 
+#include "kernel/particles/clump.hpp"
+#include "kernel/scenes/bed.hpp"
 #include "kernel/sim/simulation.hpp"
 #include "kernel/sim/time_step.hpp"
 
@@ -129,6 +131,27 @@ System settled_bed(const BedSpec& spec, const std::string& cache_dir, bool verbo
   for (const Vec3& x : by_id) out << x.x() << ' ' << x.y() << ' ' << x.z() << '\n';
   settled.settings.time_step = spec.step_factor * critical_time_step(settled).seconds;
   return settled;
+}
+
+System settled_clump_bed(const BedSpec& spec, const std::string& shape, const std::string& cache_dir) {
+  const double side = box_side(spec, 1.05 * spec.diameter);
+  System base = empty_system(spec, side);
+  const double r = 0.5 * spec.diameter;
+  System probe = base;  // the critical step of the members' spheres
+  probe.particles.add_sphere(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), r, spec.density, 0, false);
+  base.settings.time_step = spec.step_factor * critical_time_step(probe).seconds;
+  demcal::BedSpec bed;
+  bed.particles.material = 0;
+  bed.particles.r_lo = bed.particles.r_hi = r;
+  bed.particles.shapes = {{shape, 1.0}};
+  bed.particles.count = std::max(1, spec.n / int(clump_template(shape, r).centres.size()));
+  bed.region.lo = Vec3::Zero();
+  bed.region.hi = Vec3(side, side, 1e3);
+  bed.seed = spec.seed;
+  bed.cache_dir = (fs::path(cache_dir) / "beds").string();
+  Bed settled = prepare_bed(base, bed);
+  if (!settled.status.stable) throw std::runtime_error("bench clump bed settling went unstable: " + settled.status.reason);
+  return std::move(settled.system);
 }
 
 System with_model(const System& bed, const BedSpec& spec, const contact::ModelChoice& model) {

@@ -41,6 +41,12 @@ struct BenchResult {
 // the bed; otherwise settles it (minutes for 200k spheres) and stores it there.
 System settled_bed(const BedSpec& spec, const std::string& cache_dir, bool verbose);
 
+// The same benchmark with rigid clumps of a kernel template (`triangle3`, `chain4`, ...) of the same
+// member diameter instead of spheres: about spec.n member spheres (spec.n / members clumps) poured and
+// settled by the kernel's bed preparation (kernel/scenes/bed.hpp) in the same box, cached in
+// `cache_dir`/beds.
+System settled_clump_bed(const BedSpec& spec, const std::string& shape, const std::string& cache_dir);
+
 // The bed with another contact model: adhesion and rolling parameters set to moderate soil-like values
 // (constant 1 mN, cohesion 1 kJ/m^3, JKR gamma 0.01 J/m^2, epsd beta 50) and the step re-derived at the
 // same 20 % of the model's critical step.
