@@ -1,19 +1,15 @@
 #include "calibration/angle_ratio_criterion.hpp"
 
-#include <cmath>
-#include <numbers>
 #include <stdexcept>
+
+#include "kernel/scenes/draft_angles.hpp"
 
 namespace demcal::calibration {
 
-namespace {
-double ratio(double num, double den) { return den != 0.0 ? num / den : std::nan(""); }
-double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
-}  // namespace
-
 AngleRatios angle_ratios(const DraftForces& f) {
-  const double n = ratio(f.ry, f.rx), m = ratio(f.rz, f.rx), rz_ry = ratio(f.rz, f.ry);
-  return {degrees(std::atan(n)), degrees(std::atan(m)), degrees(std::atan(rz_ry)), m, n};
+  // The formulas live in the kernel (the draft_force scene reports the same values).
+  const DraftAngles a = draft_angles(f.rx, f.ry, f.rz);
+  return {a.upsilon_deg, a.psi_deg, a.xi_deg, a.m, a.n};
 }
 
 std::vector<CriterionValue> score_angle_ratios(const AngleRatios& a, const std::vector<CriterionRange>& ranges) {

@@ -1,5 +1,6 @@
 #pragma once
-// Seed 001's complex criterion of a tillage tool's draft force components:
+// Seed 001's complex criterion of a tillage tool's draft force components (formulas in
+// kernel/scenes/draft_angles.hpp, shared with the draft_force scene):
 //   upsilon = atan(Ry / Rx), psi = atan(Rz / Rx), xi = atan(Rz / Ry)   [deg]
 //   m = Rz / Rx, n = Ry / Rx                                             [-]
 // A design point passes when every value lies within the range the study states, all at once.

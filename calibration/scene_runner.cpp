@@ -6,6 +6,7 @@
 #include "kernel/common/input_error.hpp"
 #include "kernel/scenes/angle_of_repose.hpp"
 #include "kernel/scenes/custom_scene.hpp"
+#include "kernel/scenes/draft_force.hpp"
 #include "kernel/scenes/penetration.hpp"
 #include "kernel/scenes/scene_dispatch.hpp"
 
@@ -29,7 +30,7 @@ std::string test_of(const nlohmann::json& scene, const std::string& file) {
 }  // namespace
 
 const std::vector<std::string>& known_tests() {
-  static const std::vector<std::string> tests{"custom", "angle_of_repose", "penetration"};
+  static const std::vector<std::string> tests{"custom", "angle_of_repose", "penetration", "draft_force"};
   return tests;
 }
 
@@ -43,6 +44,7 @@ void check_scene(const nlohmann::json& scene, const std::string& file) {
   if (test == "custom") read_custom_scene(scene, file);
   if (test == "angle_of_repose") read_angle_of_repose(scene, file);
   if (test == "penetration") read_penetration(scene, file);
+  if (test == "draft_force") read_draft_force(scene, file);
 }
 
 nlohmann::json run_scene(const nlohmann::json& scene, const std::string& file) {

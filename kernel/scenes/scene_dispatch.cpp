@@ -4,6 +4,7 @@
 #include "kernel/json/json_reader.hpp"
 #include "kernel/scenes/angle_of_repose.hpp"
 #include "kernel/scenes/custom_scene.hpp"
+#include "kernel/scenes/draft_force.hpp"
 #include "kernel/scenes/penetration.hpp"
 
 namespace demcal {
@@ -19,7 +20,8 @@ nlohmann::json run_scene_file(const nlohmann::json& root, const std::string& fil
   if (test == "custom") return run_custom_scene(read_custom_scene(root, file));
   if (test == "angle_of_repose") return run_angle_of_repose(read_angle_of_repose(root, file));
   if (test == "penetration") return run_penetration(read_penetration(root, file));
-  throw InputError(input_message(file, "/test", "unknown test '" + test + "'; known: custom, angle_of_repose, penetration"));
+  if (test == "draft_force") return run_draft_force(read_draft_force(root, file));
+  throw InputError(input_message(file, "/test", "unknown test '" + test + "'; known: custom, angle_of_repose, penetration, draft_force"));
 }
 
 }  // namespace demcal

@@ -1,0 +1,25 @@
+#pragma once
+// Seed 001's direction angles and ratios of a tillage tool's draft force components, the one place
+// the formulas live (the draft_force scene reports them, calibration scores them):
+//   upsilon = atan(Ry / Rx), psi = atan(Rz / Rx), xi = atan(Rz / Ry)   [deg]
+//   m = Rz / Rx, n = Ry / Rx                                             [-]
+// Rx opposes travel, Ry is lateral, Rz vertical [N]; sign conventions: README, "Draft force axes".
+// A ratio with a zero denominator comes out as NaN (undefined, and it fails any range it is scored on).
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace demcal {
+
+struct DraftAngles {
+  double upsilon_deg, psi_deg, xi_deg, m, n;
+};
+
+inline DraftAngles draft_angles(double rx, double ry, double rz) {
+  auto ratio = [](double num, double den) { return den != 0.0 ? num / den : std::numeric_limits<double>::quiet_NaN(); };
+  auto degrees = [](double radians) { return radians * 180.0 / std::numbers::pi; };
+  const double n = ratio(ry, rx), m = ratio(rz, rx), rz_ry = ratio(rz, ry);
+  return {degrees(std::atan(n)), degrees(std::atan(m)), degrees(std::atan(rz_ry)), m, n};
+}
+
+}  // namespace demcal

@@ -1,0 +1,80 @@
+#pragma once
+// The `draft_force` scene: a tillage tool pulled at `speed` (default 1 m/s, inside both seed 000's
+// 0.5-2.5 m/s and seed 001's 0.3-1.0 m/s) at working `depth` (of the tool's reference point below
+// the bed surface, the mean column top of bed.hpp) through a settled bed in a soil bin.
+//
+// Axes (README, "Draft force axes"): x = travel direction, z up, y to the left of travel (the land
+// side of a right-hand plow, which turns its slice to the right, -y). F is the soil's force on the
+// tool; reported: Rx = -F.x (positive when the soil resists travel), Ry = F.y (positive towards the
+// land side: a right-hand plow's moldboard is pushed that way), Rz = F.z (positive up: a tool drawn
+// into the soil has Rz < 0; seed 001 prints magnitudes, so a study comparing with it may need the
+// criterion's "signs"). Mx, My, Mz: the soil's moment on the tool about the tool's reference point
+// (tillage_tools.hpp: the lowest leading point of the working edge), same axes, right-handed.
+//
+// Bin (every rule overridable under "bin", d = mean particle diameter, w = tool width along y,
+// the tool frame's extents from its mesh):
+//   lateral zone of influence each side of the tool = max(depth, 6 d): a tine's surface failure zone
+//     reaches about one depth sideways (Godwin and Spoor's crescent), and six grains keep the side
+//     walls off a tiny test tool; bin width = w + 2 x that ("width");
+//   bed depth (fill height) = depth + max(0.25 depth, 4 d) below the tool ("bed_depth"), so the
+//     floor stays out of the compressed zone under the tool;
+//   travel cap max_travel = tool length + 3 depth + 10 d (the tool enters, the failure wedge of
+//     about 1-2 depths forms, then steady travel), min_travel before the precision may stop the run
+//     = tool length + 2 depth + d; bin length ("length") = max_travel + 2 depth + 4 d + v^2 / g in
+//     front of where the tool's front stops, so the end wall stays clear of the soil pushed ahead (the
+//     failure wedge) and of the soil flung forward (its ballistic range at the tool speed v).
+// The tool starts outside the bin, its front one diameter behind the start wall (walls do not touch
+// walls, so it passes through the wall plane and enters the soil without any initial overlap).
+//
+// Measurement: the tool force and moment are averaged over every `sample_travel` (default d / 4) of
+// travel; the steady window of the Rx samples is detected by MSER-5 (steady_window.hpp) and every
+// component's mean, std, cv and standard error (from batch means) are taken over that same window.
+// Early stop: every `check_every` (default 2 d) of travel past min_travel, the run stops as soon as
+// the standard error of Rx is under `precision` (default 0.02) x |mean Rx|; at max_travel it stops
+// anyway, "status": "not_converged", still with the numbers. When MSER finds no steady window (the
+// trace still drifts), the statistics are over the samples past min_travel and "status" is
+// "no_steady_window".
+// Saving of choice (draft_prune.hpp): "prune": {"enabled", "behind", "every"} removes spheres more
+// than `behind` (default max(2 depth, 10 d)) behind the tool's rear, every `every` (default
+// max(depth, 5 d)) of travel; on by default, "prune": false turns it off.
+// "output": {"csv": trace of travel and the six components per sample, "vtk": {"dir", "every"}}.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "kernel/geometry/triangle_mesh.hpp"
+#include "kernel/scenes/bed.hpp"
+#include "kernel/scenes/scene_parts.hpp"
+#include "kernel/scenes/tillage_tools.hpp"
+
+namespace demcal {
+
+struct DraftBin {
+  double width = 0.0, length = 0.0, bed_depth = 0.0;  // [m]
+  double y_lo = 0.0;                                   // bin's -y wall [m]
+};
+
+struct DraftForceScene {
+  std::string file;
+  System base;  // materials, model, settings (time step resolved), floor and bin walls
+  BedSpec bed;
+  ToolSpec tool;
+  int tool_material = 0;
+  DraftBin bin;
+  double depth = 0.0, speed = 1.0;                     // [m], [m/s]
+  double precision = 0.02;                             // relative standard error of Rx
+  double min_travel = 0.0, max_travel = 0.0;           // [m]
+  double sample_travel = 0.0, check_every = 0.0;       // [m]
+  bool prune = true;
+  double prune_behind = 0.0, prune_every = 0.0;        // [m]
+  double critical_time_step = 0.0;
+  int threads = 0;
+  SceneOutputSpec output;
+  // Tool-frame extents of the tool mesh [m].
+  Vec3 tool_lo = Vec3::Zero(), tool_hi = Vec3::Zero();
+};
+
+DraftForceScene read_draft_force(const nlohmann::json& root, const std::string& file);
+nlohmann::json run_draft_force(const DraftForceScene& scene);
+
+}  // namespace demcal

@@ -1,0 +1,107 @@
+// A vertical blade (tine) pulled through a tiny, coarse, soft, cohesionless bed: about 2000 spheres
+// of 12 mm (E = 10 MPa) in one bin shared by every run (bin dimensions given, so one cached bed
+// serves them all). Rx is positive and grows with depth and with speed; the symmetric blade's mean
+// lateral force is small against Rx; a run stops on precision once it is loose enough.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "kernel/scenes/draft_force.hpp"
+#include "kernel/scenes/scene_dispatch.hpp"
+
+namespace demcal {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string cache_dir() {
+  // One folder per process, so parallel test runs never share a half-written cache.
+  return (fs::path(DEMCAL_BINARY_DIR) / ("test-draft-cache-" + std::to_string(getpid()))).string();
+}
+
+nlohmann::json tine_scene(double depth, double speed) {
+  return {{"test", "draft_force"},
+          {"materials", {{"soil", {{"density", 2600}, {"young", 1e7}, {"poisson", 0.3}}},
+                         {"steel", {{"density", 7800}, {"young", 2e11}, {"poisson", 0.3}}}}},
+          {"interactions", {{{"between", {"soil", "soil"}}, {"restitution", 0.3}, {"friction", 0.5}, {"rolling_friction", 0.1}},
+                            {{"between", {"soil", "steel"}}, {"restitution", 0.3}, {"friction", 0.3}, {"rolling_friction", 0.05}}}},
+          {"model", {{"rolling", "constant_torque"}}},
+          {"particles", {{"material", "soil"}, {"radius_range", {0.0054, 0.0066}}}},
+          {"tool", {{"type", "tine"}, {"width", 0.05}, {"material", "steel"}}},
+          {"bin", {{"width", 0.13}, {"length", 0.62}, {"bed_depth", 0.075}}},
+          {"depth", depth},
+          {"speed", speed},
+          {"max_travel", 0.25},
+          {"threads", 1},  // two threads on a loaded 2-core machine spin at every barrier
+          {"precision", 1e-6},  // never reached: every run covers the same travel
+          {"seed", 5},
+          {"cache", {{"dir", cache_dir()}}}};
+}
+
+class DraftForce : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    shallow = run_scene_file(tine_scene(0.03, 1.5), "shallow.json");
+    deep = run_scene_file(tine_scene(0.05, 1.5), "deep.json");
+    slow = run_scene_file(tine_scene(0.05, 0.75), "slow.json");
+    std::error_code ec;
+    fs::remove_all(cache_dir(), ec);
+  }
+  static inline nlohmann::json shallow, deep, slow;
+};
+
+double mean(const nlohmann::json& run, const char* c) { return run["measurements"][c]["mean"].get<double>(); }
+
+TEST_F(DraftForce, RunsCoverTheTravelAndShareOneBed) {
+  for (const auto* run : {&shallow, &deep, &slow}) {
+    // The precision asked is out of reach, so each run ends at max_travel with its numbers: steady
+    // ("not_converged") or, over five depths of travel of a coarse bed, possibly still drifting
+    // ("no_steady_window", statistics past min_travel); never unstable.
+    const std::string status = (*run)["status"];
+    EXPECT_TRUE(status == "not_converged" || status == "no_steady_window") << status << ": " << (*run)["reason"];
+    EXPECT_EQ((*run)["measurements"]["stopped_on_precision"], 0);
+    EXPECT_NEAR((*run)["measurements"]["travel"].get<double>(), 0.25, 1e-3);
+    EXPECT_GT((*run)["measurements"]["steady_samples"].get<int>(), 20);
+    EXPECT_GT((*run)["measurements"]["steady_start_travel"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(shallow["bed"]["key"], deep["bed"]["key"]);
+  EXPECT_TRUE(deep["bed"]["from_cache"].get<bool>());
+  // Pruning removed spheres the blade had left behind.
+  EXPECT_GT(slow["measurements"]["particles_removed"].get<int>(), 0);
+}
+
+TEST_F(DraftForce, RxIsPositiveAndGrowsWithDepth) {
+  // Passive earth pressure on a blade grows roughly with the square of its depth; going from 0.03 to
+  // 0.05 m must at least raise the mean by half (a loose bound: the coarse bed has 2.5 to 5 grains over the
+  // blade's depth, and the shallow run's mean is over a noisy, surface-dominated trace).
+  EXPECT_GT(mean(shallow, "Rx"), 0.0);
+  EXPECT_GT(mean(deep, "Rx"), 1.5 * mean(shallow, "Rx"));
+}
+
+TEST_F(DraftForce, RxGrowsWithSpeed) {
+  // At 1.5 m/s the soil the blade sets moving carries rho v^2 (about 3 kPa at a bulk density of
+  // 1300 kg/m3, four times what it carries at 0.75 m/s, against a few kPa of static passive pressure
+  // at this depth): the mean must rise by at least a fifth from 0.75 to 1.5 m/s, and by more than
+  // twice the two runs' standard errors together.
+  const double se = deep["measurements"]["Rx"]["standard_error"].get<double>() + slow["measurements"]["Rx"]["standard_error"].get<double>();
+  EXPECT_GT(mean(deep, "Rx"), 1.2 * mean(slow, "Rx"));
+  EXPECT_GT(mean(deep, "Rx") - mean(slow, "Rx"), 2.0 * se);
+}
+
+TEST_F(DraftForce, SymmetricBladeHasSmallMeanLateralForce) {
+  // A vertical tine is mirror-symmetric about y = 0, so the expected Ry is zero; what remains is the
+  // bed's random packing (a few grains across the blade) and finite travel. Bound: |Ry mean| under
+  // 15 % of Rx mean, a tenth of what a plow body shows (seed 001: n = Ry / Rx = 0.30), and within
+  // four of its own standard errors plus 5 % of Rx.
+  for (const auto* run : {&deep, &slow}) {
+    const double ry = mean(*run, "Ry"), rx = mean(*run, "Rx");
+    EXPECT_LT(std::abs(ry), 0.15 * rx) << run->dump(1).substr(0, 2000);
+    EXPECT_LT(std::abs(ry), 4.0 * (*run)["measurements"]["Ry"]["standard_error"].get<double>() + 0.05 * rx);
+    EXPECT_LT(std::abs((*run)["measurements"]["upsilon_deg"].get<double>()), 9.0);
+  }
+}
+
+}  // namespace
+}  // namespace demcal
