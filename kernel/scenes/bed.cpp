@@ -218,7 +218,7 @@ Bed prepare_bed(const System& base, const BedSpec& spec) {
     bed.from_cache = true;
     bed.settled = true;
   } else {
-    bodies = insert_bodies(spec, templates);
+    bodies = insert_bodies(spec, templates, base.walls);
     double top = spec.region.floor_z();
     for (const BedBody& b : bodies) top = std::max(top, body_top(b, templates));
     const double g = std::max(1e-12, -base.settings.gravity.z());

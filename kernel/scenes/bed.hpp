@@ -10,8 +10,10 @@
 // fractions; a clump's radius is its member radius, its orientation uniformly random.
 // Insertion: a cubic lattice of cells with side 2 R_max (1 + gap), R_max the largest body's bounding
 // radius, filling the region from the bottom up; each cell gets one body with its centre jittered inside
-// the cell, so no two bodies overlap whatever the draw. All draws come from one mt19937_64 seeded with
-// `seed`, so a seed fixes the bed.
+// the cell, so no two bodies overlap whatever the draw. A body at most half the cell's size shares a
+// cell split k x k x k with bodies of its size, so wide size mixes pour densely. Slots outside a
+// cylindrical clip or overlapping a wall already in the region (a tool) are skipped. All draws come
+// from one mt19937_64 seeded with `seed`, so a seed fixes the bed.
 // Settling: run until the kinetic energy is below `ke_fraction` of the bed's potential energy above the
 // floor (sum m g (z - floor_z)), checked every `check_every` seconds after the free-fall time of the
 // inserted column, or until `max_time`. A bed that hits max_time is kept but reported as not settled.

@@ -5,6 +5,8 @@
 #include <random>
 #include <unordered_map>
 
+#include "kernel/geometry/mesh_contacts.hpp"
+
 #include "kernel/common/input_error.hpp"
 
 namespace demcal {
@@ -93,7 +95,29 @@ double mean_body_volume(const BedParticles& p, const std::vector<BodyTemplate>& 
   return unit * r3;
 }
 
-std::vector<BedBody> insert_bodies(const BedSpec& spec, const std::vector<BodyTemplate>& templates) {
+namespace {
+
+// True when a sphere of radius `extent` at `c` overlaps any of `walls` at their t = 0 pose.
+bool touches_a_wall(const std::vector<WallState>& walls, const Vec3& c, double extent) {
+  std::vector<int> triangles;
+  std::vector<geometry::MeshContact> scratch;
+  std::vector<WallContactPoint> contacts;
+  for (const WallState& ws : walls) {
+    const WallPose pose = ws.wall.pose_at(0.0);
+    if (!wall_within_reach(ws.wall, pose, c, extent, 0.0)) continue;
+    triangles.clear();
+    if (ws.wall.kind == WallKind::Mesh) mesh_candidates(ws.wall, pose, c, extent, 0.0, triangles);
+    contacts.clear();
+    wall_contacts(ws.wall, pose, c, extent, triangles.data(), int(triangles.size()), scratch, contacts);
+    if (!contacts.empty()) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<BedBody> insert_bodies(const BedSpec& spec, const std::vector<BodyTemplate>& templates,
+                                   const std::vector<WallState>& obstacles) {
   const BedParticles& p = spec.particles;
   const BedRegion& g = spec.region;
   int n = p.count;
@@ -113,37 +137,59 @@ std::vector<BedBody> insert_bodies(const BedSpec& spec, const std::vector<BodyTe
   const std::vector<SizeFraction> sizes = p.size_list();
   std::mt19937_64 rng(spec.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  // Draw order per cell: [fraction], radius, [shape], [orientation], centre jitter. The optional draws
+  // Cells are used in lattice order. A body at most half the cell's size does not take a cell of its
+  // own: it goes into the next free sub-cell of a cell split k x k x k for bodies of its size, so a
+  // 1:5 mix is poured as densely as either size alone (and so from a low height) while small and
+  // large bodies stay mixed at the scale of one cell.
+  constexpr int kMaxSplit = 6;
+  int next_cell = 0;
+  std::vector<int> open_cell(kMaxSplit + 1, -1), open_used(kMaxSplit + 1, 0);
+  const auto cell_corner = [&](int c) {
+    return Vec3(x0 + (c % nx) * cell, y0 + ((c / nx) % ny) * cell, g.lo.z() + (c / (nx * ny)) * cell);
+  };
+  // Draw order per body: [fraction], radius, [shape], [orientation], centre jitter. The optional draws
   // are made only for mixes and clumps, so a plain sphere bed is the same for a given seed as ever.
   std::vector<BedBody> out;
-  int layers_without_room = 0;
-  for (int iz = 0; int(out.size()) < n; ++iz) {
-    const size_t before = out.size();
-    for (int iy = 0; iy < ny && int(out.size()) < n; ++iy)
-      for (int ix = 0; ix < nx && int(out.size()) < n; ++ix) {
-        const SizeFraction& f = sizes[sizes.size() > 1 ? pick(ps, unit(rng)) : 0];
-        BedBody b;
-        b.radius = f.r_lo + (f.r_hi - f.r_lo) * unit(rng);
-        const int shape = templates.size() > 1 ? pick(pt, unit(rng)) : 0;
-        const BodyTemplate& t = templates[shape];
-        if (!t.sphere) {
-          b.shape = shape;
-          // Uniform random rotation (Shoemake 1992).
-          const double u1 = unit(rng), u2 = 2.0 * M_PI * unit(rng), u3 = 2.0 * M_PI * unit(rng);
-          b.orientation = Eigen::Quaterniond(std::sqrt(u1) * std::cos(u3), std::sqrt(1.0 - u1) * std::sin(u2),
-                                             std::sqrt(1.0 - u1) * std::cos(u2), std::sqrt(u1) * std::sin(u3));
-        }
-        const double extent = t.unit_bounding_radius * b.radius;
-        const double play = 0.5 * cell - extent;  // the centre may move this far within its cell
-        b.position = Vec3(x0 + (ix + 0.5) * cell + play * (2.0 * unit(rng) - 1.0),
-                          y0 + (iy + 0.5) * cell + play * (2.0 * unit(rng) - 1.0),
-                          g.lo.z() + (iz + 0.5) * cell + play * (2.0 * unit(rng) - 1.0));
-        if (g.clip_radius > 0.0 && std::hypot(b.position.x() - g.clip_axis.x(), b.position.y() - g.clip_axis.y()) >
-                                       g.clip_radius - 1.02 * extent)
-          continue;
-        out.push_back(b);
+  std::int64_t misses = 0;
+  const std::int64_t max_misses = 3LL * nx * ny * kMaxSplit * kMaxSplit * kMaxSplit + 1000;
+  while (int(out.size()) < n) {
+    const SizeFraction& f = sizes[sizes.size() > 1 ? pick(ps, unit(rng)) : 0];
+    BedBody b;
+    b.radius = f.r_lo + (f.r_hi - f.r_lo) * unit(rng);
+    const int shape = templates.size() > 1 ? pick(pt, unit(rng)) : 0;
+    const BodyTemplate& t = templates[shape];
+    if (!t.sphere) {
+      b.shape = shape;
+      // Uniform random rotation (Shoemake 1992).
+      const double u1 = unit(rng), u2 = 2.0 * M_PI * unit(rng), u3 = 2.0 * M_PI * unit(rng);
+      b.orientation = Eigen::Quaterniond(std::sqrt(u1) * std::cos(u3), std::sqrt(1.0 - u1) * std::sin(u2),
+                                         std::sqrt(1.0 - u1) * std::cos(u2), std::sqrt(u1) * std::sin(u3));
+    }
+    const double extent = t.unit_bounding_radius * b.radius;
+    const int k = std::clamp(int(cell / (2.0 * 1.05 * extent)), 1, kMaxSplit);
+    Vec3 slot_centre;
+    double slot = cell;
+    if (k == 1) {
+      slot_centre = cell_corner(next_cell++) + Vec3::Constant(0.5 * cell);
+    } else {
+      if (open_cell[k] < 0 || open_used[k] == k * k * k) {
+        open_cell[k] = next_cell++;
+        open_used[k] = 0;
       }
-    if (out.size() == before && ++layers_without_room > 2) throw InputError("bed region holds no particle cell");
+      const int u = open_used[k]++;
+      slot = cell / k;
+      slot_centre = cell_corner(open_cell[k]) + slot * Vec3(u % k + 0.5, (u / k) % k + 0.5, u / (k * k) + 0.5);
+    }
+    const double play = 0.5 * slot - extent;  // the centre may move this far within its slot
+    b.position = slot_centre + play * Vec3(2.0 * unit(rng) - 1.0, 2.0 * unit(rng) - 1.0, 2.0 * unit(rng) - 1.0);
+    const bool outside_clip = g.clip_radius > 0.0 && std::hypot(b.position.x() - g.clip_axis.x(),
+                                                                b.position.y() - g.clip_axis.y()) > g.clip_radius - 1.02 * extent;
+    if (outside_clip || touches_a_wall(obstacles, b.position, extent)) {
+      if (++misses > max_misses) throw InputError("bed region holds no particle cell clear of the walls");
+      continue;
+    }
+    misses = 0;
+    out.push_back(b);
   }
   return out;
 }

@@ -26,8 +26,11 @@ std::vector<BodyTemplate> body_templates(const BedParticles& p);
 // Mean body volume over the size and shape mix [m^3], by number.
 double mean_body_volume(const BedParticles& p, const std::vector<BodyTemplate>& templates);
 
-// Jittered-lattice insertion; bodies in insertion order.
-std::vector<BedBody> insert_bodies(const BedSpec& spec, const std::vector<BodyTemplate>& templates);
+// Jittered-lattice insertion; bodies in insertion order. A body that would overlap one of `obstacles`
+// (walls standing inside the region, e.g. a tool the bed is poured around) is left out and the next
+// slot tried.
+std::vector<BedBody> insert_bodies(const BedSpec& spec, const std::vector<BodyTemplate>& templates,
+                                   const std::vector<WallState>& obstacles = {});
 
 // Top of a body's bounding sphere above z = 0 [m].
 double body_top(const BedBody& b, const std::vector<BodyTemplate>& templates);
