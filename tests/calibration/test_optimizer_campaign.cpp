@@ -1,7 +1,7 @@
 // Optimizer campaigns against a real store and a real (tiny) scene. Twin experiment: a sphere
 // launched sliding on a plane decelerates at mu g (test_friction.cpp checks that law), so its
 // mean speed after 0.04 s is a monotone function of the friction coefficient. The scene is run
-// once at mu = 0.3, its speed becomes the target, and NLopt and Ceres must recover mu = 0.3
+// once at mu = 0.23, its speed becomes the target, and NLopt and Ceres must recover mu = 0.23
 // within 5 % from a search over [0.1, 0.5]. A campaign stopped by its budget and resumed stores
 // no evaluation twice and ends where an uninterrupted one does.
 #include <gtest/gtest.h>
@@ -24,7 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kTrueFriction = 0.3;
+// Not the centre of the search range (0.3), where both optimisers start.
+constexpr double kTrueFriction = 0.23;
 
 fs::path fresh_db(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("demcal_optimizer_campaign_test_" + std::to_string(getpid()));
@@ -117,7 +118,7 @@ TEST(TwinExperiment, CeresRecoversTheFrictionWithAStandardError) {
   const auto run = store.optimizer_runs().at(0);
   ASSERT_TRUE(run.result.contains("standard_errors")) << run.result.dump();
   // The residual is (speed - target) / tol with d speed / d mu = -g t, so the friction's standard
-  // error is tol / (g t) = 1e-3 x 0.88 / 0.39 = 2.2e-3; 10 %: the slope from differences of a
+  // error is tol / (g t) = 1e-3 x 0.91 / 0.39 = 2.3e-3; 10 %: the slope from differences of a
   // sampled DEM run.
   const double se = run.result["standard_errors"]["friction"].get<double>();
   const double expected = 1e-3 * measured_speed(kTrueFriction) / (9.81 * 0.04);
