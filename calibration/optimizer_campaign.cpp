@@ -69,7 +69,8 @@ struct Campaign {
 // are all finished are answered from the store, the rest are run on the workers in one batch.
 class StoreEvaluator : public Evaluator {
  public:
-  StoreEvaluator(Campaign& c, const ModelCombination& combo) : c_(c), combo_(combo) {}
+  StoreEvaluator(Campaign& c, const ModelCombination& combo)
+      : c_(c), combo_(combo), seed_key_(content_hash({{"tests", c.tests_hash}, {"models", combo.to_json()}})) {}
 
   std::optional<std::vector<Evaluation>> evaluate(const std::vector<Eigen::VectorXd>& units) override {
     const auto ranges = c_.study.range_parameters();
@@ -78,7 +79,7 @@ class StoreEvaluator : public Evaluator {
       Eigen::VectorXd values(u.size());
       for (Eigen::Index k = 0; k < u.size(); ++k) values[k] = ranges[std::size_t(k)]->range.to_value(u[k]);
       batch.points.push_back(plan_point(c_.study, combo_, values, c_.tests_hash));
-      for (PlannedTrial& t : plan_trials(c_.study, batch.points.back(), batch.points.size() - 1))
+      for (PlannedTrial& t : plan_trials(c_.study, batch.points.back(), batch.points.size() - 1, seed_key_))
         batch.trials.push_back(std::move(t));
     }
     std::vector<std::int64_t> ids(batch.points.size());
@@ -166,6 +167,7 @@ class StoreEvaluator : public Evaluator {
 
   Campaign& c_;
   ModelCombination combo_;
+  std::string seed_key_;  // common random numbers over the combination's points
 };
 
 // Physical value and standard error of each range parameter at a unit point: linear ranges scale

@@ -5,7 +5,10 @@
 // design one. Resuming is replaying: the optimiser starts again from the same place with the same
 // random seed, every point it asks for that the store already holds (same content hash) is
 // answered from the stored trials without running anything, so it retraces its path exactly and
-// carries on where the last run stopped. One optimizer_runs row per combination keeps the
+// carries on where the last run stopped. Replicate r has the same packing seed at every point of a
+// combination (common random numbers): a noisy response such as a repose angle then changes with
+// the parameters rather than with each point's packing, which finite differences and model-based
+// optimisers need. One optimizer_runs row per combination keeps the
 // optimiser's own view (its history, best point, penalties, and for Ceres the parameters'
 // standard errors and correlations).
 #include <string>

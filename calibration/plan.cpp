@@ -71,13 +71,14 @@ PlannedPoint plan_point(const Study& study, const ModelCombination& combo, const
   return p;
 }
 
-std::vector<PlannedTrial> plan_trials(const Study& study, const PlannedPoint& p, std::size_t point) {
+std::vector<PlannedTrial> plan_trials(const Study& study, const PlannedPoint& p, std::size_t point,
+                                      const std::string& seed_key) {
   std::vector<PlannedTrial> trials;
   for (int r = 0; r < study.replicates; ++r) {
     PlannedTrial t;
     t.point = point;
     t.replicate = r + 1;
-    t.seed = seed_from_hash(content_hash({{"point", p.hash}, {"replicate", r}}));
+    t.seed = seed_from_hash(content_hash({{"point", seed_key.empty() ? p.hash : seed_key}, {"replicate", r}}));
     t.hash = content_hash({{"point", p.hash}, {"replicate", r}, {"fidelity", 0}, {"seed", t.seed}});
     trials.push_back(std::move(t));
   }

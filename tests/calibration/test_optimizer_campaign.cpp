@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include <unistd.h>
@@ -150,15 +151,24 @@ TEST(OptimizerCampaign, ResumeAfterTheBudgetStoresNoEvaluationTwice) {
   const db::Store b = db::Store::open(split.string(), db::OpenMode::read_only);
   EXPECT_EQ(a.trial_counts().complete, b.trial_counts().complete);
   EXPECT_EQ(b.trial_counts().total(), b.trial_counts().complete);
-  // Every trial was claimed once, and each point has exactly its two replicates.
+  // Every trial was claimed once, and each point has exactly its two replicates, replicate r with
+  // the same packing seed at every point (common random numbers) and the two replicates' differing.
   const auto rows = b.ranking(-1);
   std::set<std::string> seen;
+  std::map<int, std::set<std::int64_t>> seeds;
   for (const auto& row : rows) {
     EXPECT_TRUE(seen.insert(row.parameters.dump()).second) << "point evaluated twice: " << row.parameters.dump();
     const db::PointDetail d = b.show_point(row.point_id);
     ASSERT_EQ(d.trials.size(), 2u);
-    for (const auto& t : d.trials) EXPECT_EQ(t.trial.attempts, 1);
+    for (const auto& t : d.trials) {
+      EXPECT_EQ(t.trial.attempts, 1);
+      seeds[t.trial.replicate].insert(t.trial.seed);
+    }
   }
+  ASSERT_EQ(seeds.size(), 2u);
+  EXPECT_EQ(seeds[1].size(), 1u);
+  EXPECT_EQ(seeds[2].size(), 1u);
+  EXPECT_NE(*seeds[1].begin(), *seeds[2].begin());
   // The same path, so the same ranking and the same optimiser summary.
   const auto rows_a = a.ranking(-1);
   ASSERT_EQ(rows_a.size(), rows.size());
