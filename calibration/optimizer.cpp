@@ -7,7 +7,11 @@ namespace demcal::calibration {
 
 namespace {
 
-std::vector<double> key_of(const Eigen::VectorXd& x) { return std::vector<double>(x.data(), x.data() + x.size()); }
+std::vector<double> key_of(const Eigen::VectorXd& x) {
+  std::vector<double> key(static_cast<std::size_t>(x.size()));
+  for (Eigen::Index i = 0; i < x.size(); ++i) key[static_cast<std::size_t>(i)] = x[i];
+  return key;
+}
 
 }  // namespace
 
