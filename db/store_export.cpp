@@ -16,7 +16,7 @@ struct ExportedRelation {
   const char* order_by;  // fixed row order, so two exports of one store are identical files
 };
 
-constexpr std::array<ExportedRelation, 8> kExported = {{
+constexpr std::array<ExportedRelation, 9> kExported = {{
     {"ranking", "rank"},
     {"study", "id"},
     {"points", "id"},
@@ -25,6 +25,7 @@ constexpr std::array<ExportedRelation, 8> kExported = {{
     {"series", "trial_id, name"},
     {"scores", "point_id, name"},
     {"point_scores", "point_id"},
+    {"optimizer_runs", "id"},
 }};
 
 }  // namespace
