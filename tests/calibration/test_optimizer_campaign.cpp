@@ -6,6 +6,7 @@
 // no evaluation twice and ends where an uninterrupted one does.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -178,6 +179,40 @@ TEST(OptimizerCampaign, ResumeAfterTheBudgetStoresNoEvaluationTwice) {
   }
   EXPECT_EQ(a.optimizer_runs().at(0).result["history"], b.optimizer_runs().at(0).result["history"]);
   EXPECT_EQ(a.optimizer_runs().at(0).evaluations, b.optimizer_runs().at(0).evaluations);
+}
+
+TEST(OptimizerCampaign, RaisingMaxEvaluationsContinuesTheSamePath) {
+  auto j = twin_study("nlopt:LN_BOBYQA", measured_speed(kTrueFriction));
+  const fs::path whole = fresh_db("max_whole.sqlite"), grown = fresh_db("max_grown.sqlite");
+  const CampaignReport full = run_campaign(read_study(j, "twin.json"), options(whole));
+  j["optimizer"]["max_evaluations"] = 3;
+  const CampaignReport first = run_campaign(read_study(j, "twin.json"), options(grown));
+  EXPECT_EQ(first.ran, 3);
+  EXPECT_EQ(db::Store::open(grown.string(), db::OpenMode::read_only).optimizer_runs().at(0).status,
+            "max_evaluations");
+  // Same study identity (max_evaluations is not part of it), so the same store resumes it.
+  j["optimizer"]["max_evaluations"] = 40;
+  const CampaignReport second = run_campaign(read_study(j, "twin.json"), options(grown));
+  EXPECT_EQ(first.ran + second.ran, full.ran);
+  EXPECT_EQ(db::Store::open(whole.string(), db::OpenMode::read_only).optimizer_runs().at(0).result["history"],
+            db::Store::open(grown.string(), db::OpenMode::read_only).optimizer_runs().at(0).result["history"]);
+}
+
+TEST(OptimizerCampaign, StopRequestRunsNothingAndSaysSo) {
+  const fs::path db = fresh_db("stop.sqlite");
+  std::atomic<bool> stop{true};
+  CampaignOptions o = options(db);
+  o.stop = &stop;
+  const CampaignReport r = run_campaign(read_study(twin_study("ceres", 0.9), "twin.json"), o);
+  EXPECT_EQ(r.end, CampaignEnd::interrupted) << r.message;
+  EXPECT_EQ(r.ran, 0);
+  const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+  const auto runs = store.optimizer_runs();
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].status, "stopped");
+  EXPECT_EQ(runs[0].message, "interrupted");
+  // The first batch was enqueued and is left pending for the next run.
+  EXPECT_EQ(r.counts.pending, 3);
 }
 
 TEST(OptimizerCampaign, TargetResiduals) {
