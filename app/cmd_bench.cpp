@@ -75,7 +75,7 @@ int bench(const Args& args) {
   }
   if (!as_json)
     std::cout << std::left << std::setw(8) << "N" << std::setw(9) << "threads" << std::setw(8) << "steps" << std::setw(14)
-              << "Mpart-steps/s" << std::setw(11) << "neigh [s]" << std::setw(11) << "forces [s]" << std::setw(11)
+              << "Mpart-steps/s" << std::setw(13) << "M/cpu-s" << std::setw(11) << "neigh [s]" << std::setw(11) << "forces [s]" << std::setw(11)
               << "integr [s]" << std::setw(10) << "peak MiB" << "contacts/particle\n";
   for (int n : sizes) {
     bench::BedSpec spec;
@@ -89,7 +89,8 @@ int bench(const Args& args) {
         std::cout << r.to_json().dump() << '\n';
       } else {
         std::cout << std::left << std::setw(8) << r.n << std::setw(9) << r.threads << std::setw(8) << r.steps << std::setw(14)
-                  << std::setprecision(3) << r.particle_steps_per_second / 1e6 << std::setw(11) << r.neighbor_seconds
+                  << std::setprecision(3) << r.particle_steps_per_second / 1e6 << std::setw(13)
+                  << r.particle_steps_per_cpu_second / 1e6 << std::setw(11) << r.neighbor_seconds
                   << std::setw(11) << r.force_seconds << std::setw(11) << r.integration_seconds << std::setw(10)
                   << r.peak_rss_bytes / (1024 * 1024) << r.contacts_per_particle << '\n';
       }

@@ -1,6 +1,7 @@
 #include "bench/dense_bed.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,8 @@ nlohmann::json BenchResult::to_json() const {
           {"steps", steps},
           {"wall_seconds", wall_seconds},
           {"particle_steps_per_second", particle_steps_per_second},
+          {"cpu_seconds", cpu_seconds},
+          {"particle_steps_per_cpu_second", particle_steps_per_cpu_second},
           {"peak_rss_bytes", peak_rss_bytes},
           {"time_split_seconds", {{"neighbor", neighbor_seconds}, {"forces", force_seconds}, {"integration", integration_seconds}}},
           {"neighbor_rebuilds", rebuilds},
@@ -178,7 +181,9 @@ BenchResult run_bench(const System& bed, int threads, std::int64_t steps) {
     clear << "5";  // resets the peak-RSS mark so each case reports its own
   }
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   sim.run(steps);
+  const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   BenchResult r;
   r.n = s.particles.size();
@@ -186,6 +191,8 @@ BenchResult run_bench(const System& bed, int threads, std::int64_t steps) {
   r.steps = steps;
   r.wall_seconds = wall;
   r.particle_steps_per_second = double(r.n) * double(steps) / wall;
+  r.cpu_seconds = cpu;
+  r.particle_steps_per_cpu_second = double(r.n) * double(steps) / std::max(cpu, 1e-9);
   r.neighbor_seconds = s.timers.neighbor;
   r.force_seconds = s.timers.forces;
   r.integration_seconds = s.timers.integration;

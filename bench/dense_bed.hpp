@@ -30,6 +30,10 @@ struct BenchResult {
   std::int64_t steps = 0;
   double wall_seconds = 0.0;
   double particle_steps_per_second = 0.0;
+  // Process CPU time over the timed steps (all threads) and particle-steps per CPU second: on a machine
+  // shared with other jobs the wall figure drops with the load, the CPU figure much less.
+  double cpu_seconds = 0.0;
+  double particle_steps_per_cpu_second = 0.0;
   double neighbor_seconds = 0.0, force_seconds = 0.0, integration_seconds = 0.0;
   std::int64_t peak_rss_bytes = 0;
   int rebuilds = 0;
