@@ -20,7 +20,8 @@ void usage() {
                "  rank DB [--top N] [--csv|--json]        the ranking of a campaign's design points\n"
                "  show DB POINT              all trials, measurements and scores of one point\n"
                "  export DB --csv DIR        every table of a campaign's store as CSV\n"
-               "  analyze DB [--json]        main effects, response surfaces and Sobol indices per measurement\n";
+               "  analyze DB [--json]        main effects, response surfaces and Sobol indices per measurement\n"
+               "  report DB --html FILE      the campaign as one self-contained HTML page\n";
 }
 
 }  // namespace
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
     if (verb == "show") return demcal::app::show(args);
     if (verb == "export") return demcal::app::export_results(args);
     if (verb == "analyze") return demcal::app::analyze(args);
+    if (verb == "report") return demcal::app::report(args);
     if (verb == "--help" || verb == "-h" || verb == "help") {
       usage();
       return 0;
