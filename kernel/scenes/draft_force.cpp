@@ -70,7 +70,7 @@ DraftForceScene read_draft_force(const json& root, const std::string& file) {
   DraftForceScene sc;
   sc.file = file;
   r.known_keys(root, "", {"test", "gravity", "time_step", "materials", "interactions", "model", "watchdog",
-                          "neighbor_skin", "threads", "particles", "seed", "settle", "cache", "tool", "depth", "speed",
+                          "neighbor_skin", "threads", "particles", "seed", "settle", "compact", "cache", "tool", "depth", "speed",
                           "bin", "precision", "min_travel", "max_travel", "sample_travel", "check_every", "prune",
                           "output"});
   const SceneCommon common = read_common(r, root);
@@ -121,7 +121,7 @@ DraftForceScene read_draft_force(const json& root, const std::string& file) {
   const json* bin = r.member(root, "", "bin", json::value_t::object, false);
   const json& bj = bin ? *bin : empty;
   r.known_keys(bj, "/bin", {"width", "length", "bed_depth", "material"});
-  sc.bin.width = r.positive(bj, "/bin", "width", tool_width + 2.0 * lateral);
+  sc.bin.width = r.positive(bj, "/bin", "width", tool_width + 2.0 * lateral + sc.tool.throw_right);
   sc.bin.bed_depth = r.positive(bj, "/bin", "bed_depth", sc.depth + std::max(0.25 * sc.depth, 4.0 * d));
   // The tool's front starts one diameter behind the start wall (x = 0) and stops max_travel later.
   sc.bin.length = r.positive(bj, "/bin", "length", sc.max_travel - d + front);
@@ -149,8 +149,8 @@ DraftForceScene read_draft_force(const json& root, const std::string& file) {
   require_interactions(r, sc.base.materials, mat, {sc.tool_material, wall_mat});
   r.throw_if_errors();
 
-  // Bin: the tool runs along y = 0 in its own frame, so the bin's y range is centred on the tool's.
-  const double y_mid = 0.5 * (sc.tool_lo.y() + sc.tool_hi.y());
+  // Bin: centred on the tool's y range widened by the throw to the right (a plow's slice).
+  const double y_mid = 0.5 * (sc.tool_lo.y() - sc.tool.throw_right + sc.tool_hi.y());
   sc.bin.y_lo = y_mid - 0.5 * sc.bin.width;
   const double y_hi = sc.bin.y_lo + sc.bin.width;
   sc.bed.region.lo = Vec3(0.0, sc.bin.y_lo, 0.0);

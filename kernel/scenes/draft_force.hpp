@@ -15,7 +15,9 @@
 // the tool frame's extents from its mesh):
 //   lateral zone of influence each side of the tool = max(depth, 6 d): a tine's surface failure zone
 //     reaches about one depth sideways (Godwin and Spoor's crescent), and six grains keep the side
-//     walls off a tiny test tool; bin width = w + 2 x that ("width");
+//     walls off a tiny test tool; bin width = w + 2 x that ("width"), plus, for a plow body, one
+//     working width more on the right (-y), where the turned slice is laid (without it the slice piles
+//     against the side wall and the draft keeps growing with travel);
 //   bed depth (fill height) = depth + max(0.25 depth, 4 d) below the tool ("bed_depth"), so the
 //     floor stays out of the compressed zone under the tool;
 //   travel cap max_travel = tool length + 3 depth + 10 d (the tool enters, the failure wedge of

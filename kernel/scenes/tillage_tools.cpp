@@ -224,6 +224,7 @@ ToolSpec read_tool(JsonReader& r, const json& tool, const std::string& path, dou
                       {"thickness", s.thickness},
                       {"landside_length", s.landside_length},
                       {"landside_height", s.landside_height}};
+    out.throw_right = s.width;  // the turned slice is laid about one working width to the right
     if (r.ok()) out.mesh = plow_body_mesh(s);
   } else if (out.type == "stl") {
     r.known_keys(tool, path, {"type", "material", "file", "placement"});

@@ -70,6 +70,7 @@ struct ToolSpec {
   std::string type;
   geometry::TriangleMesh mesh;
   bool symmetric = false;  // mirror-symmetric about y = 0 (the tine): mean Ry is zero in expectation
+  double throw_right = 0.0;  // [m] the tool moves soil this far sideways to the right (-y): a plow's slice
   nlohmann::json parameters;  // what was built, echoed in the result
 };
 ToolSpec read_tool(JsonReader& r, const nlohmann::json& tool, const std::string& path, double depth,

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "kernel/common/input_error.hpp"
+#include "kernel/geometry/stl_reader.hpp"
 #include "kernel/scenes/draft_angles.hpp"
 #include "kernel/scenes/draft_force.hpp"
 #include "kernel/scenes/tillage_tools.hpp"
@@ -166,6 +167,22 @@ TEST(DraftForceInput, BadToolDepthAndStlNameFileAndPath) {
   scene["tool"]["rake"] = 10;
   EXPECT_NE(read_error(scene, "tine.json").find("tine.json: /tool/rake: unknown key 'rake'; known: type, material, width, thickness, rake_deg, height"), std::string::npos)
       << read_error(scene, "tine.json");
+}
+
+TEST(DraftForceInput, StlToolIsPlacedScaledAndRotated) {
+  auto scene = small_draft_scene();
+  // studies/scenes/blade.stl, relative to a scene file in that folder; 2 x larger, turned 90 deg
+  // about z (x -> y), moved 0.1 m up.
+  scene["tool"] = {{"type", "stl"}, {"file", "blade.stl"}, {"material", "steel"},
+                   {"placement", {{"scale", 2.0}, {"rotation_deg", {0, 0, 90}}, {"translation", {0, 0, 0.1}}}}};
+  const std::string file = std::string(DEMCAL_SOURCE_DIR) + "/studies/scenes/tool.json";
+  const auto raw = geometry::read_stl(std::string(DEMCAL_SOURCE_DIR) + "/studies/scenes/blade.stl", 2.0);
+  const DraftForceScene sc = read_draft_force(scene, file);
+  EXPECT_EQ(sc.tool.mesh.triangles.size(), raw.triangles.size());
+  EXPECT_NEAR(sc.tool_hi.y(), raw.bbox_max.x(), 1e-9);
+  EXPECT_NEAR(sc.tool_lo.y(), raw.bbox_min.x(), 1e-9);
+  EXPECT_NEAR(sc.tool_lo.x(), -raw.bbox_max.y(), 1e-9);
+  EXPECT_NEAR(sc.tool_lo.z(), raw.bbox_min.z() + 0.1, 1e-9);
 }
 
 TEST(DraftForceInput, BinIsSizedFromTheToolAndOverridable) {
