@@ -40,6 +40,8 @@
 // than `behind` (default max(2 depth, 10 d)) behind the tool's rear, every `every` (default
 // max(depth, 5 d)) of travel; on by default, "prune": false turns it off.
 // "output": {"csv": trace of travel and the six components per sample, "vtk": {"dir", "every"}}.
+// "cost": wall seconds and steps of bed preparation plus travel; "particles" is the mean sphere count
+// over the travel steps (pruning lowers it), "travel_particle_steps" the exact sum.
 #include <string>
 
 #include <nlohmann/json.hpp>
