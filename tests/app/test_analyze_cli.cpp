@@ -4,6 +4,8 @@
 // everything and runs nothing.
 #include <gtest/gtest.h>
 
+#include "app_test_support.hpp"
+
 #include <unistd.h>
 
 #include <array>
@@ -39,19 +41,11 @@ nlohmann::json study() {
 })");
 }
 
-struct Result {
-  int code;
-  std::string out;  // stdout, or stdout and stderr with `both`
-};
+using demcal::app_test::Result;
 
+// stdout only, or stdout and stderr with `both`.
 Result run(const std::string& args, bool both = false) {
-  const std::string cmd = std::string(DEMCAL_EXE) + " " + args + (both ? " 2>&1" : " 2>/dev/null");
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
+  return demcal::app_test::run_demcal(args, both ? demcal::app_test::Streams::both : demcal::app_test::Streams::stdout_only);
 }
 
 fs::path write_study(const std::string& name, const nlohmann::json& j) {

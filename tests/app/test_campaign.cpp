@@ -2,6 +2,8 @@
 // ends with every trial complete exactly once and the same ranking as a run never interrupted.
 #include <gtest/gtest.h>
 
+#include "app_test_support.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -47,20 +49,9 @@ const char* kStudy = R"({
   "jobs": 2
 })";
 
-struct Result {
-  int code;
-  std::string out;
-};
+using demcal::app_test::Result;
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(DEMCAL_EXE) + " " + args + " 2>/dev/null";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
+Result run(const std::string& args) { return demcal::app_test::run_demcal(args, demcal::app_test::Streams::stdout_only); }
 
 std::string read(const fs::path& p) {
   std::ifstream in(p);
@@ -166,12 +157,9 @@ TEST(Campaign, SigtermStopsAfterTheRunningTrialsAndExits130) {
   EXPECT_NE(text.find("interrupted; "), std::string::npos) << text;
   EXPECT_EQ(text.find("finished:"), std::string::npos) << text;
   // Nothing was left running: the next start has no trial to reset, and finishes the rest.
-  const std::string cmd = std::string(DEMCAL_EXE) + " run " + study.string() + " --db " + db.string() + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 0) << out;
+  const Result rerun = demcal::app_test::run_demcal("run " + study.string() + " --db " + db.string());
+  const std::string& out = rerun.out;
+  EXPECT_EQ(rerun.code, 0) << out;
   EXPECT_EQ(out.find("will run again"), std::string::npos) << out;
   EXPECT_NE(out.find("finished: 8 complete"), std::string::npos) << out;
 }
@@ -189,12 +177,9 @@ TEST(Campaign, ValidatePrintsTheSizeOrEveryMistake) {
   bad["models"]["normal"] = {"herz"};
   const fs::path bad_file = kDir / "bad.json";
   std::ofstream(bad_file) << bad.dump();
-  const std::string cmd = std::string(DEMCAL_EXE) + " validate " + bad_file.string() + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 2);
+  const Result refused = demcal::app_test::run_demcal("validate " + bad_file.string());
+  const std::string& out = refused.out;
+  EXPECT_EQ(refused.code, 2);
   EXPECT_NE(out.find(bad_file.string() + ": /models/normal/0: unknown normal model 'herz'"), std::string::npos) << out;
   EXPECT_NE(out.find(bad_file.string() + ": /replicates: expected an integer >= 1, got a number (-1)"),
             std::string::npos)

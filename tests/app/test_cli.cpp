@@ -2,6 +2,8 @@
 // non-zero exit; the example custom scene runs.
 #include <gtest/gtest.h>
 
+#include "app_test_support.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -12,20 +14,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr together
-};
+using demcal::app_test::Result;
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(DEMCAL_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
+Result run(const std::string& args) { return demcal::app_test::run_demcal(args); }
 
 fs::path write(const std::string& name, const std::string& text) {
   const fs::path dir = fs::temp_directory_path() / "demcal_cli_test";
@@ -52,46 +43,46 @@ std::string scene(const std::string& normal, const std::string& radius, const st
 
 TEST(Cli, SimulateRunsAndPrintsJson) {
   const Result r = run("simulate " + write("ok.json", scene("hertz", "0.005")).string());
-  EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("\"status\": \"complete\""), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("\"particle_steps_per_second\""), std::string::npos);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("\"status\": \"complete\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"particle_steps_per_second\""), std::string::npos);
 }
 
 TEST(Cli, UnknownModelName) {
   const fs::path p = write("bad_model.json", scene("herz", "0.005"));
   const Result r = run("simulate " + p.string());
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.output.find(p.string() + ": /model/normal: unknown normal model 'herz'; known: hertz"), std::string::npos) << r.output;
+  EXPECT_NE(r.out.find(p.string() + ": /model/normal: unknown normal model 'herz'; known: hertz"), std::string::npos) << r.out;
 }
 
 TEST(Cli, NegativeRadius) {
   const fs::path p = write("bad_radius.json", scene("hertz", "-0.005"));
   const Result r = run("simulate " + p.string());
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.output.find(p.string() + ": /particles/0/radius: must be > 0, got -0.005"), std::string::npos) << r.output;
+  EXPECT_NE(r.out.find(p.string() + ": /particles/0/radius: must be > 0, got -0.005"), std::string::npos) << r.out;
 }
 
 TEST(Cli, MissingStl) {
   const fs::path p = write("bad_stl.json", scene("hertz", "0.005", R"(, {"name": "tool", "type": "mesh", "stl": "missing.stl"})"));
   const Result r = run("simulate " + p.string());
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.output.find(p.string() + ": /walls/1/stl: "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("missing.stl: cannot open"), std::string::npos) << r.output;
+  EXPECT_NE(r.out.find(p.string() + ": /walls/1/stl: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("missing.stl: cannot open"), std::string::npos) << r.out;
 }
 
 TEST(Cli, MalformedJson) {
   const fs::path p = write("malformed.json", "{\"test\": \"custom\", \"duration\": }");
   const Result r = run("simulate " + p.string());
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.output.find(p.string() + ": malformed JSON"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("line 1"), std::string::npos) << r.output;
+  EXPECT_NE(r.out.find(p.string() + ": malformed JSON"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("line 1"), std::string::npos) << r.out;
 }
 
 TEST(Cli, ModelsListsEveryRegisteredModel) {
   const Result r = run("models --json");
   EXPECT_EQ(r.code, 0);
   for (const char* name : {"hertz", "linear_spring_dashpot", "mindlin", "linear_spring_coulomb", "constant_torque"})
-    EXPECT_NE(r.output.find(std::string("\"") + name + "\""), std::string::npos) << name;
+    EXPECT_NE(r.out.find(std::string("\"") + name + "\""), std::string::npos) << name;
 }
 
 }  // namespace

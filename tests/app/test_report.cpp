@@ -3,6 +3,8 @@
 // as .ci/run installs it) the page loads without console errors and its SVG plots draw points.
 #include <gtest/gtest.h>
 
+#include "app_test_support.hpp"
+
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -18,19 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr together
-};
+using demcal::app_test::Result;
 
-Result shell(const std::string& cmd) {
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
+Result shell(const std::string& cmd) { return demcal::app_test::run_shell(cmd); }
 
 std::string read(const fs::path& p) {
   std::ifstream in(p);
@@ -53,9 +45,9 @@ struct ReportFixture : ::testing::Test {
     const std::string exe = DEMCAL_EXE;
     const Result run = shell(exe + " run " + std::string(DEMCAL_SOURCE_DIR) + "/studies/quickstart.json --db " +
                              (dir() / "qs.sqlite").string());
-    ASSERT_EQ(run.code, 0) << run.output;
+    ASSERT_EQ(run.code, 0) << run.out;
     const Result report = shell(exe + " report " + (dir() / "qs.sqlite").string() + " --html " + (dir() / "qs.html").string());
-    ASSERT_EQ(report.code, 0) << report.output;
+    ASSERT_EQ(report.code, 0) << report.out;
   }
 };
 
@@ -94,22 +86,22 @@ TEST_F(ReportFixture, RendersInHeadlessChromiumWithoutConsoleErrors) {
   // --dump-dom prints the DOM after load; console messages go to stderr with --enable-logging.
   const Result r = shell("timeout 120 chromium --headless --no-sandbox --disable-gpu --enable-logging=stderr --v=0 "
                          "--user-data-dir=" + (dir() / "chromium").string() + " --dump-dom file://" + html.string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(r.output.find("CONSOLE"), std::string::npos) << r.output;
-  EXPECT_EQ(r.output.find("Uncaught"), std::string::npos) << r.output;
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out.find("CONSOLE"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("Uncaught"), std::string::npos) << r.out;
   // The parsed document holds the plots and their points.
-  EXPECT_NE(r.output.find("<svg class=\"plot\""), std::string::npos);
-  EXPECT_GT(count(r.output, "<circle"), 20);
-  EXPECT_NE(r.output.find("<table id=\"ranking\">"), std::string::npos);
+  EXPECT_NE(r.out.find("<svg class=\"plot\""), std::string::npos);
+  EXPECT_GT(count(r.out, "<circle"), 20);
+  EXPECT_NE(r.out.find("<table id=\"ranking\">"), std::string::npos);
 }
 
 TEST_F(ReportFixture, BadArgumentsAreRefused) {
   const std::string exe = DEMCAL_EXE;
   Result r = shell(exe + " report " + (dir() / "qs.sqlite").string());
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("usage: demcal report DB --html FILE"), std::string::npos) << r.output;
+  EXPECT_NE(r.out.find("usage: demcal report DB --html FILE"), std::string::npos) << r.out;
   r = shell(exe + " report " + (dir() / "missing.sqlite").string() + " --html " + (dir() / "x.html").string());
-  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_FALSE(fs::exists(dir() / "missing.sqlite"));  // read-only: nothing created
 }
 
