@@ -9,6 +9,11 @@
 
 namespace demcal::calibration {
 
+db::TrialStatus trial_status_of_scene(const std::string& scene_status) {
+  if (scene_status == "complete" || scene_status == "not_converged") return db::TrialStatus::complete;
+  return scene_status == "unstable" ? db::TrialStatus::unstable : db::TrialStatus::failed;
+}
+
 TrialOutcome run_trial(const Study& study, const PlannedPoint& point, int threads, std::int64_t seed) {
   TrialOutcome out;
   const auto start = std::chrono::steady_clock::now();
@@ -24,9 +29,8 @@ TrialOutcome run_trial(const Study& study, const PlannedPoint& point, int thread
         out.steps += cost->value("steps", std::int64_t{0});
       }
       const std::string status = result.value("status", std::string("?"));
-      if (status != "complete") {
-        // Anything but a blow-up (e.g. a repose test that formed no heap) is a failed trial.
-        out.status = status == "unstable" ? db::TrialStatus::unstable : db::TrialStatus::failed;
+      if (trial_status_of_scene(status) != db::TrialStatus::complete) {
+        out.status = trial_status_of_scene(status);
         out.reason = label + (status == "unstable" ? "" : status + ": ") + result.value("reason", std::string());
         break;
       }

@@ -63,4 +63,15 @@ TEST(Measurements, FlattensWallsContactsAndParticles) {
 }
 
 }  // namespace
+
+TEST(TrialRunner, SceneStatusesMapToTrialStatuses) {
+  // A draft run stopped by its travel cap keeps its steady-window numbers: the trial counts.
+  EXPECT_EQ(trial_status_of_scene("complete"), db::TrialStatus::complete);
+  EXPECT_EQ(trial_status_of_scene("not_converged"), db::TrialStatus::complete);
+  EXPECT_EQ(trial_status_of_scene("unstable"), db::TrialStatus::unstable);
+  // A trace that never settled has no steady value to score.
+  EXPECT_EQ(trial_status_of_scene("no_steady_window"), db::TrialStatus::failed);
+  EXPECT_EQ(trial_status_of_scene("no_heap"), db::TrialStatus::failed);
+}
+
 }  // namespace demcal::calibration
