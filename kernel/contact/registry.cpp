@@ -69,13 +69,14 @@ const std::vector<ModelDoc>& model_registry() {
       {"adhesion", "bonded", int(AdhesionKind::Bonded),
        "parallel bonds (seed 000 eq. 14-18): formed at bond_time between pairs within bond_gap, incremental "
        "normal/shear force and twist/bending torque, broken by tensile or shear stress; replaces the contact law "
-       "while intact",
+       "while intact. 2D discs: a unit-thickness beam section, A = 2 R_B, I = (2 R_B)^3 / 12, in-plane bending, "
+       "no twist",
        10,
        {{"bond_normal_stiffness", "N/m^3", "1e10", "S_n"},
         {"bond_shear_stiffness", "N/m^3", "1e10", "S_t"},
         {"bond_normal_strength", "Pa", "1e5", "tensile strength sigma_max"},
         {"bond_shear_strength", "Pa", "1e5", "shear strength tau_max"},
-        {"bond_radius_ratio", "-", "1", "bond radius R_B / smaller particle radius"},
+        {"bond_radius_ratio", "-", "1", "bond radius R_B / smaller particle radius (2D: half-width); 0: this pair never bonds"},
         {"bond_gap", "m", "0", "largest surface gap bonded at formation"},
         {"bond_time", "s", "0", "when bonds form"}}},
       {"rolling", "none", int(RollingKind::None), "no rolling resistance", 0, {}},
@@ -121,15 +122,13 @@ std::string invalid_combination_reason(const ModelChoice& m) {
 std::string invalid_in_2d_reason(const ModelChoice& m) {
   auto refuse = [](const std::string& slot, int kind) {
     return slot + " model '" + model_name(slot, kind) + "' is 3D-only (Hertzian contact of spheres); 2D discs take "
-           "linear_spring_dashpot or hysteretic_linear_spring, linear_spring_coulomb or coulomb, none or constant, "
-           "and any rolling model";
+           "linear_spring_dashpot or hysteretic_linear_spring, linear_spring_coulomb or coulomb, none, constant or "
+           "bonded, and any rolling model";
   };
   if (m.normal == NormalKind::Hertz) return refuse("normal", int(m.normal));
   if (m.tangential == TangentialKind::Mindlin || m.tangential == TangentialKind::MindlinDeresiewicz)
     return refuse("tangential", int(m.tangential));
   if (m.adhesion == AdhesionKind::Jkr || m.adhesion == AdhesionKind::LinearCohesion) return refuse("adhesion", int(m.adhesion));
-  if (m.adhesion == AdhesionKind::Bonded)
-    return "adhesion model 'bonded' uses a 3D bond cross-section (pi R_B^2); 2D bonds are not implemented yet";
   return "";
 }
 

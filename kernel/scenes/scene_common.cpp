@@ -74,7 +74,7 @@ void read_interactions(JsonReader& r, const json& root, MaterialTable& table) {
     in.bond_shear_stiffness = r.positive(e, path, "bond_shear_stiffness", in.bond_shear_stiffness);
     in.bond_normal_strength = r.positive(e, path, "bond_normal_strength", in.bond_normal_strength);
     in.bond_shear_strength = r.positive(e, path, "bond_shear_strength", in.bond_shear_strength);
-    in.bond_radius_ratio = r.positive(e, path, "bond_radius_ratio", in.bond_radius_ratio);
+    in.bond_radius_ratio = r.in_range(e, path, "bond_radius_ratio", 0.0, 1e300, false, true, in.bond_radius_ratio);
     in.bond_gap = r.in_range(e, path, "bond_gap", 0.0, 1e300, false, true, in.bond_gap);
     in.bond_time = r.in_range(e, path, "bond_time", 0.0, 1e300, false, true, in.bond_time);
     if (e.contains("damping_ratio")) in.damping_ratio = r.in_range(e, path, "damping_ratio", 0.0, 1.0, false, true);

@@ -36,17 +36,22 @@ CriticalStep critical_time_step(const System& s) {
   double best = std::numeric_limits<double>::infinity();
   // Parallel bonds add a spring S A; their rotational mode (shear spring on a lever r against
   // I = 0.4 m r^2 per sphere) is sqrt(5/2) faster than the translational one of the pair, so
-  // dt_c = sqrt(m_min / (5 max(S_n, S_t) A)).
+  // dt_c = sqrt(m_min / (5 max(S_n, S_t) A)). 2D discs (I = m r^2 / 2, A = 2 R_B per unit thickness):
+  // the same mode has omega^2 = 4 S A / m, dt_c = sqrt(m_min / (4 max(S_n, S_t) A)). Pairs that never
+  // bond (bond_radius_ratio 0) add nothing.
   auto bond_step = [](const System& sys, const std::vector<MaterialExtremes>& e) {
     double out = std::numeric_limits<double>::infinity();
     if (sys.model.adhesion != contact::AdhesionKind::Bonded) return out;
+    const bool discs = sys.settings.dimension == 2;
     for (int a = 0; a < sys.materials.size(); ++a)
       for (int b = a; b < sys.materials.size(); ++b) {
         if (!e[a].used || !e[b].used || !sys.materials.has_interaction(a, b)) continue;
         const Interaction& in = sys.materials.interaction(a, b);
+        if (in.bond_radius_ratio <= 0.0) continue;
         const double r_b = in.bond_radius_ratio * std::min(e[a].r_max, e[b].r_max);
-        const double k = std::max(in.bond_normal_stiffness, in.bond_shear_stiffness) * std::numbers::pi * r_b * r_b;
-        out = std::min(out, std::sqrt(std::min(e[a].m_min, e[b].m_min) / (5.0 * k)));
+        const double area = discs ? 2.0 * r_b : std::numbers::pi * r_b * r_b;
+        const double k = std::max(in.bond_normal_stiffness, in.bond_shear_stiffness) * area;
+        out = std::min(out, std::sqrt(std::min(e[a].m_min, e[b].m_min) / ((discs ? 4.0 : 5.0) * k)));
       }
     return out;
   };
@@ -85,7 +90,10 @@ CriticalStep critical_time_step(const System& s) {
       if (ext[b].used) consider(a, b, ext[a].m_min * ext[b].m_min / (ext[a].m_min + ext[b].m_min), ext[a].r_max, ext[b].r_max);
     for (const WallState& w : s.walls) consider(a, w.wall.material, ext[a].m_min, ext[a].r_max, ext[a].r_max);
   }
-  if (plane) return {best, "seed002_damped_linear"};
+  if (plane) {
+    const double bond = bond_step(s, ext);
+    return bond < best ? CriticalStep{bond, "bond_spring"} : CriticalStep{best, "seed002_damped_linear"};
+  }
   return {std::min(best, bond_step(s, ext)), "linear_spring"};
 }
 

@@ -11,6 +11,12 @@
 // It breaks when (eq. 18) the tensile stress -F_n/A + |M_t| R_B / (J/2) exceeds `bond_normal_strength`
 // or the shear stress |F_t|/A + |M_n| R_B / J exceeds `bond_shear_strength`; a broken bond never
 // re-forms and the pair interacts through the contact law again. S_n, S_t in N/m^3.
+// 2D (plane-strain discs of unit thickness, seed 002): the bond is a beam of rectangular section
+// 2 R_B x 1 m, so A = 2 R_B [m^2 per m], I = (2 R_B)^3 / 12 [m^4 per m] takes the place of J/2, bending
+// is in-plane only (omega along z, the normal in x-y) and there is no twist: dM_n = 0, and the stresses
+// are -F_n/A + |M_t| R_B / I and |F_t|/A. A chain of bonds with S_n = E / (segment length) and 2 R_B = t
+// then has both the axial stiffness E t and the bending stiffness E t^3 / 12 of a wall of thickness t.
+// A pair whose `bond_radius_ratio` is 0 never bonds (and takes the contact law only).
 // History (10 doubles): formed, broken, F_n, F_t (3), M_n, M_t (3).
 #include <algorithm>
 #include <cmath>
@@ -36,14 +42,31 @@ struct Bonded {
     double radius_ratio;      // R_B / min(r_i, r_j) [-]
     double gap;               // largest surface gap bonded at formation [m]
     double time;              // formation time [s]
+    bool plane;               // 2D: rectangular unit-thickness section, in-plane bending, no twist
   };
   static Params resolve(const PairProperties& p) {
     const Interaction& i = p.interaction;
     return {i.bond_normal_stiffness, i.bond_shear_stiffness, i.bond_normal_strength, i.bond_shear_strength,
-            i.bond_radius_ratio, i.bond_gap, i.bond_time};
+            i.bond_radius_ratio, i.bond_gap, i.bond_time, p.dimension == 2};
   }
-  // Pairs stay listed up to this separation; bonds break long before in any sensible parameter set.
-  static double reach(const Params& p, double r_eff) { return std::max(p.gap, 2.0 * r_eff); }
+  static bool can_bond(const Params& p) { return p.radius_ratio > 0.0; }
+  // Pairs stay listed up to this separation. An intact bond's stretch from its formation gap is at most
+  // sigma_max / S_n (pure tension; bending only adds tensile stress), so twice that is a safe reach and
+  // keeps the neighbour lists short when bonds are stiff; 2 r_eff caps it for soft, strong bonds.
+  static double reach(const Params& p, double r_eff) {
+    if (!can_bond(p)) return 0.0;
+    return std::max(p.gap, std::min(2.0 * r_eff, p.gap + 2.0 * p.normal_strength / p.normal_stiffness));
+  }
+  // Bond section per pair: area A, bending second moment I, polar moment J (0 in 2D: no twist).
+  struct Section {
+    double r_b, area, bending, polar;
+  };
+  DEMCAL_FORCE_INLINE static Section section(const Params& p, double r_i, double r_j) {
+    const double r_b = p.radius_ratio * std::min(r_i, r_j);
+    if (p.plane) return {r_b, 2.0 * r_b, std::pow(2.0 * r_b, 3) / 12.0, 0.0};
+    const double polar = 0.5 * std::numbers::pi * r_b * r_b * r_b * r_b;
+    return {r_b, std::numbers::pi * r_b * r_b, 0.5 * polar, polar};
+  }
   DEMCAL_FORCE_INLINE static AdhesionResult force(const Params&, const AdhesionInput& in, double*) {
     return {0.0, in.repulsive};
   }
@@ -56,7 +79,7 @@ struct Bonded {
   static bool formed(const double* h) { return h[0] != 0.0; }
   // Forms the bond if this step is the formation step and the pair is close enough.
   static void maybe_form(const Params& p, double* h, double time, double dt, double overlap) {
-    if (h[0] != 0.0 || h[1] != 0.0) return;
+    if (h[0] != 0.0 || h[1] != 0.0 || !can_bond(p)) return;
     if (time >= p.time && time < p.time + dt && overlap >= -p.gap) {
       std::fill_n(h, kHistory, 0.0);
       h[0] = 1.0;
@@ -64,9 +87,8 @@ struct Bonded {
   }
   DEMCAL_FORCE_INLINE static Outcome bond(const Params& p, double* h, const Vec3& n, double r_i, double r_j,
                                           double r_ci, double r_cj, const Vec3& v_rel, const Vec3& w_rel, double dt) {
-    const double r_b = p.radius_ratio * std::min(r_i, r_j);
-    const double area = std::numbers::pi * r_b * r_b;
-    const double polar = 0.5 * std::numbers::pi * r_b * r_b * r_b * r_b;  // J
+    const Section sec = section(p, r_i, r_j);
+    const double r_b = sec.r_b, area = sec.area, bending = sec.bending, polar = sec.polar;
     Eigen::Map<Vec3> f_t_stored(h + 3), m_t_stored(h + 7);
     Vec3 f_t = f_t_stored, m_t = m_t_stored;
     double& f_n = h[2];
@@ -80,9 +102,9 @@ struct Bonded {
     f_n -= v_n * p.normal_stiffness * area * dt;
     f_t -= v_t * p.shear_stiffness * area * dt;
     m_n -= w_n * p.shear_stiffness * polar * dt;
-    m_t -= w_t * p.normal_stiffness * 0.5 * polar * dt;
-    const double tension = -f_n / area + m_t.norm() * r_b / (0.5 * polar);
-    const double shear = f_t.norm() / area + std::abs(m_n) * r_b / polar;
+    m_t -= w_t * p.normal_stiffness * bending * dt;
+    const double tension = -f_n / area + m_t.norm() * r_b / bending;
+    const double shear = f_t.norm() / area + (p.plane ? 0.0 : std::abs(m_n) * r_b / polar);
     if (tension > p.normal_strength || shear > p.shear_strength) {
       h[0] = 0.0;
       h[1] = 1.0;  // broken for good

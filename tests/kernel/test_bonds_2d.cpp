@@ -1,0 +1,179 @@
+// 2D parallel bonds (plane strain, unit thickness: A = 2 R_B, I = (2 R_B)^3 / 12): a bonded disc pair
+// pulled apart breaks at the tensile strength, a bonded disc cantilever deflects as an Euler-Bernoulli
+// beam with the 2D I, and seed 002's bonded HDPE ring under two opposite point loads deflects as a thin
+// elastic ring.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "kernel/scenes/custom_scene.hpp"
+#include "kernel/scenes/lining_ring.hpp"
+#include "kernel_test_support.hpp"
+
+namespace demcal {
+namespace {
+
+const Material kClod{"clod", 2600.0, 3e7, 0.3};
+const contact::ModelChoice kLinearBonded{contact::NormalKind::LinearSpringDashpot,
+                                         contact::TangentialKind::LinearSpringCoulomb, contact::AdhesionKind::Bonded};
+
+Interaction bond_interaction() {
+  Interaction in;
+  in.damping_ratio = 0.5;
+  in.friction = 0.5;
+  in.bond_normal_stiffness = 2e9;
+  in.bond_shear_stiffness = 2e10;
+  in.bond_normal_strength = 2e4;
+  in.bond_shear_strength = 1e9;
+  in.bond_radius_ratio = 0.5;
+  in.bond_gap = 1e-6;
+  return in;
+}
+
+TEST(Bonds2D, DiscPairPulledApartBreaksAtTheTensileStrength) {
+  const Interaction in = bond_interaction();
+  System s = testing::one_material_system(kClod, in, kLinearBonded);
+  s.settings.dimension = 2;
+  const double r = 0.005, speed = 2e-3;
+  // A free anchor a million times heavier, and a disc moving at its prescribed velocity: a quasi-static,
+  // displacement-controlled pull.
+  s.particles.add_disc(Vec3(0, 0, 0), Vec3::Zero(), Vec3::Zero(), r, 2600.0, 0, false);
+  s.particles.mass[0] *= 1e6;
+  s.particles.inv_mass[0] /= 1e6;
+  s.particles.inertia[0] *= 1e6;
+  s.particles.inv_inertia[0] /= 1e6;
+  s.particles.add_disc(Vec3(2 * r, 0, 0), Vec3(speed, 0, 0), Vec3::Zero(), r, 2600.0, 0, true);
+  testing::set_step(s, 0.1);
+  Simulation sim(std::move(s));
+  auto& sys = sim.system();
+  const double area = 2.0 * 0.5 * r;  // 2 R_B x 1 m
+  double peak_tension = 0.0;
+  for (int k = 0; k < 400000 && sys.broken_bonds == 0; ++k) {
+    ASSERT_TRUE(sim.step()) << sim.status().reason;
+    if (sys.broken_bonds == 0) peak_tension = std::max(peak_tension, -sys.pairs.normal_force[0] / area);
+  }
+  ASSERT_EQ(sys.broken_bonds, 1);
+  // The last intact step's stress is within one step's increment (S_n v dt, 0.2 % here) of the strength.
+  EXPECT_NEAR(peak_tension / in.bond_normal_strength, 1.0, 0.01);
+  for (int k = 0; k < 1000; ++k) sim.step();
+  EXPECT_EQ(sys.broken_bonds, 1);  // broken for good
+}
+
+TEST(Bonds2D, DiscCantileverDeflectsLikeEulerBernoulliWithThe2DSecondMoment) {
+  // Ten touching discs along x, the first fixed (the clamp), bent by their own weight (gravity -y). Point
+  // loads P = m g at x_k = 2 r k: tip deflection sum P x_k^2 (3 L - x_k) / (6 E I), with the chain's
+  // bending stiffness E I = S_n (2 R_B)^3 / 12 x 2 r. Bonds are undamped: the tip oscillates about the
+  // static deflection and its mean over many periods is compared (10 %: the mean of a few hundred
+  // periods of the undamped modes, and the discrete chain, differ from the continuous beam by a few %).
+  Interaction in = bond_interaction();
+  in.bond_normal_strength = 1e12;
+  in.bond_normal_stiffness = 2e11;
+  in.bond_shear_stiffness = 2e11;
+  System s = testing::one_material_system(kClod, in, kLinearBonded, Vec3(0, -9.81, 0));
+  s.settings.dimension = 2;
+  const double r = 0.005;
+  const int n = 10;
+  for (int k = 0; k < n; ++k) s.particles.add_disc(Vec3(2 * r * k, 0, 0), Vec3::Zero(), Vec3::Zero(), r, 2600.0, 0, k == 0);
+  testing::set_step(s, 0.1);
+  const double m = s.particles.mass[1];
+  Simulation sim(std::move(s));
+  const double r_b = 0.5 * r;
+  const double ei = in.bond_normal_stiffness * std::pow(2 * r_b, 3) / 12.0 * 2 * r;
+  const double length = 2 * r * (n - 1);
+  double expected = 0.0;
+  for (int k = 1; k < n; ++k) {
+    const double x = 2 * r * k;
+    expected += m * 9.81 * x * x * (3 * length - x) / (6 * ei);
+  }
+  ASSERT_LT(expected, 0.1 * r);  // small deflection: linear beam theory applies
+  double sum = 0.0;
+  int samples = 0;
+  const int steps = 200000;
+  for (int k = 0; k < steps; ++k) {
+    ASSERT_TRUE(sim.step()) << sim.status().reason;
+    if (k > steps / 10) {
+      sum += -sim.system().particles.position(1, sim.index_of(n - 1));
+      ++samples;
+    }
+  }
+  EXPECT_EQ(sim.system().broken_bonds, 0);
+  EXPECT_NEAR(sum / samples / expected, 1.0, 0.10) << "expected tip deflection " << expected << " m";
+}
+
+TEST(Bonds2D, BondedRingUnderOppositePointLoadsDeflectsAsAThinElasticRing) {
+  // Seed 002's HDPE lining (D 90 mm, t 0.75 mm, E 500 MPa) as bonded discs of ~5 mm (lining_ring.hpp),
+  // pinched by F [N per m of length] at the crown (downwards) and the invert (upwards), no gravity.
+  // Thin-ring theory (Roark, ring under two opposite point loads): the loaded diameter shortens by
+  // 0.1488 F R^3 / EI and the perpendicular one lengthens by 0.1366 F R^3 / EI. The load ramps over five
+  // periods of the ring's lowest (ovalling, n = 2) mode and is held for twelve; the bonds are undamped,
+  // so the diameters are averaged over the hold. Tolerance 10 % (the issue's): the 48-segment polygon,
+  // the hoop and shear compliance of the bonds and the residual oscillation each account for ~1 %.
+  RingSpec spec;
+  spec.disc_diameter = 0.006;
+  spec.density_scale = 1.0;
+  const RingLayout ring = ring_layout(spec);
+  ASSERT_EQ(ring.discs % 12, 0);
+  Interaction in;
+  in.damping_ratio = 0.5;
+  in.friction = 0.3;
+  in.tangential_stiffness_ratio = 0.45;
+  const Material hdpe{"hdpe", ring.disc_density, spec.young, 0.45};
+  System s = testing::one_material_system(hdpe, ring_bond_interaction(ring, in, 0.0), kLinearBonded);
+  s.settings.dimension = 2;
+  const std::vector<int> ids = add_ring(s, spec, ring, 0, false);
+  const int n = ring.discs, crown = ids[0], right = ids[n / 4], invert = ids[n / 2], left = ids[3 * n / 4];
+  testing::set_step(s, 0.5);
+  EXPECT_EQ(critical_time_step(s).rule, "bond_spring");
+  const double F = 0.5;  // [N/m]: ~0.4 mm, 1 % of the radius
+  const double R = ring.mean_radius, EI = ring.bending_stiffness;
+  const double mu = spec.density * spec.wall_thickness;  // mass per unit arc length [kg/m^2]
+  const double omega2 = 6.0 / std::sqrt(5.0) * std::sqrt(EI / (mu * std::pow(R, 4)));
+  const double period = 2 * std::numbers::pi / omega2;
+  Simulation sim(std::move(s));
+  const double dt = sim.system().settings.time_step;
+  const auto ramp = std::int64_t(5 * period / dt), hold = std::int64_t(12 * period / dt);
+  auto& P = sim.system().particles;
+  P.external_force = Eigen::Matrix3Xd::Zero(3, P.size());
+  double dv = 0.0, dh = 0.0;
+  for (std::int64_t k = 0; k < ramp + hold; ++k) {
+    const double f = F * std::min(1.0, double(k) / double(ramp));
+    P.external_force.setZero();
+    P.external_force(1, sim.index_of(crown)) = -f;
+    P.external_force(1, sim.index_of(invert)) = f;
+    ASSERT_TRUE(sim.step()) << sim.status().reason;
+    if (k >= ramp) {
+      dv += P.position(1, sim.index_of(crown)) - P.position(1, sim.index_of(invert)) - 2 * R;
+      dh += P.position(0, sim.index_of(right)) - P.position(0, sim.index_of(left)) - 2 * R;
+    }
+  }
+  EXPECT_EQ(sim.system().broken_bonds, 0);
+  dv /= double(hold);
+  dh /= double(hold);
+  const double scale = F * R * R * R / EI;
+  std::printf("ring: loaded diameter %.4f, perpendicular %.4f of thin-ring theory\n", -dv / (0.1488 * scale),
+              dh / (0.1366 * scale));
+  EXPECT_NEAR(-dv / (0.1488 * scale), 1.0, 0.10) << "loaded diameter change " << dv << " m";
+  EXPECT_NEAR(dh / (0.1366 * scale), 1.0, 0.10) << "perpendicular diameter change " << dh << " m";
+}
+
+TEST(Bonds2D, BondedIsAccepted2DAndAZeroRadiusRatioNeverBonds) {
+  nlohmann::json scene = {
+      {"test", "custom"}, {"duration", 0.001}, {"dimension", 2}, {"gravity", {0, 0, 0}},
+      {"materials", {{"clod", {{"density", 2600}, {"young", 3e7}, {"poisson", 0.3}}}}},
+      {"interactions", nlohmann::json::array({{{"between", {"clod", "clod"}}, {"bond_radius_ratio", 0}}})},
+      {"model", {{"normal", "linear_spring_dashpot"}, {"tangential", "linear_spring_coulomb"}, {"adhesion", "bonded"}}},
+      {"particles", nlohmann::json::array({{{"radius", 0.001}, {"position", {0, 0, 0}}},
+                                           {{"radius", 0.001}, {"position", {0.002, 0, 0}}, {"velocity", {0.01, 0, 0}}}})}};
+  CustomScene cs = read_custom_scene(scene, "bonds2d.json");
+  Simulation sim(std::move(cs.system));
+  sim.run(200);
+  // Touching at the formation time, but never bonded: the pair separates freely and no bond breaks.
+  EXPECT_EQ(sim.system().broken_bonds, 0);
+  const auto& P = sim.system().particles;
+  EXPECT_GT((P.position.col(0) - P.position.col(1)).norm(), 0.002);
+}
+
+}  // namespace
+}  // namespace demcal
