@@ -7,6 +7,7 @@
 #include "kernel/scenes/angle_of_repose.hpp"
 #include "kernel/scenes/custom_scene.hpp"
 #include "kernel/scenes/draft_force.hpp"
+#include "kernel/scenes/lining.hpp"
 #include "kernel/scenes/penetration.hpp"
 #include "kernel/scenes/scene_dispatch.hpp"
 
@@ -30,7 +31,7 @@ std::string test_of(const nlohmann::json& scene, const std::string& file) {
 }  // namespace
 
 const std::vector<std::string>& known_tests() {
-  static const std::vector<std::string> tests{"custom", "angle_of_repose", "penetration", "draft_force"};
+  static const std::vector<std::string> tests{"custom", "angle_of_repose", "penetration", "draft_force", "lining"};
   return tests;
 }
 
@@ -45,6 +46,7 @@ void check_scene(const nlohmann::json& scene, const std::string& file) {
   if (test == "angle_of_repose") read_angle_of_repose(scene, file);
   if (test == "penetration") read_penetration(scene, file);
   if (test == "draft_force") read_draft_force(scene, file);
+  if (test == "lining") read_lining(scene, file);
 }
 
 nlohmann::json run_scene(const nlohmann::json& scene, const std::string& file) {

@@ -48,6 +48,9 @@ PointScores score_point(const Study& study, const std::vector<TrialMeasurements>
   };
 
   std::optional<double> objective = 0.0;
+  // Seed 002's two errors over the value targets (eq. 20, 21), when the study ranks by one of them.
+  const bool seed002 = study.objective != Objective::squared_relative;
+  std::optional<double> eq20 = 0.0, eq21 = 0.0;
   for (const Target& t : study.targets) {
     db::CriterionScore s;
     s.name = "target." + t.name;
@@ -61,7 +64,27 @@ PointScores score_point(const Study& study, const std::vector<TrialMeasurements>
     } else {
       objective.reset();
     }
+    if (s.value && t.value && eq20) {
+      *eq20 += std::abs(relative_error(t, *s.value));
+      *eq21 += (*s.value - *t.value) * (*s.value - *t.value);
+    } else {
+      eq20.reset();
+      eq21.reset();
+    }
     out.scores.push_back(s);
+  }
+  if (seed002) {
+    objective = study.objective == Objective::sum_relative_errors ? eq20 : eq21;
+    // Reported for every point, and "passed" whenever they can be computed (every target measured by a
+    // stable run): seed 002 kept only the runs without loss of stability, so those rank first.
+    for (const auto& [name, v] : {std::pair{"error.sum_relative_eq20", eq20}, std::pair{"error.sum_squared_eq21", eq21}}) {
+      db::CriterionScore e;
+      e.name = name;
+      e.value = v;
+      e.low = 0.0;
+      e.passed = v.has_value();
+      out.scores.push_back(e);
+    }
   }
 
   if (study.criterion) {

@@ -10,6 +10,7 @@
 #include <nlopt.h>
 
 #include "calibration/content_hash.hpp"
+#include "calibration/displacement_csv.hpp"
 #include "calibration/plan.hpp"
 #include "calibration/scene_patch.hpp"
 #include "calibration/scene_runner.hpp"
@@ -399,6 +400,33 @@ void read_optimizer(JsonReader& r, const json& root, Study& s) {
   s.optimizer = spec;
 }
 
+// {"csv": file, "measurement_prefix": "markers", "tolerance": 0}: measured marker displacements
+// (displacement_csv.hpp), the file relative to the study's folder.
+void read_csv_targets(JsonReader& r, const json& t, const std::string& at, Study& s) {
+  r.known_keys(t, at, {"csv", "measurement_prefix", "tolerance"});
+  const std::string csv = r.string(t, at, "csv").value_or("");
+  const std::string prefix = r.string(t, at, "measurement_prefix", std::string("markers")).value_or("markers");
+  const double tolerance = r.in_range(t, at, "tolerance", 0.0, 1e300, false, true, 0.0);
+  if (csv.empty()) return;
+  const fs::path path = fs::path(csv).is_absolute() ? fs::path(csv) : fs::path(s.file).parent_path() / csv;
+  try {
+    for (Target& target : marker_targets(read_marker_csv(path.string()), prefix, tolerance)) s.targets.push_back(target);
+  } catch (const InputError& e) {
+    r.error(at + "/csv", e.what());
+  }
+}
+
+void read_objective(JsonReader& r, const json& root, Study& s) {
+  if (!root.contains("objective")) return;
+  const std::string o = r.string(root, "", "objective").value_or("");
+  if (o == "squared_relative") s.objective = Objective::squared_relative;
+  else if (o == "sum_relative_errors") s.objective = Objective::sum_relative_errors;
+  else if (o == "sum_squared_errors") s.objective = Objective::sum_squared_errors;
+  else if (!o.empty())
+    r.error("/objective", "unknown objective '" + o + "'; known: squared_relative, sum_relative_errors (seed 002 eq. 20), "
+                          "sum_squared_errors (seed 002 eq. 21)");
+}
+
 void read_targets(JsonReader& r, const json& root, Study& s) {
   const json* targets = r.member(root, "", "targets", json::value_t::array, false);
   std::set<std::string> names;
@@ -408,6 +436,10 @@ void read_targets(JsonReader& r, const json& root, Study& s) {
     if (!t.is_object()) {
       r.error(at, "expected {\"measurement\", \"value\", \"tolerance\"} or {\"measurement\", \"range\"}, got " +
                       json_type_name(t));
+      continue;
+    }
+    if (t.contains("csv")) {
+      read_csv_targets(r, t, at, s);
       continue;
     }
     r.known_keys(t, at, {"name", "measurement", "value", "tolerance", "range"});
@@ -427,10 +459,11 @@ void read_targets(JsonReader& r, const json& root, Study& s) {
       target.low = b->first;
       target.high = b->second;
     }
-    if (!target.name.empty() && !names.insert(target.name).second)
-      r.error(at + "/name", "duplicate target name '" + target.name + "'");
     s.targets.push_back(target);
   }
+  for (std::size_t i = 0; i < s.targets.size(); ++i)
+    if (!s.targets[i].name.empty() && !names.insert(s.targets[i].name).second)
+      r.error("/targets", "duplicate target name '" + s.targets[i].name + "'");
 }
 
 void read_criterion(JsonReader& r, const json& root, Study& s) {
@@ -564,7 +597,7 @@ Study read_study(const json& root, const std::string& file) {
     r.throw_if_errors();
   }
   r.known_keys(root, "", {"name", "description", "tests", "models", "parameters", "design", "optimizer", "replicates",
-                          "targets", "criterion", "ranking", "budget", "jobs"});
+                          "targets", "objective", "criterion", "ranking", "budget", "jobs"});
   s.name = r.string(root, "", "name", fs::path(file).stem().string()).value_or("study");
   if (root.contains("description")) r.string(root, "", "description");
   read_tests(r, root, file, s);
@@ -576,6 +609,7 @@ Study read_study(const json& root, const std::string& file) {
     r.error("/design", "missing; parameters with ranges need a \"design\" or an \"optimizer\"");
   s.replicates = int(integer(r, root, "", "replicates", 1, 1).value_or(1));
   read_targets(r, root, s);
+  read_objective(r, root, s);
   read_criterion(r, root, s);
   if (const json* rank = r.member(root, "", "ranking", json::value_t::object, false)) {
     r.known_keys(*rank, "/ranking", {"top"});

@@ -5,6 +5,7 @@
 #include "kernel/scenes/angle_of_repose.hpp"
 #include "kernel/scenes/custom_scene.hpp"
 #include "kernel/scenes/draft_force.hpp"
+#include "kernel/scenes/lining.hpp"
 #include "kernel/scenes/penetration.hpp"
 
 namespace demcal {
@@ -21,7 +22,8 @@ nlohmann::json run_scene_file(const nlohmann::json& root, const std::string& fil
   if (test == "angle_of_repose") return run_angle_of_repose(read_angle_of_repose(root, file));
   if (test == "penetration") return run_penetration(read_penetration(root, file));
   if (test == "draft_force") return run_draft_force(read_draft_force(root, file));
-  throw InputError(input_message(file, "/test", "unknown test '" + test + "'; known: custom, angle_of_repose, penetration, draft_force"));
+  if (test == "lining") return run_lining(read_lining(root, file));
+  throw InputError(input_message(file, "/test", "unknown test '" + test + "'; known: custom, angle_of_repose, penetration, draft_force, lining"));
 }
 
 }  // namespace demcal

@@ -1,0 +1,506 @@
+#include "kernel/scenes/lining.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include <omp.h>
+
+#include "kernel/common/input_error.hpp"
+#include "kernel/contact/registry.hpp"
+#include "kernel/io/vtk_writer.hpp"
+#include "kernel/scenes/disc_fill.hpp"
+#include "kernel/sim/simulation.hpp"
+#include "kernel/sim/time_step.hpp"
+
+namespace demcal {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr int kMarkers = 12;
+// Settled 2D packing of polydisperse frictional discs, used only to size the insertion (the cover is
+// struck off at its exact height afterwards).
+constexpr double kSettledPacking = 0.80;
+
+std::string fmt(double v) {
+  std::ostringstream o;
+  o.precision(4);
+  o << v;
+  return o.str();
+}
+
+// One gravel disc and two lining discs: the materials and sizes that set the critical step.
+System probe_system(const LiningScene& sc) {
+  System p = sc.base;
+  const double rho = p.materials.material(sc.soil_material).density;
+  p.particles.add_disc(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), sc.r_lo, rho, sc.soil_material, false);
+  for (int k = 0; k < 2; ++k)
+    p.particles.add_disc(Vec3(1.0 + 2.0 * k * sc.layout.disc_radius, 0, 0), Vec3::Zero(), Vec3::Zero(), sc.layout.disc_radius,
+                         sc.layout.disc_density, sc.lining_material, false);
+  return p;
+}
+
+// Kinetic and potential energy above the floor (y = 0) of the mobile discs [J].
+void energies(const System& s, double& ke, double& pe) {
+  const ParticleStore& P = s.particles;
+  const double g = -s.settings.gravity.y();
+  ke = pe = 0.0;
+  for (int i = 0; i < P.size(); ++i) {
+    if (P.fixed[i]) continue;
+    ke += 0.5 * P.mass[i] * P.velocity.col(i).squaredNorm() + 0.5 * P.inertia[i] * P.angular_velocity.col(i).squaredNorm();
+    pe += P.mass[i] * g * P.position(1, i);
+  }
+}
+
+// Particle indices of the given ids; rebuilt whenever the simulation re-sorted its particles.
+class IdIndex {
+ public:
+  explicit IdIndex(std::vector<int> ids) : ids_(std::move(ids)), at_(ids_.size(), -1) {}
+  const std::vector<int>& at(const Simulation& sim) {
+    if (sim.system().rebuilds != rebuilds_) {
+      rebuilds_ = sim.system().rebuilds;
+      const auto& id = sim.system().particles.id;
+      std::vector<int> where(id.size() + 1, -1);
+      for (int i = 0; i < int(id.size()); ++i)
+        if (id[i] >= 0 && id[i] < int(where.size())) where[id[i]] = i;
+      for (size_t k = 0; k < ids_.size(); ++k) at_[k] = where[ids_[k]];
+    }
+    return at_;
+  }
+
+ private:
+  std::vector<int> ids_;
+  std::vector<int> at_;
+  int rebuilds_ = -1;
+};
+
+struct RingShape {
+  Vec3 centroid;
+  double ovalisation;  // (max - min diameter) / mean diameter
+  double vertical, horizontal;  // crown-invert and springline diameters [m]
+};
+
+RingShape ring_shape(const ParticleStore& P, const std::vector<int>& at) {
+  const int n = int(at.size()), half = n / 2;
+  RingShape out{Vec3::Zero(), 0.0, 0.0, 0.0};
+  for (int i : at) out.centroid += P.position.col(i);
+  out.centroid /= n;
+  double lo = 1e300, hi = 0.0, sum = 0.0;
+  for (int k = 0; k < half; ++k) {
+    const double d = (P.position.col(at[k]) - P.position.col(at[k + half])).norm();
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+    sum += d;
+  }
+  out.ovalisation = (hi - lo) / (sum / half);
+  out.vertical = P.position(1, at[0]) - P.position(1, at[half]);
+  out.horizontal = P.position(0, at[n / 4]) - P.position(0, at[3 * n / 4]);
+  return out;
+}
+
+// Runs until the kinetic energy is below ke_fraction of the potential energy (after the free-fall time
+// of the column), or max_time; returns whether it settled. Stops early when the run goes unstable or a
+// lining bond breaks.
+bool settle(Simulation& sim, const LiningScene& sc, double column_height, std::int64_t& steps) {
+  const double dt = sim.system().settings.time_step;
+  const double fall = std::sqrt(2.0 * column_height / -sim.system().settings.gravity.y());
+  const auto every = std::max<std::int64_t>(1, std::llround(sc.check_every / dt));
+  const double start = sim.system().time;
+  while (sim.system().time - start < sc.settle_max_time) {
+    const std::int64_t done = sim.run(every);
+    steps += done;
+    if (done < every || sim.system().broken_bonds > 0) return false;
+    if (sim.system().time - start < fall) continue;
+    double ke, pe;
+    energies(sim.system(), ke, pe);
+    if (ke < sc.ke_fraction * pe) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+LiningScene read_lining(const json& root_in, const std::string& file) {
+  JsonReader r(file);
+  LiningScene sc;
+  sc.file = file;
+  r.known_keys(root_in, "", {"test", "gravity", "time_step", "materials", "interactions", "model", "watchdog",
+                             "neighbor_skin", "threads", "seed", "soil", "box", "lining", "surcharge", "settle",
+                             "output"});
+  json root = root_in;
+  if (!root.contains("gravity")) root["gravity"] = {0.0, -9.81, 0.0};  // 2D: discs in x-y, gravity along -y
+  const SceneCommon common = read_common(r, root);
+  sc.threads = common.threads;
+  sc.base = base_system(common);
+  sc.base.settings.dimension = 2;
+  if (r.ok()) {
+    const std::string why = contact::invalid_in_2d_reason(common.model);
+    if (!why.empty()) r.error("/model", why);
+    if (common.model.adhesion != contact::AdhesionKind::Bonded)
+      r.error("/model/adhesion", "the lining is made of bonded discs: expected 'bonded', got '" +
+                                     contact::model_name("adhesion", int(common.model.adhesion)) + "'");
+  }
+  if (!(common.gravity.y() < 0.0) || common.gravity.x() != 0.0 || common.gravity.z() != 0.0)
+    r.error("/gravity", "the lining scene is 2D in x-y: expected gravity [0, g, 0] with g < 0");
+  const json empty = json::object();
+  auto object = [&](const std::string& key) -> const json& {
+    const json* j = r.member(root, "", key, json::value_t::object, false);
+    return j ? *j : empty;
+  };
+
+  const json& soil = object("soil");
+  r.known_keys(soil, "/soil", {"material", "diameter_range", "diameter_scale", "depth_below", "cover"});
+  sc.soil_material = material_named(r, soil, "/soil", "material", sc.base.materials, -1);
+  if (!soil.contains("material")) r.error("/soil/material", "missing; expected the name of the gravel's material");
+  double d_lo = 0.002, d_hi = 0.0025;
+  if (soil.contains("diameter_range")) {
+    const json& d = soil["diameter_range"];
+    if (!d.is_array() || d.size() != 2 || !d[0].is_number() || !d[1].is_number() || !(d[0].get<double>() > 0.0) ||
+        d[1].get<double>() < d[0].get<double>())
+      r.error("/soil/diameter_range", "expected [lo, hi] diameters [m] with 0 < lo <= hi, got " + d.dump());
+    else {
+      d_lo = d[0].get<double>();
+      d_hi = d[1].get<double>();
+    }
+  }
+  sc.diameter_scale = r.positive(soil, "/soil", "diameter_scale", 1.0);
+  sc.r_lo = 0.5 * d_lo * sc.diameter_scale;
+  sc.r_hi = 0.5 * d_hi * sc.diameter_scale;
+  sc.depth_below = r.positive(soil, "/soil", "depth_below", 0.09);
+  sc.cover = r.positive(soil, "/soil", "cover", 0.09);
+
+  const json& box = object("box");
+  r.known_keys(box, "/box", {"width", "height", "material"});
+  sc.box_width = r.positive(box, "/box", "width", 0.9);
+  sc.box_height = r.positive(box, "/box", "height", 0.58);
+  const int box_material = material_named(r, box, "/box", "material", sc.base.materials, sc.soil_material);
+
+  const json& lining = object("lining");
+  r.known_keys(lining, "/lining", {"material", "outer_diameter", "wall_thickness", "density_scale", "disc_diameter",
+                                   "tensile_strength", "max_ovalisation"});
+  sc.lining_material = material_named(r, lining, "/lining", "material", sc.base.materials, -1);
+  if (!lining.contains("material")) r.error("/lining/material", "missing; expected the name of the lining's material (HDPE)");
+  sc.ring.outer_diameter = r.positive(lining, "/lining", "outer_diameter", 0.09);
+  sc.ring.wall_thickness = r.positive(lining, "/lining", "wall_thickness", 0.00075);
+  sc.ring.density_scale = r.positive(lining, "/lining", "density_scale", 10000.0 / 1100.0);
+  sc.ring.disc_diameter = r.positive(lining, "/lining", "disc_diameter", 0.003);
+  sc.ring.tensile_strength = r.positive(lining, "/lining", "tensile_strength", 2.5e7);
+  sc.max_ovalisation = r.in_range(lining, "/lining", "max_ovalisation", 0.0, 1.0, true, false, 0.15);
+
+  const json& load = object("surcharge");
+  r.known_keys(load, "/surcharge", {"force", "width", "length", "ramp_time", "hold_time"});
+  sc.surcharge_force = r.in_range(load, "/surcharge", "force", 0.0, 1e300, false, true, 1250.0);
+  sc.load_width = r.positive(load, "/surcharge", "width", 0.45);
+  sc.lining_length = r.positive(load, "/surcharge", "length", 0.143);
+  sc.ramp_time = r.positive(load, "/surcharge", "ramp_time", 0.4);
+  sc.hold_time = r.positive(load, "/surcharge", "hold_time", 0.1);
+
+  const json& st = object("settle");
+  r.known_keys(st, "/settle", {"ke_fraction", "max_time", "check_every"});
+  sc.ke_fraction = r.positive(st, "/settle", "ke_fraction", 1e-4);
+  sc.settle_max_time = r.positive(st, "/settle", "max_time", 2.0);
+  sc.check_every = r.positive(st, "/settle", "check_every", 0.01);
+  sc.seed = std::uint64_t(r.number(root, "", "seed", 1.0).value_or(1.0));
+  sc.output = read_scene_output(r, root, true);
+  r.throw_if_errors();
+
+  // Checks that need the values above.
+  const double D = sc.ring.outer_diameter;
+  if (sc.load_width > sc.box_width) r.error("/surcharge/width", "wider than the box (" + fmt(sc.box_width) + " m)");
+  if (D + 8.0 * sc.r_hi > sc.box_width) r.error("/lining/outer_diameter", "the lining and 4 gravel diameters must fit across the box");
+  const double top = sc.depth_below + D + sc.cover;
+  if (top > sc.box_height) r.error("/box/height", "must hold depth_below + lining + cover = " + fmt(top) + " m, got " + fmt(sc.box_height));
+  if (sc.cover < 4.0 * sc.r_hi) r.error("/soil/cover", "must be at least two gravel diameters (" + fmt(4.0 * sc.r_hi) + " m)");
+  const Material& hdpe = sc.base.materials.material(std::max(sc.lining_material, 0));
+  sc.ring.young = hdpe.young;
+  sc.ring.density = hdpe.density;
+  sc.ring.contact_poisson = hdpe.poisson;
+  try {
+    sc.layout = ring_layout(sc.ring);
+  } catch (const std::invalid_argument& e) {
+    r.error("/lining", e.what());
+  }
+  require_interactions(r, sc.base.materials, sc.soil_material, {box_material, sc.lining_material});
+  r.throw_if_errors();
+
+  // Bonds: the lining's own pairs only. Every other interaction never bonds (bond_radius_ratio 0); the
+  // lining-lining one takes its bond constants from the wall (lining_ring.hpp), its friction and damping
+  // from the user's lining-lining interaction if given, else from the soil-lining one.
+  MaterialTable& T = sc.base.materials;
+  for (int a = 0; a < T.size(); ++a)
+    for (int b = a; b < T.size(); ++b)
+      if (T.has_interaction(a, b)) {
+        Interaction in = T.interaction(a, b);
+        in.bond_radius_ratio = 0.0;
+        T.set_interaction(a, b, in);
+      }
+  const int L = sc.lining_material;
+  const Interaction own = T.has_interaction(L, L) ? T.interaction(L, L) : T.interaction(sc.soil_material, L);
+  T.set_interaction(L, L, ring_bond_interaction(sc.layout, own, 0.0));
+
+  const double W = sc.box_width;
+  sc.base.walls.push_back(plane_wall("floor", Vec3::Zero(), Vec3::UnitY(), box_material));
+  sc.base.walls.push_back(plane_wall("left", Vec3(-0.5 * W, 0, 0), Vec3::UnitX(), box_material));
+  sc.base.walls.push_back(plane_wall("right", Vec3(0.5 * W, 0, 0), -Vec3::UnitX(), box_material));
+  System probe = probe_system(sc);
+  const ResolvedStep step = resolve_time_step(file, common.time_step, probe);
+  sc.base.settings.time_step = step.time_step;
+  sc.critical_time_step = step.critical;
+  sc.step_rule = step.rule;
+  // While the gravel is poured the lining is held in place: its own bonds and springs do not act (pairs
+  // of fixed discs are skipped), so only the gravel's contacts and the gravel-lining contact set the
+  // step. The probe's lining-lining pair is made soft and bondless for that, and nothing else.
+  Interaction idle = T.interaction(L, L);
+  idle.bond_radius_ratio = 0.0;
+  idle.normal_stiffness = 1e-12;
+  probe.materials.set_interaction(L, L, idle);
+  sc.pour_time_step = resolve_time_step(file, common.time_step, probe).time_step;
+  return sc;
+}
+
+json run_lining(const LiningScene& sc) {
+  if (sc.threads > 0) omp_set_num_threads(sc.threads);
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const double W = sc.box_width, D = sc.ring.outer_diameter, t = sc.ring.wall_thickness;
+  const RingLayout& ring = sc.layout;
+  const int n_ring = ring.discs;
+
+  json out;
+  DiscFill fill;
+  fill.x_lo = -0.5 * W;
+  fill.x_hi = 0.5 * W;
+  fill.y_lo = 0.0;
+  fill.r_lo = sc.r_lo;
+  fill.r_hi = sc.r_hi;
+  fill.seed = sc.seed;
+  const double cell = disc_fill_cell(fill), area = mean_disc_area(sc.r_lo, sc.r_hi);
+  const double ring_out = ring.mean_radius + ring.disc_radius;  // the lining discs' outer contact radius
+  const double rho = sc.base.materials.material(sc.soil_material).density;
+
+  out["test"] = "lining";
+  out["time_step"] = sc.base.settings.time_step;
+  out["pour_time_step"] = sc.pour_time_step;
+  out["critical_time_step"] = sc.critical_time_step;
+  out["time_step_rule"] = sc.step_rule;
+  out["lining"] = {{"discs", n_ring},
+                   {"disc_diameter", ring.chord},
+                   {"mean_radius", ring.mean_radius},
+                   {"bending_stiffness", ring.bending_stiffness},
+                   {"bond_normal_stiffness", ring.bond_normal_stiffness},
+                   {"bond_shear_stiffness", ring.bond_shear_stiffness},
+                   {"disc_density", ring.disc_density}};
+  std::int64_t steps = 0;
+  int particles = 0;
+  // Wall time, steps and simulated time of each phase, for the cost report.
+  json phases = json::object();
+  double phase_start = elapsed();
+  std::int64_t phase_steps = 0;
+  auto phase = [&](const std::string& name, double simulated) {
+    phases[name] = {{"wall_seconds", elapsed() - phase_start}, {"steps", steps - phase_steps}, {"simulated_time", simulated}};
+    phase_start = elapsed();
+    phase_steps = steps;
+  };
+  auto unstable = [&](const std::string& why) {
+    out["status"] = "unstable";
+    out["phases"] = phases;
+    out["reason"] = why;
+    out["measurements"] = json::object();
+    out["cost"] = cost_json(elapsed(), steps, particles);
+    return out;
+  };
+  auto lining_failure = [&](const Simulation& sim, const std::string& stage) -> std::string {
+    if (!sim.status().stable) return stage + ": " + sim.status().reason;
+    if (sim.system().broken_bonds > 0)
+      return "lining failed during " + stage + ": " + std::to_string(sim.system().broken_bonds) +
+             " bonds broke (wall bending stress reached the tensile strength " + fmt(sc.ring.tensile_strength) +
+             " Pa) by t = " + fmt(sim.system().time) + " s";
+    return "";
+  };
+  auto soil_discs = [&](const Simulation& sim, double y_max, System& into) {
+    const ParticleStore& P = sim.system().particles;
+    for (int i = 0; i < P.size(); ++i)
+      if (P.material[i] == sc.soil_material && P.position(1, i) <= y_max)
+        into.particles.add_disc(P.position.col(i), Vec3::Zero(), Vec3::Zero(), P.radius[i], rho, sc.soil_material, false);
+  };
+  System pour_base = sc.base;
+  pour_base.settings.time_step = sc.pour_time_step;
+
+  // 1. The layer under the lining: enough lattice rows for depth_below once settled.
+  DiscFill lower = fill;
+  lower.count = int(std::ceil(kSettledPacking * W * sc.depth_below / area));
+  System s1 = pour_base;
+  double column = 0.0;
+  for (const auto& d : fill_discs(lower, nullptr)) {
+    s1.particles.add_disc(d.centre, Vec3::Zero(), Vec3::Zero(), d.radius, rho, sc.soil_material, false);
+    column = std::max(column, d.centre.y() + d.radius);
+  }
+  particles = s1.particles.size();
+  Simulation base_layer(std::move(s1));
+  const bool base_settled = settle(base_layer, sc, column, steps);
+  phase("base_layer", base_layer.system().time);
+  if (auto why = lining_failure(base_layer, "pouring the base layer"); !why.empty()) return unstable(why);
+
+  // 2. The lining laid on it (held in place, as in the lab while the gravel is poured round it), the
+  // rest poured on a lattice around and over it: 25 % more than the struck-off cover needs.
+  const ParticleStore& B = base_layer.system().particles;
+  double under = 0.0, base_top = 0.0;
+  for (int i = 0; i < B.size(); ++i) {
+    base_top = std::max(base_top, B.position(1, i) + B.radius[i]);
+    if (std::abs(B.position(0, i)) < ring_out + B.radius[i]) under = std::max(under, B.position(1, i) + B.radius[i]);
+  }
+  RingSpec spec = sc.ring;
+  spec.centre = Vec3(0.0, under + ring_out, 0.0);
+  System s2 = pour_base;
+  soil_discs(base_layer, 1e300, s2);
+  add_ring(s2, spec, ring, sc.lining_material, true);
+  DiscFill upper = fill;
+  upper.y_lo = base_top + 0.01 * cell;
+  upper.seed = sc.seed + 1;
+  const double above_area = W * (spec.centre.y() + 0.5 * D + sc.cover - base_top) - std::numbers::pi * 0.25 * D * D;
+  upper.count = int(std::ceil(1.25 * kSettledPacking * std::max(above_area, 0.0) / area));
+  const Vec3 centre = spec.centre;
+  column = 0.0;
+  for (const auto& d : fill_discs(upper, [&](const Vec3& c, double half) { return (c - centre).norm() < ring_out + std::sqrt(2.0) * half; })) {
+    s2.particles.add_disc(d.centre, Vec3::Zero(), Vec3::Zero(), d.radius, rho, sc.soil_material, false);
+    column = std::max(column, d.centre.y() + d.radius);
+  }
+  particles = s2.particles.size();
+  Simulation pour(std::move(s2));
+  const bool poured = settle(pour, sc, column - base_top, steps);
+  phase("pour", pour.system().time);
+  if (auto why = lining_failure(pour, "pouring round the lining"); !why.empty()) return unstable(why);
+
+  // 3. Strike the cover off level, release the lining (bonded stress-free on its circle) and let it
+  // take the weight of the cover.
+  const double surface = centre.y() + ring.mean_radius + 0.5 * t + sc.cover;  // the wall's crown + cover
+  System s3 = sc.base;
+  soil_discs(pour, surface, s3);
+  const int n_soil = s3.particles.size();
+  const int poured_discs = pour.system().particles.size() - n_ring;
+  std::vector<int> ring2 = add_ring(s3, spec, ring, sc.lining_material, false);
+  particles = s3.particles.size();
+  Simulation sim(std::move(s3));
+  // Already packed: no free fall to wait for, a few grain diameters' worth.
+  const bool resettled = settle(sim, sc, 8.0 * sc.r_hi, steps);
+  phase("cover", sim.system().time);
+  if (auto why = lining_failure(sim, "settling under the cover"); !why.empty()) return unstable(why);
+
+  // 3. Reference state, loaded discs, ramp and hold.
+  IdIndex ring_at(ring2);
+  std::vector<Vec3> reference(kMarkers);
+  {
+    const auto& at = ring_at.at(sim);
+    for (int m = 0; m < kMarkers; ++m) reference[m] = sim.system().particles.position.col(at[m * n_ring / kMarkers]);
+  }
+  const RingShape before = ring_shape(sim.system().particles, ring_at.at(sim));
+  const ParticleStore& P = sim.system().particles;
+  const int bins = std::max(1, int(sc.load_width / (2.0 * sc.r_hi)));
+  const double bin = sc.load_width / bins, x_lo = before.centroid.x() - 0.5 * sc.load_width;
+  std::vector<int> top(bins, -1);
+  double soil_top = 0.0, soil_mass = 0.0;
+  for (int i = 0; i < P.size(); ++i) {
+    if (P.material[i] != sc.soil_material) continue;
+    soil_top = std::max(soil_top, P.position(1, i) + P.radius[i]);
+    soil_mass += P.mass[i];
+    const int b = int(std::floor((P.position(0, i) - x_lo) / bin));
+    if (b < 0 || b >= bins) continue;
+    if (top[b] < 0 || P.position(1, i) + P.radius[i] > P.position(1, top[b]) + P.radius[top[b]]) top[b] = i;
+  }
+  std::vector<int> loaded_ids;
+  for (int b = 0; b < bins; ++b)
+    if (top[b] >= 0) loaded_ids.push_back(P.id[top[b]]);
+  IdIndex loaded_at(loaded_ids);
+  // Per metre of length: the lab's resultant over the lab lining length (see lining.hpp).
+  const double q_total = sc.surcharge_force / sc.lining_length;  // [N/m]
+  const double share = q_total / double(bins);  // an empty bin's share is dropped, never moved elsewhere
+  const double dt = sim.system().settings.time_step;
+  const auto ramp = std::max<std::int64_t>(1, std::llround(sc.ramp_time / dt));
+  const auto hold = std::max<std::int64_t>(1, std::llround(sc.hold_time / dt));
+  const auto average_from = ramp + hold - std::max<std::int64_t>(1, hold / 5);
+  sim.system().particles.external_force = Eigen::Matrix3Xd::Zero(3, sim.system().particles.size());
+  std::vector<Vec3> displacement(kMarkers, Vec3::Zero());
+  double oval_sum = 0.0, dv_sum = 0.0, dh_sum = 0.0, ke_sum = 0.0;
+  std::int64_t averaged = 0;
+  std::string failure;
+  std::unique_ptr<VtkSeries> vtk;
+  if (!sc.output.vtk_dir.empty()) vtk = std::make_unique<VtkSeries>(sc.output.vtk_dir);
+  if (vtk) vtk->write_frame(sim.system());
+  const auto check = std::max<std::int64_t>(1, std::llround(sc.check_every / dt));
+  for (std::int64_t k = 1; k <= ramp + hold; ++k) {
+    const double f = share * std::min(1.0, double(k) / double(ramp));
+    for (int i : loaded_at.at(sim)) sim.system().particles.external_force(1, i) = -f;
+    if (!sim.step()) break;
+    ++steps;
+    if (vtk && k % sc.output.vtk_every == 0) vtk->write_frame(sim.system());
+    const auto& at = ring_at.at(sim);
+    if (k % check == 0 || k == ramp + hold) {
+      if (sim.system().broken_bonds > 0) break;
+      const RingShape now = ring_shape(sim.system().particles, at);
+      if (now.ovalisation > sc.max_ovalisation) {
+        failure = "lining collapsed: ovalisation " + fmt(now.ovalisation) + " above " + fmt(sc.max_ovalisation) +
+                  " at " + fmt(100.0 * std::min(1.0, double(k) / double(ramp))) + " % of the surcharge (t = " +
+                  fmt(sim.system().time) + " s)";
+        break;
+      }
+    }
+    if (k >= average_from) {
+      const ParticleStore& Q = sim.system().particles;
+      for (int m = 0; m < kMarkers; ++m) displacement[m] += Vec3(Q.position.col(at[m * n_ring / kMarkers])) - reference[m];
+      const RingShape now = ring_shape(Q, at);
+      oval_sum += now.ovalisation;
+      dv_sum += now.vertical - before.vertical;
+      dh_sum += now.horizontal - before.horizontal;
+      ke_sum += sim.kinetic_energy();
+      ++averaged;
+    }
+  }
+  phase("load", double(ramp + hold) * dt);
+  out["phases"] = phases;
+  if (auto why = lining_failure(sim, "loading"); !why.empty()) return unstable(why);
+  if (!failure.empty()) return unstable(failure);
+
+  json markers = json::object(), rows = json::array();
+  for (int m = 0; m < kMarkers; ++m) {
+    const Vec3 d = displacement[m] / double(averaged);
+    markers[std::to_string(m + 1)] = {{"dx", d.x()}, {"dy", d.y()}};
+    rows.push_back({m + 1, d.x(), d.y()});
+  }
+  json meas;
+  meas["markers"] = markers;
+  meas["ovalisation"] = oval_sum / averaged;
+  meas["ovalisation_before_load"] = before.ovalisation;
+  meas["vertical_diameter_change"] = dv_sum / averaged;
+  meas["horizontal_diameter_change"] = dh_sum / averaged;
+  meas["kinetic_energy_hold"] = ke_sum / averaged;
+  const double soil_area = W * soil_top - std::numbers::pi * 0.25 * D * D;
+  meas["bulk_density"] = soil_mass / soil_area;
+  meas["soil_surface"] = soil_top;
+  meas["cover"] = soil_top - (before.centroid.y() + ring.mean_radius + 0.5 * t);
+  meas["depth_below"] = before.centroid.y() - ring.mean_radius - 0.5 * t;
+  meas["surcharge_per_metre"] = q_total;
+  meas["loaded_discs"] = int(loaded_ids.size());
+  out["measurements"] = meas;
+  out["marker_displacements"] = {{"columns", {"marker", "dx_m", "dy_m"}}, {"rows", rows}};
+  out["preparation"] = {{"soil_discs", n_soil}, {"poured_discs", poured_discs}, {"base_layer_settled", base_settled},
+                        {"pour_settled", poured}, {"cover_settled", resettled}};
+  if (!sc.output.csv.empty()) {
+    std::ofstream csv(sc.output.csv);
+    if (!csv) throw InputError(sc.output.csv + ": cannot write the marker displacements");
+    csv.precision(10);
+    csv << "marker,dx_m,dy_m\n";
+    for (const auto& row : rows) csv << row[0].get<int>() << ',' << row[1].get<double>() << ',' << row[2].get<double>() << '\n';
+  }
+  if (vtk) out["vtk"] = {{"dir", vtk->directory()}, {"frames", vtk->frames()}};
+  out["status"] = "complete";
+  out["cost"] = cost_json(elapsed(), steps, particles);
+  return out;
+}
+
+}  // namespace demcal
