@@ -48,8 +48,12 @@ PointScores score_point(const Study& study, const std::vector<TrialMeasurements>
   };
 
   std::optional<double> objective = 0.0;
-  // Seed 002's two errors over the value targets (eq. 20, 21), when the study ranks by one of them.
-  const bool seed002 = study.objective != Objective::squared_relative;
+  // Seed 002's two errors over the value targets (eq. 20: sum |mean - value| / |value|, |value| replaced
+  // as for the relative error when 0; eq. 21: sum (mean - value)^2), when the study's "objective"
+  // (checked by read_study) ranks by one of them; both are then reported as scores
+  // error.sum_relative_eq20 and error.sum_squared_eq21, passed whenever they can be computed.
+  const std::string ranked_by = study.json.is_object() ? study.json.value("objective", std::string()) : std::string();
+  const bool seed002 = ranked_by == "sum_relative_errors" || ranked_by == "sum_squared_errors";
   std::optional<double> eq20 = 0.0, eq21 = 0.0;
   for (const Target& t : study.targets) {
     db::CriterionScore s;
@@ -74,7 +78,7 @@ PointScores score_point(const Study& study, const std::vector<TrialMeasurements>
     out.scores.push_back(s);
   }
   if (seed002) {
-    objective = study.objective == Objective::sum_relative_errors ? eq20 : eq21;
+    objective = ranked_by == "sum_relative_errors" ? eq20 : eq21;
     // Reported for every point, and "passed" whenever they can be computed (every target measured by a
     // stable run): seed 002 kept only the runs without loss of stability, so those rank first.
     for (const auto& [name, v] : {std::pair{"error.sum_relative_eq20", eq20}, std::pair{"error.sum_squared_eq21", eq21}}) {

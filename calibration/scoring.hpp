@@ -8,10 +8,6 @@
 //   range target:  0 inside [low, high]; outside, (distance to the nearer edge / scale)^2 with
 //                  scale = |that edge|, or the range width when the edge is 0.
 // Empty (ranked last) when a target's measurement has no finite mean, e.g. every replicate failed.
-// With the study's "objective" sum_relative_errors or sum_squared_errors, the objective is seed 002's
-// eq. 20, sum |mean - value| / |value| (|value| replaced as above when 0), or eq. 21,
-// sum (mean - value)^2, over the value targets; both are also reported as scores
-// error.sum_relative_eq20 and error.sum_squared_eq21, passed whenever they can be computed.
 // The criterion's values count in criteria_passed/total but not in the objective: they are
 // pass/fail bands, not measured values.
 #include <map>

@@ -416,13 +416,12 @@ void read_csv_targets(JsonReader& r, const json& t, const std::string& at, Study
   }
 }
 
-void read_objective(JsonReader& r, const json& root, Study& s) {
+// "objective": what points rank by among the targets (scoring.cpp reads it from Study::json):
+// squared_relative (default), sum_relative_errors (seed 002 eq. 20), sum_squared_errors (eq. 21).
+void read_objective(JsonReader& r, const json& root) {
   if (!root.contains("objective")) return;
   const std::string o = r.string(root, "", "objective").value_or("");
-  if (o == "squared_relative") s.objective = Objective::squared_relative;
-  else if (o == "sum_relative_errors") s.objective = Objective::sum_relative_errors;
-  else if (o == "sum_squared_errors") s.objective = Objective::sum_squared_errors;
-  else if (!o.empty())
+  if (o != "squared_relative" && o != "sum_relative_errors" && o != "sum_squared_errors" && !o.empty())
     r.error("/objective", "unknown objective '" + o + "'; known: squared_relative, sum_relative_errors (seed 002 eq. 20), "
                           "sum_squared_errors (seed 002 eq. 21)");
 }
@@ -609,7 +608,7 @@ Study read_study(const json& root, const std::string& file) {
     r.error("/design", "missing; parameters with ranges need a \"design\" or an \"optimizer\"");
   s.replicates = int(integer(r, root, "", "replicates", 1, 1).value_or(1));
   read_targets(r, root, s);
-  read_objective(r, root, s);
+  read_objective(r, root);
   read_criterion(r, root, s);
   if (const json* rank = r.member(root, "", "ranking", json::value_t::object, false)) {
     r.known_keys(*rank, "/ranking", {"top"});

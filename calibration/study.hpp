@@ -72,12 +72,6 @@ struct CriterionSpec {
   std::vector<CriterionRange> ranges;
 };
 
-// What a point is ranked by among the targets (after criteria_passed):
-//   squared_relative      sum of squared relative errors (scoring.hpp), the default;
-//   sum_relative_errors   seed 002 eq. 20, sum |DEM - LAB| / |LAB|;
-//   sum_squared_errors    seed 002 eq. 21, sum (DEM - LAB)^2, in the measurements' units squared.
-enum class Objective { squared_relative, sum_relative_errors, sum_squared_errors };
-
 struct Budget {
   std::optional<std::int64_t> max_trials;  // finished trials in the store, over every run
   std::optional<double> max_hours;         // of this run
@@ -99,7 +93,6 @@ struct Study {
   std::optional<OptimizerSpec> optimizer;
   int replicates = 1;
   std::vector<Target> targets;
-  Objective objective = Objective::squared_relative;
   std::optional<CriterionSpec> criterion;
   int ranking_top = 10;
   Budget budget;

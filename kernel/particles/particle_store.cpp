@@ -20,11 +20,6 @@ void ParticleStore::resize(int n) {
   id.resize(n);
   body.resize(n, -1);
   body_offset.conservativeResize(3, n);
-  if (external_force.cols() > 0) {
-    const int before = static_cast<int>(external_force.cols());
-    external_force.conservativeResize(3, n);
-    if (n > before) external_force.rightCols(n - before).setZero();
-  }
 }
 
 int ParticleStore::add_sphere(const Vec3& x, const Vec3& v, const Vec3& w, double r, double density,
@@ -83,7 +78,6 @@ void ParticleStore::permute(const std::vector<int>& order) {
   permute_columns(angular_velocity, order);
   permute_columns(force, order);
   permute_columns(torque, order);
-  if (external_force.cols() > 0) permute_columns(external_force, order);
   permute_entries(radius, order);
   permute_entries(mass, order);
   permute_entries(inv_mass, order);

@@ -27,9 +27,6 @@ struct ParticleStore {
   std::vector<std::int32_t> id;       // the particle's input index; survives spatial re-sorting
   std::vector<int> body;              // the clump this sphere belongs to, -1 for a free particle
   Eigen::Matrix3Xd body_offset;       // clump members: centre in the clump's principal frame [m]
-  // Applied loads [N] added to the contact and gravity forces every step (a surcharge, a point load).
-  // Empty (0 columns) when the scene applies none; otherwise one column per particle, re-sorted with them.
-  Eigen::Matrix3Xd external_force;
 
   int size() const { return static_cast<int>(radius.size()); }
 

@@ -424,7 +424,6 @@ json run_lining(const LiningScene& sc) {
   const auto ramp = std::max<std::int64_t>(1, std::llround(sc.ramp_time / dt));
   const auto hold = std::max<std::int64_t>(1, std::llround(sc.hold_time / dt));
   const auto average_from = ramp + hold - std::max<std::int64_t>(1, hold / 5);
-  sim.system().particles.external_force = Eigen::Matrix3Xd::Zero(3, sim.system().particles.size());
   std::vector<Vec3> displacement(kMarkers, Vec3::Zero());
   double oval_sum = 0.0, dv_sum = 0.0, dh_sum = 0.0, ke_sum = 0.0;
   std::int64_t averaged = 0;
@@ -434,10 +433,14 @@ json run_lining(const LiningScene& sc) {
   if (vtk) vtk->write_frame(sim.system());
   const auto check = std::max<std::int64_t>(1, std::llround(sc.check_every / dt));
   for (std::int64_t k = 1; k <= ramp + hold; ++k) {
-    const double f = share * std::min(1.0, double(k) / double(ramp));
-    for (int i : loaded_at.at(sim)) sim.system().particles.external_force(1, i) = -f;
     if (!sim.step()) break;
     ++steps;
+    // The surcharge as an impulse f dt / m per step on each loaded disc: velocity Verlet with a force f
+    // in both half kicks gives the same velocity change, and the position sees it one step later, an
+    // O(dt) lag on a load that ramps over ~10^5 steps.
+    const double f = share * std::min(1.0, (double(k) - 0.5) / double(ramp));
+    ParticleStore& Pm = sim.system().particles;
+    for (int i : loaded_at.at(sim)) Pm.velocity(1, i) -= f * dt * Pm.inv_mass[i];
     if (vtk && k % sc.output.vtk_every == 0) vtk->write_frame(sim.system());
     const auto& at = ring_at.at(sim);
     if (k % check == 0 || k == ramp + hold) {

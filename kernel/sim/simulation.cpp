@@ -48,7 +48,6 @@ Simulation::Simulation(System system) : s_(std::move(system)) {
   s_.pairs.stride = engine_->history_stride();
   rebuild(true);
   engine_->compute(s_);
-  add_external_forces();
   constrain_to_plane();
   gather_member_loads(s_.clumps, s_.particles);
   check_state();
@@ -77,11 +76,6 @@ double Simulation::kinetic_energy() const {
   const ClumpStore& C = s_.clumps;
   for (int c = 0; c < C.size(); ++c) e += 0.5 * C.mass[c] * C.velocity[c].squaredNorm() + C.rotational_energy(c);
   return e;
-}
-
-void Simulation::add_external_forces() {
-  ParticleStore& P = s_.particles;
-  if (P.external_force.cols() == P.size() && P.size() > 0) P.force += P.external_force;
 }
 
 void Simulation::constrain_to_plane() {
@@ -279,7 +273,6 @@ bool Simulation::step() {
   const double t2 = omp_get_wtime();
   s_.timers.neighbor += t2 - t1;
   engine_->compute(s_);
-  add_external_forces();
   constrain_to_plane();
   for (WallState& w : s_.walls) {
     w.force_sum += w.force;

@@ -38,7 +38,6 @@ class Simulation {
   void rebuild_wall_candidates();
   bool needs_rebuild() const;
   void move_walls();
-  void add_external_forces();  // ParticleStore::external_force, when the scene applies loads
   void constrain_to_plane();
   bool check_state();
   void stop(std::string reason);

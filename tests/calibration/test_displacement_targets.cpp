@@ -80,13 +80,13 @@ TEST(MarkerCsv, AStudyExpandsACsvTargetAndReportsItsErrors) {
 TEST(Seed002Errors, ObjectiveIsEquation20Or21OverTheMarkerTargets) {
   Study s;
   s.targets = marker_targets({{1, 0.002, -0.004}}, "markers", 0.0);
+  s.json = {{"objective", "sum_relative_errors"}};
   const std::vector<TrialMeasurements> trials{
       {db::TrialStatus::complete, 1.0, {{"markers.1.dx", 0.003}, {"markers.1.dy", -0.003}}}};
-  s.objective = Objective::sum_relative_errors;
   const PointScores a = score_point(s, trials);
   // |0.003 - 0.002| / 0.002 + |-0.003 + 0.004| / 0.004 = 0.5 + 0.25
   EXPECT_NEAR(*a.summary.objective, 0.75, 1e-12);
-  s.objective = Objective::sum_squared_errors;
+  s.json["objective"] = "sum_squared_errors";
   const PointScores b = score_point(s, trials);
   EXPECT_NEAR(*b.summary.objective, 1e-6 + 1e-6, 1e-18);  // [m^2]
   // Both errors are reported and count as passed: the point's runs were stable.

@@ -135,14 +135,13 @@ TEST(Bonds2D, BondedRingUnderOppositePointLoadsDeflectsAsAThinElasticRing) {
   const double dt = sim.system().settings.time_step;
   const auto ramp = std::int64_t(5 * period / dt), hold = std::int64_t(12 * period / dt);
   auto& P = sim.system().particles;
-  P.external_force = Eigen::Matrix3Xd::Zero(3, P.size());
   double dv = 0.0, dh = 0.0;
   for (std::int64_t k = 0; k < ramp + hold; ++k) {
-    const double f = F * std::min(1.0, double(k) / double(ramp));
-    P.external_force.setZero();
-    P.external_force(1, sim.index_of(crown)) = -f;
-    P.external_force(1, sim.index_of(invert)) = f;
     ASSERT_TRUE(sim.step()) << sim.status().reason;
+    // The point loads as impulses f dt / m per step (as the lining scene applies its surcharge).
+    const double f = F * std::min(1.0, double(k) / double(ramp));
+    P.velocity(1, sim.index_of(crown)) -= f * dt * P.inv_mass[sim.index_of(crown)];
+    P.velocity(1, sim.index_of(invert)) += f * dt * P.inv_mass[sim.index_of(invert)];
     if (k >= ramp) {
       dv += P.position(1, sim.index_of(crown)) - P.position(1, sim.index_of(invert)) - 2 * R;
       dh += P.position(0, sim.index_of(right)) - P.position(0, sim.index_of(left)) - 2 * R;
