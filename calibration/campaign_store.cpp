@@ -71,6 +71,7 @@ void write_outcome(db::Store& store, const Study& study, const PlannedPoint& poi
   r.resolved_parameters = {{"models", point.models.to_json()}, {"parameters", point.parameters_json()}};
   r.scene = scene_label(study);
   for (const auto& [name, v] : outcome.measurements) r.measurements.push_back({name, v});
+  r.series = outcome.series;
   store.finish_trial_with_scores(r, scores.scores, scores.summary);
 }
 

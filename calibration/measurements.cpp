@@ -36,6 +36,13 @@ std::vector<std::string> custom_measurement_names(const std::vector<std::string>
   return names;
 }
 
+std::vector<db::SeriesRecord> scene_series(const nlohmann::json& result, const std::string& prefix) {
+  std::vector<db::SeriesRecord> out;
+  if (const auto s = result.find("series"); s != result.end() && s->is_object())
+    for (const auto& [name, data] : s->items()) out.push_back({prefix + name, data});
+  return out;
+}
+
 std::map<std::string, double> scene_measurements(const nlohmann::json& result) {
   std::map<std::string, double> m;
   if (result.value("test", std::string("custom")) != "custom") {

@@ -21,9 +21,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "db/records.hpp"
+
 namespace demcal::calibration {
 
 std::map<std::string, double> scene_measurements(const nlohmann::json& result);
+
+// A scene's "series" object (draft_force: force_trace; penetration: force_depth), one record per
+// member holding its arrays, named `prefix` + member name.
+std::vector<db::SeriesRecord> scene_series(const nlohmann::json& result, const std::string& prefix);
 
 // The wall-dependent and fixed names above for a custom scene with these wall names.
 std::vector<std::string> custom_measurement_names(const std::vector<std::string>& walls);

@@ -24,6 +24,8 @@ TrialOutcome run_trial(const Study& study, const PlannedPoint& point, int thread
           run_scene(patched_scene(t.scene, point.models, study.parameters, point.values, threads, seed), t.file);
       for (const auto& [name, v] : scene_measurements(result))
         out.measurements[t.name.empty() ? name : t.name + "." + name] = v;
+      for (db::SeriesRecord& s : scene_series(result, t.name.empty() ? std::string() : t.name + "."))
+        out.series.push_back(std::move(s));
       if (const auto cost = result.find("cost"); cost != result.end()) {
         out.particles += cost->value("particles", std::int64_t{0});
         out.steps += cost->value("steps", std::int64_t{0});

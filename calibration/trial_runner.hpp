@@ -18,6 +18,9 @@ struct TrialOutcome {
   std::int64_t particles = 0;  // summed over the tests
   std::int64_t steps = 0;
   std::map<std::string, double> measurements;  // prefixed "<test>." when the study has several tests
+  // A scene's "series" object (e.g. draft_force's force_trace: {"travel": [...], "Rx": [...], ...}),
+  // one record per member, named like the measurements.
+  std::vector<db::SeriesRecord> series;
 };
 
 // What a scene's "status" makes of the trial: `complete`, and `not_converged` (a draft_force run that

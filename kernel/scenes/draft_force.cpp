@@ -297,6 +297,8 @@ json run_draft_force(const DraftForceScene& sc) {
   out["prune"] = {{"enabled", prune}, {"behind", sc.prune_behind}, {"every", sc.prune_every}, {"prunes", prunes},
                   {"removed", removed}};
   if (!no_prune.empty()) out["prune"]["why_not"] = no_prune;
+  // The force trace, for campaigns to store with the trial (calibration/trial_runner.hpp: "series").
+  out["series"]["force_trace"] = {{"travel", travel_of}, {"Rx", series[0]}, {"Ry", series[1]}, {"Rz", series[2]}};
   if (!sc.output.csv.empty()) {
     std::ofstream csv(sc.output.csv);
     if (!csv) throw InputError(sc.output.csv + ": cannot write the draft force trace");

@@ -194,6 +194,15 @@ json run_penetration(const PenetrationScene& sc) {
   json jc = json::array();
   for (const Point& p : curve) jc.push_back({p.apex_depth, p.base_depth, p.force});
   out["curve"] = {{"columns", {"apex_depth", "base_depth", "force_z"}}, {"points", jc}};
+  {
+    // The same curve as arrays, for campaigns to store with the trial ("series").
+    nlohmann::json depth = nlohmann::json::array(), force = nlohmann::json::array();
+    for (const Point& p : curve) {
+      depth.push_back(p.base_depth);
+      force.push_back(p.force);
+    }
+    out["series"]["force_depth"] = {{"base_depth", depth}, {"force_z", force}};
+  }
   out["measurements"] = m;
   if (!sc.output.csv.empty()) {
     std::ofstream csv(sc.output.csv);

@@ -64,6 +64,17 @@ TEST(Measurements, FlattensWallsContactsAndParticles) {
 
 }  // namespace
 
+TEST(Measurements, SeriesOfAScenePassThroughUnderTheTestsName) {
+  const auto result = nlohmann::json::parse(R"({"status": "complete",
+      "series": {"force_trace": {"travel": [0, 0.1, 0.2], "Rx": [0, 5, 6]}, "other": {"t": [1]}}})");
+  const auto series = scene_series(result, "plow.");
+  ASSERT_EQ(series.size(), 2u);
+  EXPECT_EQ(series[0].name, "plow.force_trace");
+  EXPECT_EQ(series[0].json["Rx"][2], 6);
+  EXPECT_EQ(series[1].name, "plow.other");
+  EXPECT_TRUE(scene_series(nlohmann::json::parse(R"({"status": "complete"})"), "").empty());
+}
+
 TEST(TrialRunner, SceneStatusesMapToTrialStatuses) {
   // A draft run stopped by its travel cap keeps its steady-window numbers: the trial counts.
   EXPECT_EQ(trial_status_of_scene("complete"), db::TrialStatus::complete);

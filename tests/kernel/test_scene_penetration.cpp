@@ -50,6 +50,11 @@ TEST_F(Penetration, NoForceBeforeContactThenGrowingWithDepth) {
   ASSERT_EQ(light["status"], "complete") << light.dump(1);
   const auto& points = light["curve"]["points"];
   ASSERT_GT(points.size(), 20u);
+  // The same curve as arrays for campaigns to store (base depth, force).
+  const auto& series = light["series"]["force_depth"];
+  ASSERT_EQ(series["force_z"].size(), points.size());
+  EXPECT_EQ(series["base_depth"][5].get<double>(), points[5][1].get<double>());
+  EXPECT_EQ(series["force_z"].back().get<double>(), points.back()[2].get<double>());
   // Above the bed (apex more than a diameter over the mean surface, and the start is clear of every
   // sphere) there is nothing to push against.
   int above = 0;
