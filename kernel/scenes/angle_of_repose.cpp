@@ -129,19 +129,9 @@ json run_angle_of_repose(const AngleOfReposeScene& sc) {
   if (sc.threads > 0) omp_set_num_threads(sc.threads);
   const auto start = std::chrono::steady_clock::now();
   const Bed bed = prepare_bed(sc.base, sc.bed);
-  json out;
-  out["test"] = "angle_of_repose";
-  out["time_step"] = sc.base.settings.time_step;
-  out["critical_time_step"] = sc.critical_time_step;
-  out["bed"] = bed_json(bed);
+  json out = bed_scene_result("angle_of_repose", sc.base, sc.critical_time_step, bed);
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  if (!bed.status.stable) {
-    out["status"] = "unstable";
-    out["reason"] = "bed settling: " + bed.status.reason;
-    out["measurements"] = json::object();
-    out["cost"] = cost_json(elapsed(), bed.settle_steps, bed.system.particles.size());
-    return out;
-  }
+  if (finish_if_bed_unstable(out, bed, elapsed())) return out;
   System s = bed.system;
   s.walls[sc.cylinder_wall].wall.motion.velocity = Vec3(0.0, 0.0, sc.lift_speed);
   Simulation sim(std::move(s));

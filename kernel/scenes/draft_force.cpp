@@ -170,22 +170,12 @@ json run_draft_force(const DraftForceScene& sc) {
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const Bed bed = prepare_bed(sc.base, sc.bed);
-  json out;
-  out["test"] = "draft_force";
-  out["time_step"] = sc.base.settings.time_step;
-  out["critical_time_step"] = sc.critical_time_step;
-  out["bed"] = bed_json(bed);
+  json out = bed_scene_result("draft_force", sc.base, sc.critical_time_step, bed);
   out["tool"] = {{"type", sc.tool.type}, {"parameters", sc.tool.parameters},
                  {"extent_lo", {sc.tool_lo.x(), sc.tool_lo.y(), sc.tool_lo.z()}},
                  {"extent_hi", {sc.tool_hi.x(), sc.tool_hi.y(), sc.tool_hi.z()}}};
   out["bin"] = {{"width", sc.bin.width}, {"length", sc.bin.length}, {"bed_depth", sc.bin.bed_depth}, {"y_lo", sc.bin.y_lo}};
-  if (!bed.status.stable) {
-    out["status"] = "unstable";
-    out["reason"] = "bed settling: " + bed.status.reason;
-    out["measurements"] = json::object();
-    out["cost"] = cost_json(elapsed(), bed.settle_steps, bed.system.particles.size());
-    return out;
-  }
+  if (finish_if_bed_unstable(out, bed, elapsed())) return out;
   const double d = sc.bed.particles.mean_diameter();
   const double surface = bed.metrics.surface_height;
   // Reference point at t = 0: the front of the tool one diameter behind the start wall, `depth` down.

@@ -114,18 +114,8 @@ json run_penetration(const PenetrationScene& sc) {
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const Bed bed = prepare_bed(sc.base, sc.bed);
-  json out;
-  out["test"] = "penetration";
-  out["time_step"] = sc.base.settings.time_step;
-  out["critical_time_step"] = sc.critical_time_step;
-  out["bed"] = bed_json(bed);
-  if (!bed.status.stable) {
-    out["status"] = "unstable";
-    out["reason"] = "bed settling: " + bed.status.reason;
-    out["measurements"] = json::object();
-    out["cost"] = cost_json(elapsed(), bed.settle_steps, bed.system.particles.size());
-    return out;
-  }
+  json out = bed_scene_result("penetration", sc.base, sc.critical_time_step, bed);
+  if (finish_if_bed_unstable(out, bed, elapsed())) return out;
   const double d = sc.bed.particles.mean_diameter();
   const double surface = bed.metrics.surface_height;
   // Start clear of every particle (the surface is a mean, single spheres stand above it), and at least

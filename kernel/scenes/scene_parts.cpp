@@ -121,6 +121,22 @@ json bed_json(const Bed& bed) {
   return j;
 }
 
+json bed_scene_result(const std::string& test, const System& base, double critical_time_step, const Bed& bed) {
+  return {{"test", test},
+          {"time_step", base.settings.time_step},
+          {"critical_time_step", critical_time_step},
+          {"bed", bed_json(bed)}};
+}
+
+bool finish_if_bed_unstable(json& out, const Bed& bed, double wall_seconds) {
+  if (bed.status.stable) return false;
+  out["status"] = "unstable";
+  out["reason"] = "bed settling: " + bed.status.reason;
+  out["measurements"] = json::object();
+  out["cost"] = cost_json(wall_seconds, bed.settle_steps, bed.system.particles.size());
+  return true;
+}
+
 ResolvedStep resolve_bed_time_step(const std::string& file, const TimeStepSpec& spec, const BedSpec& bed, System& base) {
   System probe = base;
   probe.particles.add_sphere(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), bed.particles.r_lo,

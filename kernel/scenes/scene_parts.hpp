@@ -46,6 +46,12 @@ struct Bed;
 struct BedSpec;
 nlohmann::json bed_json(const Bed& bed);
 
+// The start of a bed-based test's result: {"test", "time_step", "critical_time_step", "bed"}.
+nlohmann::json bed_scene_result(const std::string& test, const System& base, double critical_time_step, const Bed& bed);
+// When the bed's settling went unstable, completes `out` as an unstable result (status, reason, empty
+// measurements, cost of the settling) and returns true; the scene then returns `out` as it is.
+bool finish_if_bed_unstable(nlohmann::json& out, const Bed& bed, double wall_seconds);
+
 // Resolves base.settings.time_step as if the bed's smallest sphere were in the system already (the
 // bed is inserted later, but its spheres set the critical step). Returns what resolve_time_step does.
 ResolvedStep resolve_bed_time_step(const std::string& file, const TimeStepSpec& spec, const BedSpec& bed, System& base);
