@@ -1,28 +1,64 @@
 // demcal analyze DB: main effects, response surfaces and Sobol indices of a campaign's stored
-// measurements (calibration/analysis.hpp). Opens the store read-only, so it can run while a
+// measurements (calibration/analysis.hpp), or with --speed-error the cost and error of each
+// fidelity level (calibration/speed_error.hpp). Opens the store read-only, so it can run while a
 // campaign is still writing.
 #include <iostream>
 
 #include "app/commands.hpp"
 #include "calibration/analysis.hpp"
+#include "calibration/speed_error.hpp"
 #include "db/store.hpp"
 #include "kernel/common/input_error.hpp"
 
 namespace demcal::app {
 
+namespace {
+
+constexpr const char* kUsage = "usage: demcal analyze DB [--json] [--speed-error [--max-error FRACTION]]";
+
+double fraction_flag(const Args& args, std::size_t& k) {
+  if (k + 1 >= args.size()) throw InputError(std::string("--max-error: expected a fraction after it, e.g. 0.05; ") + kUsage);
+  const std::string& v = args[++k];
+  try {
+    std::size_t used = 0;
+    const double x = std::stod(v, &used);
+    if (used == v.size() && x >= 0 && x < 1e300) return x;
+  } catch (const std::exception&) {
+  }
+  throw InputError("--max-error: expected a fraction >= 0 (0.05 is 5 %), got '" + v + "'");
+}
+
+}  // namespace
+
 int analyze(const Args& args) {
   std::string path;
-  bool json = false;
-  for (const std::string& a : args) {
+  bool json = false, speed_error = false, max_error_given = false;
+  double max_error = 0.05;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
     if (a == "--json")
       json = true;
-    else if (path.empty() && !a.starts_with("--"))
+    else if (a == "--speed-error")
+      speed_error = true;
+    else if (a == "--max-error") {
+      max_error = fraction_flag(args, k);
+      max_error_given = true;
+    } else if (path.empty() && !a.starts_with("--"))
       path = a;
     else
-      throw InputError("usage: demcal analyze DB [--json]; unexpected '" + a + "'");
+      throw InputError(std::string(kUsage) + "; unexpected '" + a + "'");
   }
-  if (path.empty()) throw InputError("usage: demcal analyze DB [--json]");
+  if (path.empty()) throw InputError(kUsage);
+  if (max_error_given && !speed_error) throw InputError(std::string("--max-error goes with --speed-error; ") + kUsage);
   const db::Store store = db::Store::open(path, db::OpenMode::read_only);
+  if (speed_error) {
+    const calibration::SpeedErrorAnalysis analysis = calibration::speed_error_of_store(store, max_error);
+    if (json)
+      std::cout << calibration::to_json(analysis).dump(2) << '\n';
+    else
+      calibration::print_speed_error(std::cout, analysis);
+    return 0;
+  }
   const calibration::Analysis analysis = calibration::analyze_store(store);
   if (json)
     std::cout << calibration::to_json(analysis).dump(2) << '\n';

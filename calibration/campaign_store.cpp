@@ -26,10 +26,11 @@ std::map<std::int64_t, std::size_t> enqueue_plan(db::Store& store, const Study& 
       rec.adhesion = p.models.adhesion;
       rec.rolling = p.models.rolling;
       rec.parameters = p.parameters_json();
+      rec.fidelity_level = p.fidelity_level;
       ids.push_back(store.ensure_point(study_id, rec));
       index[ids.back()] = i;
     }
-    for (const PlannedTrial& t : plan.trials) store.ensure_trial(ids[t.point], t.replicate, 0, t.seed, t.hash);
+    for (const PlannedTrial& t : plan.trials) store.ensure_trial(ids[t.point], t.replicate, plan.points[t.point].fidelity_level, t.seed, t.hash);
   });
   return index;
 }
@@ -68,7 +69,13 @@ void write_outcome(db::Store& store, const Study& study, const PlannedPoint& poi
   r.wall_seconds = outcome.wall_seconds;
   r.particles = outcome.particles;
   r.steps = outcome.steps;
+  r.cpu_seconds = outcome.cpu_seconds;
+  r.particle_steps = outcome.particle_steps;
   r.resolved_parameters = {{"models", point.models.to_json()}, {"parameters", point.parameters_json()}};
+  if (study.fidelity) {
+    const FidelityLevel& level = study.fidelity->levels.at(std::size_t(point.fidelity_level));
+    r.resolved_parameters["fidelity"] = {{"level", point.fidelity_level}, {"name", level.name}, {"as_written", level.json}};
+  }
   r.scene = scene_label(study);
   for (const auto& [name, v] : outcome.measurements) r.measurements.push_back({name, v});
   r.series = outcome.series;

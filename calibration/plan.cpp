@@ -78,23 +78,50 @@ std::vector<PlannedTrial> plan_trials(const Study& study, const PlannedPoint& p,
     PlannedTrial t;
     t.point = point;
     t.replicate = r + 1;
-    t.seed = seed_from_hash(content_hash({{"point", seed_key.empty() ? p.hash : seed_key}, {"replicate", r}}));
-    t.hash = content_hash({{"point", p.hash}, {"replicate", r}, {"fidelity", 0}, {"seed", t.seed}});
+    const std::string& key = !seed_key.empty() ? seed_key : !p.seed_hash.empty() ? p.seed_hash : p.hash;
+    t.seed = seed_from_hash(content_hash({{"point", key}, {"replicate", r}}));
+    t.hash = content_hash({{"point", p.hash}, {"replicate", r}, {"fidelity", p.fidelity_level}, {"seed", t.seed}});
     trials.push_back(std::move(t));
   }
   return trials;
 }
 
-Plan plan_campaign(const Study& study) {
-  if (study.optimizer) throw std::invalid_argument("an optimizer study has no fixed design to enumerate");
+std::vector<PlannedPoint> design_points(const Study& study) {
   const Eigen::MatrixXd rows = design_values(study);
   const std::string tests = tests_hash(study);
-  Plan plan;
+  std::vector<PlannedPoint> points;
   for (const ModelCombination& combo : study.combinations)
-    for (Eigen::Index i = 0; i < rows.rows(); ++i)
-      plan.points.push_back(plan_point(study, combo, rows.row(i).transpose(), tests));
+    for (Eigen::Index i = 0; i < rows.rows(); ++i) points.push_back(plan_point(study, combo, rows.row(i).transpose(), tests));
+  return points;
+}
+
+PlannedPoint at_level(const Study& study, const PlannedPoint& base, int level) {
+  PlannedPoint p = base;
+  p.fidelity_level = level;
+  p.seed_hash = base.hash;
+  const nlohmann::json& written = study.fidelity ? study.fidelity->levels.at(std::size_t(level)).json : nlohmann::json();
+  p.hash = content_hash({{"point", base.hash}, {"fidelity", {{"level", level}, {"as_written", written}}}});
+  return p;
+}
+
+void add_trials(const Study& study, Plan& plan) {
   for (std::size_t i = 0; i < plan.points.size(); ++i)
     for (PlannedTrial& t : plan_trials(study, plan.points[i], i)) plan.trials.push_back(std::move(t));
+}
+
+Plan plan_campaign(const Study& study) {
+  if (study.optimizer) throw std::invalid_argument("an optimizer study has no fixed design to enumerate");
+  Plan plan;
+  for (const PlannedPoint& base : design_points(study)) {
+    if (!study.fidelity) {
+      plan.points.push_back(base);
+    } else if (study.fidelity->mode == FidelityMode::screen) {
+      plan.points.push_back(at_level(study, base, study.fidelity->screen_level));
+    } else {
+      for (std::size_t k = 0; k < study.fidelity->levels.size(); ++k) plan.points.push_back(at_level(study, base, int(k)));
+    }
+  }
+  add_trials(study, plan);
   return plan;
 }
 

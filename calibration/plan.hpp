@@ -16,7 +16,11 @@ namespace demcal::calibration {
 struct PlannedPoint {
   ModelCombination models;
   std::map<std::string, double> values;  // every parameter, fixed ones included
-  std::string hash;  // combination, values and the test scenes as written
+  std::string hash;  // combination, values and the test scenes as written (and the level, in a
+                     // study with fidelity levels)
+  int fidelity_level = 0;  // index into the study's fidelity levels; 0 without any
+  std::string seed_hash;   // replicate seeds come from it: the point's hash without its level, so
+                           // replicate r packs the same way at every level; empty: `hash`
   nlohmann::json parameters_json() const;
 };
 
@@ -54,7 +58,20 @@ PlannedPoint plan_point(const Study& study, const ModelCombination& combo, const
 std::vector<PlannedTrial> plan_trials(const Study& study, const PlannedPoint& p, std::size_t point,
                                       const std::string& seed_key = {});
 
-// Throws std::invalid_argument for an optimizer study, whose points are not known in advance.
+// The study's design points without a fidelity level: every combination x every design row.
+std::vector<PlannedPoint> design_points(const Study& study);
+
+// `base` (a point of design_points) at fidelity level `level` of the study: its hash names the
+// level and the level's patches, its seeds stay those of `base`.
+PlannedPoint at_level(const Study& study, const PlannedPoint& base, int level);
+
+// Appends the replicate trials of every point of `plan` to plan.trials.
+void add_trials(const Study& study, Plan& plan);
+
+// Every design point, at every fidelity level of a ladder study (the levels of a point next to
+// each other), at the screen level of a screen study (its first phase), or as it is without
+// fidelity levels. Throws std::invalid_argument for an optimizer study, whose points are not
+// known in advance.
 Plan plan_campaign(const Study& study);
 
 }  // namespace demcal::calibration

@@ -1,5 +1,6 @@
 #include "calibration/study.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <sstream>
@@ -11,6 +12,7 @@
 
 #include "calibration/content_hash.hpp"
 #include "calibration/displacement_csv.hpp"
+#include "calibration/fidelity.hpp"
 #include "calibration/plan.hpp"
 #include "calibration/scene_patch.hpp"
 #include "calibration/scene_runner.hpp"
@@ -584,6 +586,66 @@ void check_scenes(JsonReader& r, const Study& s) {
   }
 }
 
+// A fidelity study needs a design (an optimiser's path would mix levels), targets or a criterion
+// to rank a screen by, and patches whose tests exist.
+void check_fidelity(JsonReader& r, const json& root, const Study& s) {
+  if (!s.fidelity) return;
+  if (root.contains("optimizer"))
+    r.error("/fidelity", "fidelity levels need a \"design\" (or no ranges); an optimizer's path would mix levels");
+  const bool scored = (root.contains("targets") && root["targets"].is_array() && !root["targets"].empty()) ||
+                      root.contains("criterion");
+  if (s.fidelity->mode == FidelityMode::screen && !scored)
+    r.error("/fidelity/screen", "a screen promotes the best points, so the study needs \"targets\" or a \"criterion\" "
+                                "to rank them by, got neither");
+  std::vector<std::string> names;
+  for (const TestSpec& t : s.tests) names.push_back(t.name);
+  for (std::size_t k = 0; k < s.fidelity->levels.size(); ++k)
+    for (std::size_t i = 0; i < s.fidelity->levels[k].patches.size(); ++i) {
+      const LevelPatch& patch = s.fidelity->levels[k].patches[i];
+      if (!patch.test.empty() && std::find(names.begin(), names.end(), patch.test) == names.end())
+        r.error("/fidelity/levels/" + std::to_string(k) + "/patches/" + std::to_string(i) + "/test",
+                "unknown test '" + patch.test + "'; known: " + join(names));
+    }
+}
+
+// Every level's patches must apply to every scene they are meant for (after the parameters are
+// written in, as a trial applies them), and the patched scene must still read.
+void check_level_scenes(JsonReader& r, const Study& s) {
+  if (!s.fidelity || s.combinations.empty()) return;
+  std::map<std::string, double> low;
+  for (const Parameter& p : s.parameters) low[p.name] = p.value ? *p.value : p.range.low;
+  std::set<std::string> reported;
+  for (std::size_t k = 0; k < s.fidelity->levels.size(); ++k) {
+    const FidelityLevel& level = s.fidelity->levels[k];
+    const std::string at = "/fidelity/levels/" + std::to_string(k);
+    bool applies = true;
+    for (const TestSpec& t : s.tests) {
+      const json scene = patched_scene(t.scene, s.combinations.front(), s.parameters, low, 0);
+      for (std::size_t i = 0; i < level.patches.size(); ++i) {
+        const LevelPatch& patch = level.patches[i];
+        if (!patch.test.empty() && patch.test != t.name) continue;
+        for (std::size_t j = 0; j < patch.paths.size(); ++j) {
+          const std::string problem = level_patch_problem(scene, patch, patch.paths[j]);
+          if (problem.empty()) continue;
+          applies = false;
+          r.error(at + "/patches/" + std::to_string(i) + "/path" + (patch.paths.size() > 1 ? "/" + std::to_string(j) : ""),
+                  problem + (s.tests.size() > 1 || t.file != s.file ? " (" + t.file + ")" : ""));
+        }
+      }
+      if (!applies) continue;
+      try {
+        check_scene(apply_level(scene, level, t.name), t.file);
+      } catch (const InputError& e) {
+        std::istringstream lines(e.what());
+        for (std::string line; std::getline(lines, line);)
+          if (reported.insert(line).second) r.error(at, "the scene at this level does not read: " + line);
+      } catch (const std::invalid_argument& e) {
+        r.error(at, e.what());
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Study read_study(const json& root, const std::string& file) {
@@ -596,7 +658,7 @@ Study read_study(const json& root, const std::string& file) {
     r.throw_if_errors();
   }
   r.known_keys(root, "", {"name", "description", "tests", "models", "parameters", "design", "optimizer", "replicates",
-                          "targets", "objective", "criterion", "ranking", "budget", "jobs"});
+                          "targets", "objective", "criterion", "ranking", "budget", "jobs", "fidelity"});
   s.name = r.string(root, "", "name", fs::path(file).stem().string()).value_or("study");
   if (root.contains("description")) r.string(root, "", "description");
   read_tests(r, root, file, s);
@@ -615,6 +677,8 @@ Study read_study(const json& root, const std::string& file) {
     s.ranking_top = int(integer(r, *rank, "/ranking", "top", 10, 1).value_or(10));
   }
   read_budget(r, root, s);
+  s.fidelity = read_fidelity(r, root);
+  check_fidelity(r, root, s);
   s.jobs = int(integer(r, root, "", "jobs", 0, 1).value_or(0));
   check_measurements(r, s);
   if (s.design && r.ok()) {
@@ -626,6 +690,7 @@ Study read_study(const json& root, const std::string& file) {
     }
   }
   if (r.ok()) check_scenes(r, s);
+  if (r.ok()) check_level_scenes(r, s);
   r.throw_if_errors();
 
   json tests = json::array();

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calibration/angle_ratio_criterion.hpp"
+#include "calibration/fidelity.hpp"
 #include "doe/design.hpp"
 
 namespace demcal::calibration {
@@ -94,6 +95,7 @@ struct Study {
   int replicates = 1;
   std::vector<Target> targets;
   std::optional<CriterionSpec> criterion;
+  std::optional<FidelitySpec> fidelity;  // levels of the same tests (fidelity.hpp)
   int ranking_top = 10;
   Budget budget;
   int jobs = 0;  // 0: as many as cores allow

@@ -3,6 +3,7 @@
 // simulation does: bad input or an exception becomes a `failed` trial with the reason, an
 // unstable run an `unstable` one, so that one bad point cannot end a campaign.
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "calibration/plan.hpp"
@@ -17,6 +18,8 @@ struct TrialOutcome {
   double wall_seconds = 0;
   std::int64_t particles = 0;  // summed over the tests
   std::int64_t steps = 0;
+  std::int64_t particle_steps = 0;         // particles x steps of each scene, summed
+  std::optional<double> cpu_seconds;       // process CPU time over the trial (see WorkerPool)
   std::map<std::string, double> measurements;  // prefixed "<test>." when the study has several tests
   // A scene's "series" object (e.g. draft_force's force_trace: {"travel": [...], "Rx": [...], ...}),
   // one record per member, named like the measurements.

@@ -30,10 +30,14 @@ class WorkerPool {
  public:
   WorkerPool(const Study& study, int jobs, int threads) {
     for (int j = 0; j < jobs; ++j)
-      workers_.emplace_back([this, &study, threads] {
+      workers_.emplace_back([this, &study, jobs, threads] {
         omp_set_num_threads(threads);
-        while (auto task = tasks.pop())
-          done.push({*task, run_trial(study, task->point, threads, task->trial.seed)});
+        while (auto task = tasks.pop()) {
+          TrialOutcome outcome = run_trial(study, task->point, threads, task->trial.seed);
+          // Process CPU time is one trial's only when no other trial runs beside it.
+          if (jobs > 1) outcome.cpu_seconds.reset();
+          done.push({*task, std::move(outcome)});
+        }
       });
   }
   // Lets every worker finish the trial it holds, then joins; also on an exception in the writer.

@@ -84,6 +84,8 @@ struct TrialResult {
   std::optional<double> wall_seconds;
   std::optional<std::int64_t> particles;
   std::optional<std::int64_t> steps;
+  std::optional<double> cpu_seconds;           // process CPU time of the trial [s]
+  std::optional<std::int64_t> particle_steps;  // particles x steps, summed over the scenes
   std::optional<double> finished_at;   // empty: stamped with unix_now() when written
   nlohmann::json resolved_parameters;  // null: leave the column NULL
   std::string scene;                   // empty: leave the column NULL

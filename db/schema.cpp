@@ -161,16 +161,68 @@ CREATE TABLE optimizer_runs (
 );
 )sql";
 
+// Version 3: fidelity ladders. Per trial its CPU time and particle-steps (added columns, NULL in
+// trials stored before), and a view comparing every point's measurement means with those of
+// the same point at level 0 (same study, models and parameters, fidelity_level 0). The view is
+// derived from the stored trials, so it is right for any store, also one still being written.
+constexpr const char* kVersion3 = R"sql(
+ALTER TABLE trials ADD COLUMN cpu_seconds REAL;
+ALTER TABLE trials ADD COLUMN particle_steps INTEGER;
+
+CREATE VIEW fidelity_errors AS
+WITH values_by_point AS (
+  SELECT p.id AS point_id, p.study_id, p.normal, p.tangential, p.adhesion, p.rolling, p.parameters,
+         p.fidelity_level, m.name, m.value
+  FROM measurements AS m
+  JOIN trials AS t ON t.id = m.trial_id
+  JOIN points AS p ON p.id = t.point_id
+  WHERE t.status = 'complete' AND m.value IS NOT NULL
+),
+means AS (
+  SELECT point_id, study_id, normal, tangential, adhesion, rolling, parameters, fidelity_level, name,
+         AVG(value) AS mean, COUNT(*) AS n
+  FROM values_by_point
+  GROUP BY point_id, name
+),
+stats AS (
+  SELECT a.*,
+         CASE WHEN a.n > 1 THEN
+           sqrt((SELECT SUM((v.value - a.mean) * (v.value - a.mean)) FROM values_by_point AS v
+                 WHERE v.point_id = a.point_id AND v.name = a.name) / (a.n - 1) / a.n)
+         END AS standard_error
+  FROM means AS a
+),
+costs AS (
+  SELECT point_id, AVG(wall_seconds) AS wall_seconds, AVG(cpu_seconds) AS cpu_seconds,
+         AVG(COALESCE(particle_steps, particles * steps)) AS particle_steps
+  FROM trials
+  WHERE status = 'complete'
+  GROUP BY point_id
+)
+SELECT s.point_id, s.fidelity_level, s.name, s.mean, s.standard_error, s.n AS replicates,
+       r.point_id AS reference_point_id, r.mean AS reference_mean,
+       r.standard_error AS reference_standard_error,
+       CASE WHEN r.mean <> 0 THEN abs(s.mean - r.mean) / abs(r.mean) END AS error,
+       c.wall_seconds, c.cpu_seconds, c.particle_steps
+FROM stats AS s
+JOIN stats AS r
+  ON r.study_id = s.study_id AND r.fidelity_level = 0 AND r.name = s.name AND r.normal = s.normal
+ AND r.tangential = s.tangential AND r.adhesion = s.adhesion AND r.rolling = s.rolling
+ AND r.parameters = s.parameters
+JOIN costs AS c ON c.point_id = s.point_id;
+)sql";
+
 #undef DEMCAL_NOW
 
 void migrate_0_to_1(Connection& connection) { connection.exec(kVersion1); }
 void migrate_1_to_2(Connection& connection) { connection.exec(kVersion2); }
+void migrate_2_to_3(Connection& connection) { connection.exec(kVersion3); }
 
 using Migration = void (*)(Connection&);
 
 // Entry i takes a store from version i to version i + 1. Version 2 is one more entry here and
 // never an edit of an existing one: files written by older builds must migrate the same way.
-constexpr std::array<Migration, 2> kMigrations = {&migrate_0_to_1, &migrate_1_to_2};
+constexpr std::array<Migration, 3> kMigrations = {&migrate_0_to_1, &migrate_1_to_2, &migrate_2_to_3};
 static_assert(kMigrations.size() == kSchemaVersion, "one migration per schema version");
 
 std::int64_t read_pragma_int(Connection& connection, const char* pragma) {

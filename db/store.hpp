@@ -100,7 +100,8 @@ class Store {
   // Every optimizer_runs row, by id.
   std::vector<OptimizerRunRecord> optimizer_runs() const;
   // Writes ranking.csv, study.csv, points.csv, trials.csv, measurements.csv, series.csv,
-  // scores.csv, point_scores.csv and optimizer_runs.csv into `directory` (created if missing), from one snapshot.
+  // scores.csv, point_scores.csv, optimizer_runs.csv and fidelity_errors.csv (when the store has it:
+  // version 3 on) into `directory` (created if missing), from one snapshot.
   void export_csv(const std::string& directory) const;
 
   // The underlying connection, for tools and tests that need plain SQL.

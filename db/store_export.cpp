@@ -16,7 +16,7 @@ struct ExportedRelation {
   const char* order_by;  // fixed row order, so two exports of one store are identical files
 };
 
-constexpr std::array<ExportedRelation, 9> kExported = {{
+constexpr std::array<ExportedRelation, 10> kExported = {{
     {"ranking", "rank"},
     {"study", "id"},
     {"points", "id"},
@@ -26,6 +26,7 @@ constexpr std::array<ExportedRelation, 9> kExported = {{
     {"scores", "point_id, name"},
     {"point_scores", "point_id"},
     {"optimizer_runs", "id"},
+    {"fidelity_errors", "point_id, name"},
 }};
 
 }  // namespace
@@ -38,6 +39,10 @@ void Store::export_csv(const std::string& directory) const {
   }
   ReadTransaction snapshot(connection_);
   for (const ExportedRelation& relation : kExported) {
+    // A store of an older version opened read-only was not migrated: export what it has.
+    Statement exists = connection_.prepare("SELECT count(*) FROM sqlite_schema WHERE name = ?");
+    exists.bind_text(1, relation.name);
+    if (!exists.step() || exists.column_int64(0) == 0) continue;
     const std::string file = (std::filesystem::path(directory) / relation.name).string() + ".csv";
     const std::string sql =
         std::string("SELECT * FROM ") + relation.name + " ORDER BY " + relation.order_by;

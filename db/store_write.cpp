@@ -201,7 +201,8 @@ std::int64_t Store::finish_in_transaction(const TrialResult& result) {
   {
     auto update = connection_.cached(
         "UPDATE trials SET status = ?, reason = ?, wall_seconds = ?, particles = ?, steps = ?, "
-        "finished_at = ?, resolved_parameters = ?, scene = ?, lease_until = NULL WHERE id = ?");
+        "finished_at = ?, resolved_parameters = ?, scene = ?, lease_until = NULL, cpu_seconds = ?, "
+        "particle_steps = ? WHERE id = ?");
     update->bind_text(1, to_string(result.status));
     bind_text_or_null(*update, 2, result.reason);
     bind_finite_or_null(*update, 3, result.wall_seconds);
@@ -209,7 +210,9 @@ std::int64_t Store::finish_in_transaction(const TrialResult& result) {
     bind_finite_or_null(*update, 6, result.finished_at ? *result.finished_at : unix_now());
     bind_json_or_null(*update, 7, result.resolved_parameters);
     bind_text_or_null(*update, 8, result.scene);
-    update->bind_int64(9, result.trial_id);
+    bind_finite_or_null(*update, 9, result.cpu_seconds);
+    update->bind_optional_int64(10, result.particle_steps);
+    update->bind_int64(11, result.trial_id);
     update->run();
   }
   for (const Measurement& m : result.measurements) {

@@ -44,7 +44,7 @@ TEST_F(StoreExport, WritesEveryTableWithHeadersAndQuotedJson) {
   store.export_csv(out);
 
   for (const char* name : {"ranking", "study", "points", "trials", "measurements", "series",
-                           "scores", "point_scores", "optimizer_runs"}) {
+                           "scores", "point_scores", "optimizer_runs", "fidelity_errors"}) {
     EXPECT_TRUE(std::filesystem::exists(out + "/" + name + ".csv")) << name;
     EXPECT_FALSE(std::filesystem::exists(out + "/" + name + ".csv.partial")) << name;
   }
