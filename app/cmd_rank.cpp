@@ -52,13 +52,13 @@ db::Store open_store(const std::string& path) {
 
 void print_ranking_table(std::ostream& out, const std::vector<db::RankingRow>& rows) {
   const std::vector<std::string> head{"rank", "point", "normal", "tangential", "adhesion", "rolling",
-                                      "passed", "objective", "reps", "wall_s", "parameters"};
+                                      "passed", "objective", "reps", "wall_s", "level", "parameters"};
   std::vector<std::vector<std::string>> cells{head};
   for (const auto& r : rows)
     cells.push_back({std::to_string(r.rank), std::to_string(r.point_id), r.normal, r.tangential, r.adhesion, r.rolling,
                      std::to_string(r.criteria_passed) + "/" + std::to_string(r.criteria_total),
                      opt_num(r.objective, 4), std::to_string(r.replicates), num(r.wall_seconds, 3),
-                     r.parameters.dump()});
+                     std::to_string(r.fidelity_level), r.parameters.dump()});
   std::vector<std::size_t> width(head.size(), 0);
   for (const auto& row : cells)
     for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());

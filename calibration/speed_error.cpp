@@ -249,15 +249,22 @@ void print_speed_error(std::ostream& out, const SpeedErrorAnalysis& a) {
          "the design points; noise = standard error of level 0 / |mean(level 0)|; * = on the Pareto front of wall "
          "time against error\n";
   if (!a.note.empty()) out << a.note << '\n';
+  std::string not_comparable;
   for (const MeasurementSpeedError& m : a.measurements) {
+    // A measurement no level has an error for (level 0's mean is 0, or no level beside it) says
+    // nothing about speed against error: name it once at the end instead of a table of dashes.
+    if (std::none_of(m.levels.begin(), m.levels.end(), [](const LevelRow& r) { return r.level != 0 && r.error; })) {
+      not_comparable += (not_comparable.empty() ? "" : ", ") + m.measurement;
+      continue;
+    }
     out << '\n' << m.measurement << '\n';
     out << "  " << std::left << std::setw(6) << "level" << std::setw(18) << "name" << std::right << std::setw(7)
-        << "trials" << std::setw(10) << "wall s" << std::setw(10) << "cpu s" << std::setw(14) << "particle-steps"
+        << "trials" << std::setw(10) << "wall s" << std::setw(10) << "cpu s" << std::setw(16) << "particle-steps"
         << std::setw(13) << "mean" << std::setw(10) << "error %" << std::setw(10) << "noise %" << "  front\n";
     for (const LevelRow& r : m.levels)
       out << "  " << std::left << std::setw(6) << r.level << std::setw(18) << r.name << std::right << std::setw(7)
           << r.trials << std::setw(10) << fixed(r.wall_seconds, 3) << std::setw(10) << fixed(r.cpu_seconds, 3)
-          << std::setw(14) << general(r.particle_steps) << std::setw(13) << (r.mean ? general(*r.mean) : "-")
+          << std::setw(16) << general(r.particle_steps) << std::setw(13) << (r.mean ? general(*r.mean) : "-")
           << std::setw(10) << fixed(r.error, 2, 100) << std::setw(10) << fixed(r.reference_noise, 2, 100) << "  "
           << (r.pareto ? "*" : "") << '\n';
     out << "  cheapest within " << fixed(a.max_error, 1, 100) << " %: ";
@@ -265,13 +272,15 @@ void print_speed_error(std::ostream& out, const SpeedErrorAnalysis& a) {
       const auto row = std::find_if(m.levels.begin(), m.levels.end(),
                                     [&](const LevelRow& r) { return r.level == *m.cheapest_within; });
       out << "level " << row->level << " (" << row->name << "), " << fixed(row->wall_seconds, 3) << " s a trial";
-      if (row->error && row->reference_noise && *row->error < 2 * *row->reference_noise)
+      if (row->level != 0 && row->error && row->reference_noise && *row->error < 2 * *row->reference_noise)
         out << "; its error is within twice the reference's noise";
     } else {
       out << "none (level 0 has no comparable value)";
     }
     out << '\n';
   }
+  if (!not_comparable.empty())
+    out << "\nno level to compare with level 0 (its mean is 0, or no other level has values): " << not_comparable << '\n';
 }
 
 }  // namespace demcal::calibration
