@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "calibration/speed_error.hpp"
 #include "db/store.hpp"
 #include "doe/sensitivity.hpp"
 
@@ -212,10 +213,13 @@ std::string number_text(double v, int precision) {
 }  // namespace
 
 Analysis analyze_points(const std::vector<AnalysisPoint>& points, const std::vector<doe::ParameterRange>& ranges) {
-  std::map<std::string, std::vector<const AnalysisPoint*>> groups;
-  for (const AnalysisPoint& p : points) groups[p.combination].push_back(&p);
+  std::map<std::pair<std::string, int>, std::vector<const AnalysisPoint*>> groups;
+  for (const AnalysisPoint& p : points) groups[{p.combination, p.fidelity_level}].push_back(&p);
   Analysis a;
-  for (const auto& [combination, members] : groups) a.combinations.push_back(analyse_combination(combination, members, ranges));
+  for (const auto& [key, members] : groups) {
+    a.combinations.push_back(analyse_combination(key.first, members, ranges));
+    a.combinations.back().fidelity_level = key.second;
+  }
   return a;
 }
 
@@ -247,16 +251,21 @@ Analysis analyze_store(const db::Store& store) {
     for (const auto& [key, v] : m.parameters.items())
       if (v.is_number()) p.parameters[key] = v.get<double>();
     p.means = m.means;
+    p.fidelity_level = m.fidelity_level;
     points.push_back(std::move(p));
   }
-  return analyze_points(points, ranges);
+  Analysis a = analyze_points(points, ranges);
+  a.level_names = fidelity_level_names(store);
+  return a;
 }
 
 nlohmann::json to_json(const Analysis& analysis) {
   nlohmann::json out = nlohmann::json::array();
   for (const CombinationAnalysis& c : analysis.combinations) {
-    nlohmann::json jc = {{"combination", c.combination}, {"points", c.points}, {"parameters", c.parameters},
-                         {"constant_measurements", c.constant}};
+    nlohmann::json jc = {{"combination", c.combination}, {"fidelity_level", c.fidelity_level},
+                         {"points", c.points}, {"parameters", c.parameters}, {"constant_measurements", c.constant}};
+    if (c.fidelity_level < int(analysis.level_names.size()))
+      jc["fidelity_name"] = analysis.level_names[std::size_t(c.fidelity_level)];
     if (!c.note.empty()) jc["note"] = c.note;
     nlohmann::json ms = nlohmann::json::array();
     for (const MeasurementSensitivity& m : c.measurements) {
@@ -288,8 +297,16 @@ nlohmann::json to_json(const Analysis& analysis) {
 
 void print_analysis(std::ostream& out, const Analysis& analysis) {
   if (analysis.combinations.empty()) out << "no point has a complete trial yet: nothing to analyse\n";
+  std::set<int> levels;
+  for (const CombinationAnalysis& c : analysis.combinations) levels.insert(c.fidelity_level);
+  // Only a store with several levels needs telling which one a block is.
+  const bool several = levels.size() > 1 || analysis.level_names.size() > 1;
+  if (several)
+    out << "each fidelity level is analysed on its own (levels are never pooled); level 0 is the reference\n\n";
   for (const CombinationAnalysis& c : analysis.combinations) {
-    out << "== " << c.combination << ": " << c.points << " point(s)";
+    out << "== " << c.combination;
+    if (several) out << " at fidelity " << fidelity_level_label(analysis.level_names, c.fidelity_level);
+    out << ": " << c.points << " point(s)";
     if (!c.parameters.empty()) {
       out << ", parameters:";
       for (const auto& p : c.parameters) out << ' ' << p;

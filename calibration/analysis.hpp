@@ -9,6 +9,10 @@
 // and total Sobol indices of that surface over the parameters' ranges. With fewer points than a
 // quadratic has terms (or a design that cannot separate them, e.g. two levels) the surface is
 // linear instead, and the analysis says so. Parameters are ranked by their total index.
+//
+// Each fidelity level is analysed on its own, never pooled: a coarse level's offset from the
+// reference would read as replicate scatter (a ladder runs the same points at every level) or as
+// a parameter's effect (a screen runs most points at the coarse level only).
 #include <iosfwd>
 #include <map>
 #include <optional>
@@ -46,6 +50,7 @@ struct MeasurementSensitivity {
 
 struct CombinationAnalysis {
   std::string combination;  // "normal tangential adhesion rolling"
+  int fidelity_level = 0;   // the level whose points these are
   int points = 0;           // with at least one complete trial
   std::vector<std::string> parameters;
   std::vector<MeasurementSensitivity> measurements;  // by name
@@ -54,14 +59,17 @@ struct CombinationAnalysis {
 };
 
 struct Analysis {
-  std::vector<CombinationAnalysis> combinations;
+  std::vector<CombinationAnalysis> combinations;  // by combination, then level
+  std::vector<std::string> level_names;           // the study's fidelity levels, by level (may be empty)
 };
 
-// One point's inputs to the analysis: its model combination, parameters and measurement means.
+// One point's inputs to the analysis: its model combination, parameters, measurement means and
+// fidelity level.
 struct AnalysisPoint {
   std::string combination;
   std::map<std::string, double> parameters;
   std::map<std::string, double> means;
+  int fidelity_level = 0;
 };
 
 // ranges: the study's range parameters (for the Sobol bounds, main-effect midpoints and log

@@ -7,14 +7,13 @@
 #include <set>
 #include <sstream>
 
+#include "calibration/report_speed_error.hpp"
+#include "calibration/speed_error.hpp"
 #include "calibration/svg_plot.hpp"
 
 namespace demcal::calibration {
 
 namespace {
-
-const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
-constexpr int kColors = 8;
 
 std::string combination_of(const std::string& n, const std::string& t, const std::string& a, const std::string& r) {
   return n + " + " + t + " + " + a + " + " + r;
@@ -49,7 +48,8 @@ const char* const kStyle =
     "body{font-family:sans-serif;margin:24px;color:#222}h1{font-size:20px}h2{font-size:16px;margin-top:28px}"
     "table{border-collapse:collapse;font-size:12px}td,th{border:1px solid #ccc;padding:3px 6px;text-align:left}"
     "th{background:#f2f2f2}td.pass{background:#d7f0d2}td.fail{background:#f6d3d3}td.num{text-align:right}"
-    ".plots{display:flex;flex-wrap:wrap;gap:8px}.note{color:#555;font-size:12px}";
+    ".plots{display:flex;flex-wrap:wrap;gap:8px}.note{color:#555;font-size:12px}h3.level{font-size:14px}"
+    "figure.speed-error{margin:0;width:400px}tr.cheapest td{font-weight:bold}";
 
 void counts_section(std::ostringstream& o, const db::Store& store) {
   const db::TrialCounts c = store.trial_counts();
@@ -66,7 +66,8 @@ void ranking_section(std::ostringstream& o, const std::vector<db::RankingRow>& r
     o << "<tr><td>" << r.rank << "</td><td>" << r.point_id << "</td><td>" << html_escape(r.normal) << "</td><td>"
       << html_escape(r.tangential) << "</td><td>" << html_escape(r.adhesion) << "</td><td>" << html_escape(r.rolling)
       << "</td><td>" << html_escape(r.parameters.dump()) << "</td><td class=\""
-      << (r.criteria_total > 0 && r.criteria_passed == r.criteria_total ? "pass" : "fail") << "\">" << r.criteria_passed
+      // A study without criteria has nothing to fail: no colour rather than red.
+      << (r.criteria_total == 0 ? "" : r.criteria_passed == r.criteria_total ? "pass" : "fail") << "\">" << r.criteria_passed
       << "/" << r.criteria_total << "</td><td class=\"num\">" << (r.objective ? short_number(*r.objective) : "–")
       << "</td><td class=\"num\">" << r.replicates << "</td><td class=\"num\">" << short_number(r.wall_seconds)
       << "</td><td class=\"num\">" << r.fidelity_level << "</td></tr>";
@@ -94,11 +95,12 @@ void matrix_section(std::ostringstream& o, const db::Store& store, const std::ve
     return;
   }
   o << "<p class=\"note\">Each combination at its best point; a cell shows the point's mean value and passes when it "
-       "lies within the criterion's range.</p><table id=\"matrix\"><tr><th>combination</th><th>point</th>";
+       "lies within the criterion's range.</p><table id=\"matrix\"><tr><th>combination</th><th>point</th><th>level</th>";
   for (const std::string& n : names) o << "<th>" << html_escape(n) << "</th>";
   o << "</tr>";
   for (size_t k = 0; k < best.size(); ++k) {
-    o << "<tr><td>" << html_escape(combination_of(*best[k])) << "</td><td>" << best[k]->point_id << "</td>";
+    o << "<tr><td>" << html_escape(combination_of(*best[k])) << "</td><td>" << best[k]->point_id
+      << "</td><td class=\"num\">" << best[k]->fidelity_level << "</td>";
     for (const std::string& n : names) {
       const auto it = std::find_if(scores[k].begin(), scores[k].end(), [&](const auto& s) { return s.name == n; });
       if (it == scores[k].end()) {
@@ -121,22 +123,27 @@ void cost_section(std::ostringstream& o, const std::vector<db::RankingRow>& rows
     if (!r.objective) continue;
     PlotSeries& s = by_level[r.fidelity_level];
     s.label = "fidelity " + std::to_string(r.fidelity_level);
-    s.color = kPalette[r.fidelity_level % kColors];
+    s.color = palette_color(r.fidelity_level);
     s.x.push_back(r.wall_seconds);
     s.y.push_back(*r.objective);
     positive = positive && *r.objective > 0.0;
   }
   std::vector<PlotSeries> series;
   for (auto& [level, s] : by_level) series.push_back(std::move(s));
-  o << "<h2>Speed against error</h2><p class=\"note\">Each point's wall time (all its trials) against its objective "
-       "(lower is better), coloured by fidelity level.</p>"
+  if (series.empty()) {  // a study without targets has no objective: one line, not an empty frame
+    o << "<h2>Cost against objective</h2><p class=\"note\">No point has an objective (the study has no targets, "
+         "or no point has a complete trial).</p>";
+    return;
+  }
+  o << "<h2>Cost against objective</h2><p class=\"note\">Each point's wall time (all its trials) against its "
+       "objective (lower is better), coloured by fidelity level.</p>"
     << svg_plot({"cost against objective", "wall time per point [s]", "objective", positive, 520, 320}, series);
 }
 
-std::vector<std::string> varied_parameters(const std::vector<db::PointMeasurements>& points) {
+std::vector<std::string> varied_parameters(const std::vector<const db::PointMeasurements*>& points) {
   std::map<std::string, std::set<double>> values;
-  for (const auto& p : points)
-    for (const auto& [name, v] : p.parameters.items())
+  for (const auto* p : points)
+    for (const auto& [name, v] : p->parameters.items())
       if (v.is_number()) values[name].insert(v.get<double>());
   std::vector<std::string> out;
   for (const auto& [name, set] : values)
@@ -144,20 +151,14 @@ std::vector<std::string> varied_parameters(const std::vector<db::PointMeasuremen
   return out;
 }
 
-void response_section(std::ostringstream& o, const std::vector<db::PointMeasurements>& points,
-                      const std::vector<db::RankingRow>& rows, const std::set<std::string>& criteria,
-                      int max_measurements) {
-  std::map<std::int64_t, std::string> combination;
-  std::map<std::string, int> colour;
-  for (const db::RankingRow& r : rows) {
-    combination[r.point_id] = combination_of(r);
-    colour.emplace(combination_of(r), int(colour.size()));
-  }
-  o << "<h2>Responses</h2>";
+// One grid of plots, each measurement over each varied parameter, of the points of one level.
+void response_plots(std::ostringstream& o, const std::vector<const db::PointMeasurements*>& points,
+                    const std::map<std::int64_t, std::string>& combination, const std::map<std::string, int>& colour,
+                    const std::set<std::string>& criteria, int max_measurements, const std::string& title_suffix) {
   const std::vector<std::string> params = varied_parameters(points);
   std::map<std::string, std::set<double>> seen;
-  for (const auto& p : points)
-    for (const auto& [name, v] : p.means) seen[name].insert(v);
+  for (const auto* p : points)
+    for (const auto& [name, v] : p->means) seen[name].insert(v);
   std::vector<std::string> measured;
   for (const auto& [name, values] : seen)
     if (values.size() > 1) measured.push_back(name);
@@ -171,30 +172,60 @@ void response_section(std::ostringstream& o, const std::vector<db::PointMeasurem
     o << "<p class=\"note\">" << measured.size() - max_measurements << " further varying measurements left out.</p>";
     measured.resize(max_measurements);
   }
-  o << "<p class=\"note\">Mean over each point's complete trials; colours are model combinations.</p>";
   std::string legend;
   std::ostringstream grid;
-  std::swap(o, grid);  // plots go to `grid`, the shared legend before them
   for (const std::string& m : measured)
     for (const std::string& p : params) {
       std::map<std::string, PlotSeries> by_combination;
-      for (const auto& pt : points) {
-        const auto it = pt.means.find(m);
-        if (it == pt.means.end() || !pt.parameters.contains(p) || !pt.parameters[p].is_number()) continue;
-        const std::string c = combination.count(pt.point_id) ? combination[pt.point_id] : std::string("?");
+      for (const auto* pt : points) {
+        const auto it = pt->means.find(m);
+        if (it == pt->means.end() || !pt->parameters.contains(p) || !pt->parameters[p].is_number()) continue;
+        const auto named = combination.find(pt->point_id);
+        const std::string c = named != combination.end() ? named->second : std::string("?");
         PlotSeries& s = by_combination[c];
         s.label = c;
-        s.color = kPalette[(colour.count(c) ? colour[c] : 0) % kColors];
-        s.x.push_back(pt.parameters[p].get<double>());
+        s.color = palette_color(colour.count(c) ? colour.at(c) : 0);
+        s.x.push_back(pt->parameters[p].get<double>());
         s.y.push_back(it->second);
       }
       std::vector<PlotSeries> series;
       for (auto& [k, s] : by_combination) series.push_back(std::move(s));
       if (legend.empty()) legend = html_legend(series);
-      o << svg_plot({m + " vs " + p, p, m, false, 340, 240, false}, series);
+      grid << svg_plot({m + " vs " + p + title_suffix, p, m, false, 340, 240, false}, series);
     }
-  std::swap(o, grid);
   o << legend << "<div class=\"plots\">" << grid.str() << "</div>";
+}
+
+// The responses of each fidelity level apart: pooled, a coarse level's offset from the reference
+// would read as scatter or, where the levels ran different points (a screen), as an effect.
+void response_section(std::ostringstream& o, const std::vector<db::PointMeasurements>& points,
+                      const std::vector<db::RankingRow>& rows, const std::set<std::string>& criteria,
+                      int max_measurements, const std::vector<std::string>& level_names) {
+  std::map<std::int64_t, std::string> combination;
+  std::map<std::string, int> colour;
+  for (const db::RankingRow& r : rows) {
+    combination[r.point_id] = combination_of(r);
+    colour.emplace(combination_of(r), int(colour.size()));
+  }
+  std::map<int, std::vector<const db::PointMeasurements*>> by_level;
+  for (const auto& p : points) by_level[p.fidelity_level].push_back(&p);
+  o << "<h2>Responses</h2>";
+  if (by_level.empty()) {
+    o << "<p class=\"note\">No point has a complete trial yet.</p>";
+    return;
+  }
+  o << "<p class=\"note\">Mean over each point's complete trials; colours are model combinations.";
+  if (by_level.size() > 1) o << " Each fidelity level is drawn on its own, never pooled with another.";
+  o << "</p>";
+  for (const auto& [level, members] : by_level) {
+    std::string suffix;
+    if (by_level.size() > 1) {
+      const std::string label = fidelity_level_label(level_names, level);
+      o << "<h3 class=\"level\">" << html_escape(label) << ": " << members.size() << " point(s)</h3>";
+      suffix = " at level " + std::to_string(level);
+    }
+    response_plots(o, members, combination, colour, criteria, max_measurements, suffix);
+  }
 }
 
 void failures_section(std::ostringstream& o, const db::Store& store) {
@@ -234,7 +265,7 @@ void traces_section(std::ostringstream& o, const db::Store& store, const std::ve
         if (arrays.size() < 2) continue;
         std::vector<PlotSeries> series;
         for (size_t c = 1; c < arrays.size(); ++c)
-          series.push_back({arrays[c].first, arrays[0].second, arrays[c].second, kPalette[(c - 1) % kColors], true});
+          series.push_back({arrays[c].first, arrays[0].second, arrays[c].second, palette_color(int(c) - 1), true});
         plots << svg_plot({"point " + std::to_string(rows[k].point_id) + ", trial " + std::to_string(t.trial.id) + ": " + s.name,
                            arrays[0].first, s.name, false, 520, 300},
                           series);
@@ -264,7 +295,9 @@ std::string report_html(const db::Store& store, const ReportOptions& options) {
   ranking_section(o, rows, options.top);
   matrix_section(o, store, rows);
   cost_section(o, rows);
-  response_section(o, store.point_measurement_means(), rows, criteria, options.max_measurements);
+  o << speed_error_html(speed_error_of_store(store, options.max_error), criteria, options.max_speed_error_plots);
+  response_section(o, store.point_measurement_means(), rows, criteria, options.max_measurements,
+                   fidelity_level_names(store));
   failures_section(o, store);
   traces_section(o, store, rows, options.traced_points);
   o << "</body></html>\n";

@@ -153,6 +153,7 @@ bool has_column(db::Connection& c, const std::string& table, const std::string& 
 }
 
 std::vector<std::string> stored_level_names(db::Connection& c) {
+  // The study as stored: its scene files need not be where they were when the campaign ran.
   std::vector<std::string> names;
   db::Statement q = c.prepare("SELECT json FROM study ORDER BY id LIMIT 1");
   if (!q.step()) return names;
@@ -164,6 +165,15 @@ std::vector<std::string> stored_level_names(db::Connection& c) {
 }
 
 }  // namespace
+
+std::vector<std::string> fidelity_level_names(const db::Store& store) { return stored_level_names(store.connection()); }
+
+std::string fidelity_level_label(const std::vector<std::string>& names, int level) {
+  const std::string label = "level " + std::to_string(level);
+  return level >= 0 && level < int(names.size()) && !names[std::size_t(level)].empty()
+             ? label + " (" + names[std::size_t(level)] + ")"
+             : label;
+}
 
 SpeedErrorAnalysis speed_error_of_store(const db::Store& store, double max_error) {
   db::Connection& c = store.connection();

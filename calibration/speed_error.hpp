@@ -76,6 +76,13 @@ std::optional<std::size_t> cheapest_within(const std::vector<std::pair<double, d
 SpeedErrorAnalysis speed_error(const std::vector<LevelTrial>& trials, const std::vector<std::string>& level_names,
                                double max_error);
 
+// The names of the stored study's fidelity levels, by level (empty without a fidelity block).
+std::vector<std::string> fidelity_level_names(const db::Store& store);
+
+// "level 1 (coarse)", or "level 1" when the level has no name: how analyze and the report label a
+// level.
+std::string fidelity_level_label(const std::vector<std::string>& level_names, int level);
+
 // The complete trials and level names of a campaign's store.
 SpeedErrorAnalysis speed_error_of_store(const db::Store& store, double max_error);
 
