@@ -11,7 +11,7 @@
 namespace demcal::app {
 
 int report(const Args& args) {
-  const std::string usage = "usage: demcal report DB --html FILE [--top N]";
+  const std::string usage = "usage: demcal report DB --html FILE [--top N] [--max-error FRACTION]";
   std::string path, html;
   calibration::ReportOptions options;
   for (size_t k = 0; k < args.size(); ++k) {
@@ -26,6 +26,17 @@ int report(const Args& args) {
         throw InputError("--top: expected a positive integer, got '" + v + "'");
       }
       if (options.top <= 0) throw InputError("--top: expected a positive integer, got '" + v + "'");
+    } else if (a == "--max-error" && k + 1 < args.size()) {
+      // The speed-against-error section's threshold, as `analyze --speed-error --max-error`.
+      const std::string& v = args[++k];
+      std::size_t used = 0;
+      try {
+        options.max_error = std::stod(v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != v.size() || !(options.max_error >= 0) || !(options.max_error < 1e300))
+        throw InputError("--max-error: expected a fraction >= 0 (0.05 is 5 %), got '" + v + "'");
     } else if (path.empty() && !a.starts_with("--")) {
       path = a;
     } else {

@@ -78,6 +78,9 @@ TEST_F(ReportFixture, PageHoldsRankingMatrixAndPlotsWithData) {
   EXPECT_EQ(with_data, plots);
   EXPECT_NE(html.find("data-points=\"10\""), std::string::npos);
   EXPECT_NE(html.find("walls.tool.mean_force.x vs friction"), std::string::npos);
+  // One fidelity level: one line where the speed-against-error plots would be.
+  EXPECT_NE(html.find("One fidelity level in this store"), std::string::npos);
+  EXPECT_EQ(html.find("<figure class=\"speed-error\">"), std::string::npos);
 }
 
 TEST_F(ReportFixture, RendersInHeadlessChromiumWithoutConsoleErrors) {
@@ -93,6 +96,32 @@ TEST_F(ReportFixture, RendersInHeadlessChromiumWithoutConsoleErrors) {
   EXPECT_NE(r.out.find("<svg class=\"plot\""), std::string::npos);
   EXPECT_GT(count(r.out, "<circle"), 20);
   EXPECT_NE(r.out.find("<table id=\"ranking\">"), std::string::npos);
+}
+
+// The multi-fidelity quickstart (every point at "coarse", the best 3 again at the reference, about
+// a second): its report compares the two levels on the promoted points, with the threshold given.
+TEST(ReportCli, ScreenCampaignGetsSpeedAgainstErrorAtTheGivenThreshold) {
+  const fs::path dir = fs::temp_directory_path() / ("demcal_report_screen_test_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  fs::remove(dir / "mf.sqlite");
+  const std::string exe = DEMCAL_EXE;
+  const Result run = shell(exe + " run " + std::string(DEMCAL_SOURCE_DIR) + "/studies/multifidelity_quickstart.json --db " +
+                           (dir / "mf.sqlite").string());
+  ASSERT_EQ(run.code, 0) << run.out;
+  const Result report = shell(exe + " report " + (dir / "mf.sqlite").string() + " --max-error 0.2 --html " +
+                              (dir / "mf.html").string());
+  ASSERT_EQ(report.code, 0) << report.out;
+  const std::string html = read(dir / "mf.html");
+  EXPECT_NE(html.find("<figure class=\"speed-error\">"), std::string::npos);
+  EXPECT_NE(html.find("max error 20 %"), std::string::npos);
+  EXPECT_NE(html.find("<table id=\"speed-error\">"), std::string::npos);
+  // The responses: the coarse level's 10 points and the reference's 3, apart.
+  EXPECT_NE(html.find("level 0 (reference): 3 point(s)"), std::string::npos);
+  EXPECT_NE(html.find("level 1 (coarse): 10 point(s)"), std::string::npos);
+  const Result bad = shell(exe + " report " + (dir / "mf.sqlite").string() + " --max-error five --html " +
+                           (dir / "x.html").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("--max-error: expected a fraction >= 0 (0.05 is 5 %), got 'five'"), std::string::npos) << bad.out;
 }
 
 TEST_F(ReportFixture, BadArgumentsAreRefused) {

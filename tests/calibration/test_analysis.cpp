@@ -1,7 +1,8 @@
 // demcal analyze's logic on a synthetic store whose measurement is a known function of two
 // parameters: y = 3 + 2 a + 5 a^2, independent of b. The quadratic surface must fit it exactly,
 // rank a first with all of the variance, b with none; too few points fall back to a linear fit
-// and say so; a measurement that never varies is listed, not analysed.
+// and say so; a measurement that never varies is listed, not analysed; fidelity levels are analysed
+// apart, never pooled.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -114,6 +115,65 @@ TEST(Analysis, LogRangesAreAnalysedInDecades) {
   EXPECT_NEAR(m.r_squared, 1.0, 1e-9);
   // Sobol variance over log10 E ~ U(6, 9): 9 / 12.
   EXPECT_NEAR(m.variance, 0.75, 1e-9);
+}
+
+// Level 0 answers y = 3 + 2 a + 5 a^2, level 1 ("coarse") y = 10 b on the same 4 x 4 grid. Analysed
+// apart, each surface is exact and names its own parameter; pooled, neither would fit (R^2 < 1) and
+// both parameters would share the variance.
+TEST(Analysis, FidelityLevelsAreAnalysedApartNotPooled) {
+  const fs::path dir = fs::temp_directory_path() / ("demcal_analysis_test_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path p = dir / "levels.sqlite";
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);
+  {
+    db::Store store = db::Store::open(p.string(), db::OpenMode::create_or_open);
+    const nlohmann::json study = {
+        {"name", "levels"},
+        {"parameters", {{"a", {{"path", "/a"}, {"low", 0.0}, {"high", 1.0}}}, {"b", {{"path", "/b"}, {"low", 0.0}, {"high", 1.0}}}}},
+        {"fidelity", {{"levels", {{{"name", "reference"}}, {{"name", "coarse"}}}}}}};
+    const std::int64_t study_id = store.ensure_study("levels", study, "hash-levels");
+    int n = 0;
+    for (int level = 0; level < 2; ++level)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          const double a = i / 3.0, b = j / 3.0;
+          db::PointRecord point;
+          point.hash = "levels" + std::to_string(n);
+          point.normal = "hertz";
+          point.tangential = "mindlin";
+          point.adhesion = "none";
+          point.rolling = "none";
+          point.parameters = {{"a", a}, {"b", b}};
+          point.fidelity_level = level;
+          const std::int64_t pid = store.ensure_point(study_id, point);
+          db::TrialResult r;
+          r.trial_id = store.ensure_trial(pid, 1, level, n, point.hash + "-t");
+          r.measurements = {{"y", level == 0 ? response(a) : 10.0 * b}};
+          store.finish_trial(r);
+          ++n;
+        }
+  }
+  const Analysis a = analyze_store(db::Store::open(p.string(), db::OpenMode::read_only));
+  ASSERT_EQ(a.combinations.size(), 2u);
+  EXPECT_EQ(a.level_names, (std::vector<std::string>{"reference", "coarse"}));
+  for (int level = 0; level < 2; ++level) {
+    const CombinationAnalysis& c = a.combinations[std::size_t(level)];
+    EXPECT_EQ(c.fidelity_level, level);
+    EXPECT_EQ(c.points, 16);
+    const MeasurementSensitivity& m = c.measurements.at(0);
+    EXPECT_NEAR(m.r_squared, 1.0, 1e-9) << "level " << level;
+    EXPECT_EQ(m.parameters.at(0).name, level == 0 ? "a" : "b");
+    EXPECT_NEAR(m.parameters.at(0).total, 1.0, 1e-9);
+    EXPECT_NEAR(m.parameters.at(1).total, 0.0, 1e-9);
+  }
+  std::ostringstream table;
+  print_analysis(table, a);
+  EXPECT_NE(table.str().find("each fidelity level is analysed on its own"), std::string::npos) << table.str();
+  EXPECT_NE(table.str().find("== hertz mindlin none none at fidelity level 1 (coarse): 16 point(s)"), std::string::npos)
+      << table.str();
+  const nlohmann::json j = to_json(a);
+  EXPECT_EQ(j[1]["fidelity_level"], 1);
+  EXPECT_EQ(j[1]["fidelity_name"], "coarse");
 }
 
 }  // namespace
