@@ -214,10 +214,23 @@ void response_section(std::ostringstream& o, const std::vector<db::PointMeasurem
     o << "<p class=\"note\">No point has a complete trial yet.</p>";
     return;
   }
+  // Levels without a varied parameter (a ladder of one design point) get one line together.
+  std::vector<std::string> without;
+  std::map<int, std::vector<const db::PointMeasurements*>> drawn;
+  for (const auto& [level, members] : by_level)
+    if (varied_parameters(members).empty())
+      without.push_back(fidelity_level_label(level_names, level));
+    else
+      drawn[level] = members;
+  if (drawn.empty()) {
+    o << "<p class=\"note\">No parameter varies between the points" << (by_level.size() > 1 ? " at any fidelity level" : "")
+      << ": nothing to draw a response over.</p>";
+    return;
+  }
   o << "<p class=\"note\">Mean over each point's complete trials; colours are model combinations.";
   if (by_level.size() > 1) o << " Each fidelity level is drawn on its own, never pooled with another.";
   o << "</p>";
-  for (const auto& [level, members] : by_level) {
+  for (const auto& [level, members] : drawn) {
     std::string suffix;
     if (by_level.size() > 1) {
       const std::string label = fidelity_level_label(level_names, level);
@@ -225,6 +238,11 @@ void response_section(std::ostringstream& o, const std::vector<db::PointMeasurem
       suffix = " at level " + std::to_string(level);
     }
     response_plots(o, members, combination, colour, criteria, max_measurements, suffix);
+  }
+  if (!without.empty()) {
+    o << "<p class=\"note\">No parameter varies between the points of ";
+    for (std::size_t k = 0; k < without.size(); ++k) o << (k ? ", " : "") << html_escape(without[k]);
+    o << ".</p>";
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -18,6 +19,13 @@ std::string percent(const std::optional<double>& v) {
   o.precision(2);
   o << *v * 100 << " %";
   return o.str();
+}
+
+// Two significant digits: a wall-time ratio is not known better than that.
+std::string speedup_text(double ratio) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g", ratio);
+  return buf;
 }
 
 std::string threshold_text(double max_error) { return short_number(max_error * 100) + " %"; }
@@ -66,7 +74,7 @@ std::string cheapest_text(const SpeedErrorAnalysis& a, const MeasurementSpeedErr
   o << "<b>" << html_escape(best->name) << "</b> (level " << best->level << "), " << short_number(best->wall_seconds)
     << " s a trial";
   if (reference && best->wall_seconds > 0)
-    o << ", " << short_number(reference->wall_seconds / best->wall_seconds) << "&times; cheaper than the reference";
+    o << ", " << speedup_text(reference->wall_seconds / best->wall_seconds) << "&times; cheaper than the reference";
   o << "; error " << percent(best->error);
   const std::optional<double> noise = reference_noise(m);
   if (best->error && noise && *best->error < 2 * *noise)
@@ -166,9 +174,15 @@ std::string speed_error_html(const SpeedErrorAnalysis& a, const std::set<std::st
   std::vector<const MeasurementSpeedError*> plotted, identical, incomparable;
   for (const MeasurementSpeedError& m : a.measurements)
     (!comparable(m) ? incomparable : identical_everywhere(m) ? identical : plotted).push_back(&m);
-  std::stable_sort(plotted.begin(), plotted.end(), [&](const auto* x, const auto* y) {
-    return scored.count(x->measurement) > scored.count(y->measurement);
-  });
+  // A study that scores some measurements is calibrated on those: the others (particle counts,
+  // time steps, every wall's forces) would bury them, so they are named, not drawn.
+  std::vector<const MeasurementSpeedError*> unscored;
+  if (std::any_of(plotted.begin(), plotted.end(), [&](const auto* m) { return scored.count(m->measurement) > 0; })) {
+    const auto split = std::stable_partition(plotted.begin(), plotted.end(),
+                                             [&](const auto* m) { return scored.count(m->measurement) > 0; });
+    unscored.assign(split, plotted.end());
+    plotted.erase(split, plotted.end());
+  }
   if (plotted.empty()) {
     if (a.note.empty()) o << "<p class=\"note\">No measurement differs between the levels.</p>";
   } else {
@@ -195,6 +209,9 @@ std::string speed_error_html(const SpeedErrorAnalysis& a, const std::set<std::st
       o << "<p class=\"note\">" << plotted.size() - shown << " further measurements are in the table only.</p>";
     o << table_of(a, plotted);
   }
+  if (!unscored.empty())
+    o << "<p class=\"note\">" << unscored.size() << " measurements the study does not score also differ between "
+      << "the levels (<code>demcal analyze DB --speed-error</code> prints them): " << names_of(unscored) << ".</p>";
   if (!identical.empty())
     o << "<p class=\"note\">The same at every level (error 0): " << names_of(identical) << ".</p>";
   if (!incomparable.empty())

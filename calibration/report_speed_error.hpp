@@ -11,8 +11,10 @@
 
 namespace demcal::calibration {
 
-// scored: measurement names the study scores, plotted first; at most max_plots plots (every
-// comparable measurement is in the table). A store with one fidelity level gets one line.
+// scored: the measurement names the study scores; when any of them differs between the levels,
+// only those are drawn and tabulated (the others are named in one line), else every measurement
+// that differs is. At most max_plots plots; the table has all of them. A store with one fidelity
+// level gets one line.
 std::string speed_error_html(const SpeedErrorAnalysis& analysis, const std::set<std::string>& scored, int max_plots);
 
 }  // namespace demcal::calibration

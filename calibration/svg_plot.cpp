@@ -196,7 +196,7 @@ std::string svg_plot(const PlotSpec& spec, const std::vector<PlotSeries>& series
       // A label left of the dot when it sits in the right half, so it stays inside the frame.
       if (k < s.point_labels.size() && !s.point_labels[k].empty()) {
         const bool right_half = px(s.x[k]) > left + w / 2;
-        o << "<text x=\"" << px(s.x[k]) + (right_half ? -6 : 6) << "\" y=\"" << py(s.y[k]) - 5 << "\" font-size=\"10\""
+        o << "<text x=\"" << px(s.x[k]) + (right_half ? -8 : 8) << "\" y=\"" << py(s.y[k]) - 5 << "\" font-size=\"10\""
           << (right_half ? " text-anchor=\"end\"" : "") << ">" << html_escape(s.point_labels[k]) << "</text>";
       }
     }

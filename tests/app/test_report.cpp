@@ -114,7 +114,14 @@ TEST(ReportCli, ScreenCampaignGetsSpeedAgainstErrorAtTheGivenThreshold) {
   const std::string html = read(dir / "mf.html");
   EXPECT_NE(html.find("<figure class=\"speed-error\">"), std::string::npos);
   EXPECT_NE(html.find("max error 20 %"), std::string::npos);
-  EXPECT_NE(html.find("<table id=\"speed-error\">"), std::string::npos);
+  // The study scores the tool's three forces: those are plotted and tabulated, the rest named.
+  const size_t table = html.find("<table id=\"speed-error\">");
+  ASSERT_NE(table, std::string::npos);
+  const std::string t = html.substr(table, html.find("</table>", table) - table);
+  EXPECT_NE(t.find("walls.tool.mean_force.x"), std::string::npos);
+  EXPECT_EQ(t.find("particles.max_speed"), std::string::npos);
+  EXPECT_EQ(count(html, "<figure class=\"speed-error\">"), 3);
+  EXPECT_NE(html.find("measurements the study does not score also differ"), std::string::npos);
   // The responses: the coarse level's 10 points and the reference's 3, apart.
   EXPECT_NE(html.find("level 0 (reference): 3 point(s)"), std::string::npos);
   EXPECT_NE(html.find("level 1 (coarse): 10 point(s)"), std::string::npos);
