@@ -6,6 +6,7 @@
 
 #include "app/commands.hpp"
 #include "bench/dense_bed.hpp"
+#include "bench/stress_case.hpp"
 #include "kernel/common/input_error.hpp"
 #include "kernel/contact/registry.hpp"
 #include "kernel/json/json_reader.hpp"
@@ -39,6 +40,46 @@ contact::ModelChoice parse_model(const std::string& text) {
   return choice;
 }
 
+// `demcal bench --stress [--case NAME] [--json] [--cache DIR] [--threads T]`: the hard-case suite,
+// one line (or JSON object) per case; exit 1 when any case fails its expected behaviour.
+int stress(const std::string& only, bool as_json, const std::string& cache, int threads) {
+  bench::StressOptions options;
+  options.cache_dir = cache;
+  options.threads = threads;
+  std::vector<bench::StressCase> cases = bench::stress_cases();
+  if (!only.empty()) {
+    std::string names;
+    std::vector<bench::StressCase> picked;
+    for (const auto& c : cases) {
+      names += (names.empty() ? "" : ", ") + c.name;
+      if (c.name == only) picked.push_back(c);
+    }
+    if (picked.empty()) throw InputError("--case: unknown stress case '" + only + "'; known: " + names);
+    cases = picked;
+  }
+  if (!as_json)
+    std::cout << std::left << std::setw(19) << "case" << std::setw(10) << "status" << std::setw(10) << "steps"
+              << std::setw(10) << "particles" << std::setw(9) << "CPU [s]" << std::setw(12) << "figure" << std::setw(6)
+              << "PASS" << "expected | figure is | detail | reason\n";
+  int failed = 0;
+  for (const auto& c : cases) {
+    std::cerr << "stress case " << c.name << " ...\n";
+    const bench::StressResult r = bench::run_stress_case(c, options);
+    failed += r.pass ? 0 : 1;
+    if (as_json) {
+      std::cout << r.to_json().dump() << '\n';
+    } else {
+      std::cout << std::left << std::setw(19) << r.name << std::setw(10) << r.status << std::setw(10) << r.steps
+                << std::setw(10) << r.particles << std::setw(9) << std::setprecision(3) << r.cpu_seconds << std::setw(12)
+                << std::setprecision(4) << r.energy_figure << std::setw(6) << (r.pass ? "PASS" : "FAIL") << r.expected
+                << " | " << r.energy_measure << " | " << r.detail << " | " << (r.reason.empty() ? "-" : r.reason) << '\n';
+    }
+    std::cout.flush();
+  }
+  if (!as_json) std::cout << (failed ? std::to_string(failed) + " case(s) FAILED their expected behaviour\n" : "all cases PASS\n");
+  return failed ? 1 : 0;
+}
+
 }  // namespace
 
 int bench(const Args& args) {
@@ -50,6 +91,8 @@ int bench(const Args& args) {
   std::string liggghts_dir;
   std::optional<contact::ModelChoice> model;  // default: hertz mindlin none constant_torque
   std::string shape;                          // empty: spheres; else a clump template
+  bool stress_suite = false;
+  std::string stress_case;
   for (size_t k = 0; k < args.size(); ++k) {
     const std::string& a = args[k];
     if (a == "--n") sizes = {int(parse_positive(args, k, a))};
@@ -60,8 +103,12 @@ int bench(const Args& args) {
     else if (a == "--liggghts-dir" && k + 1 < args.size()) liggghts_dir = args[++k];
     else if (a == "--model" && k + 1 < args.size()) model = parse_model(args[++k]);
     else if (a == "--shape" && k + 1 < args.size()) shape = args[++k];
-    else throw InputError("unknown option '" + a + "'; known: --n N, --threads T, --steps S, --json, --cache DIR, --liggghts-dir DIR, --model NORMAL,TANGENTIAL,ADHESION,ROLLING, --shape TEMPLATE");
+    else if (a == "--stress") stress_suite = true;
+    else if (a == "--case" && k + 1 < args.size()) stress_case = args[++k];
+    else throw InputError("unknown option '" + a + "'; known: --n N, --threads T, --steps S, --json, --cache DIR, --liggghts-dir DIR, --model NORMAL,TANGENTIAL,ADHESION,ROLLING, --shape TEMPLATE, --stress [--case NAME]");
   }
+  if (!stress_case.empty() && !stress_suite) throw InputError("--case NAME selects a stress case: give --stress too");
+  if (stress_suite) return stress(stress_case, as_json, cache, threads.size() == 1 ? threads[0] : 1);
   if (!shape.empty()) {
     const auto& known = clump_template_names();
     if (std::find(known.begin(), known.end(), shape) == known.end())

@@ -15,6 +15,7 @@ void usage() {
                "  simulate SCENE.json        run one scene, print its result as JSON\n"
                "  models [--json] [--combinations]   list the contact sub-models and their parameters\n"
                "  bench [--n N] [--threads T] [--steps S] [--json]   kernel benchmark on a settled bed\n"
+               "  bench --stress [--case NAME] [--json]              the hard-case stress suite (PASS/FAIL per case)\n"
                "  validate STUDY.json        check a study, print its size\n"
                "  run STUDY.json [--db FILE] [--jobs N]   run (or resume) a campaign, print the ranking\n"
                "  rank DB [--top N] [--csv|--json]        the ranking of a campaign's design points\n"

@@ -5,3 +5,7 @@ if(DEMCAL_BENCH_SOURCES)
   target_include_directories(demcal_bench_lib PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(demcal_bench_lib PUBLIC demcal_kernel)
 endif()
+if(TARGET demcal_bench_lib)
+  # The surcharge stress case runs the committed seed 002 scene file.
+  target_compile_definitions(demcal_bench_lib PRIVATE DEMCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,11 +1,15 @@
 // Hard cases a calibration campaign will meet (issue 6): each must either stay stable with bounded
 // energy, or end `unstable` with a reason; never NaN and never a crash. Small versions of the bench
 // stress suite: stiff particles with the automatic step, a tool at seed 000's top speed through 1 mm
-// particles, a 1:5 polydisperse bed, a heavy surcharge, and steps below and above the critical one.
+// particles, a 1:5 polydisperse bed, a heavy surcharge, steps below and above the critical one, JKR and
+// bonds at the edge of pull-off and breakage, and the energy drift of an elastic box of spheres.
+// The full-size versions: `demcal bench --stress` (bench/stress_*.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
+#include <numbers>
+#include <random>
 
 #include "geometry_test_shapes.hpp"
 #include "kernel/geometry/triangle_grid.hpp"
@@ -226,6 +230,127 @@ TEST(HardCases, HeavySurchargeOfSeed002IsCarriedStably) {
   EXPECT_GE(bed.compaction.lid_pressure, p);
   EXPECT_FALSE(bed.compaction.target_reached);
   EXPECT_TRUE(all_finite(bed.system));
+}
+
+// Kinetic + gravitational (zero at z = 0) + Hertz elastic energy (2/5 F delta per contact) [J]. Exact
+// when nothing is damped.
+double total_energy_hertz(const Simulation& sim) {
+  const System& s = sim.system();
+  double e = mechanical_energy(sim);
+  for (int k = 0; k < s.pairs.pairs(); ++k)
+    if (s.pairs.touching[k]) e += 0.4 * s.pairs.normal_force[k] * s.pairs.overlap[k];
+  for (const WallState& w : s.walls)
+    for (size_t c = 0; c < w.candidates.particle.size(); ++c)
+      for (int q = 0; q < w.candidates.active[c]; ++q) {
+        const size_t slot = c * w.candidates.slots + q;
+        e += 0.4 * w.candidates.normal_force[slot] * w.candidates.overlap[slot];
+      }
+  return e;
+}
+
+TEST(HardCases, ElasticBoxKeepsItsTotalEnergyOverFiftyThousandSteps) {
+  // 27 spheres in a closed box, restitution 1 (no dashpot) and no friction, thrown about at 0.5 m/s
+  // under gravity: nothing dissipates, so kinetic + potential + elastic energy is conserved by the
+  // physics. Velocity Verlet has no secular drift on a smooth potential, but the Hertz force switches
+  // on between two steps, so each collision (about 15 steps at 0.2 x Rayleigh and 0.5 m/s) misses
+  // its pair's energy by a little, with either sign: the total error random-walks (measured: within
+  // +-1.7e-3 of E_0 over these 5e4 steps, some thousand collisions). 5e-3 fails on what a bug does:
+  // a dashpot left on (e = 1 must give none), a half kick with the wrong force, or energy created at
+  // walls or at list rebuilds all grow the error linearly in time, well past it within 5e4 steps.
+  const Material soil{"soil", 2600.0, 30e6, 0.3};
+  Interaction in;
+  in.restitution = 1.0;
+  in.friction = 0.0;
+  const double r = 0.005, side = 0.06;
+  System s = box(soil, in, {NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::None, RollingKind::None}, side);
+  s.walls.push_back(plane_wall("ceiling", Vec3(0, 0, side), -Vec3::UnitZ(), 0));
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> gauss;
+  for (int k = 0; k < 27; ++k) {
+    const Vec3 x = Vec3(0.5 + k % 3, 0.5 + (k / 3) % 3, 0.5 + k / 9) * (side / 3.0);
+    const Vec3 v = 0.5 * Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    s.particles.add_sphere(x, v, Vec3::Zero(), r, soil.density, 0, false);
+  }
+  testing::set_step(s, 0.2);
+  Simulation sim(std::move(s));
+  const double e0 = total_energy_hertz(sim);
+  double worst = 0.0;
+  for (int block = 0; block < 500 && sim.status().stable; ++block) {
+    sim.run(100);
+    worst = std::max(worst, std::abs(total_energy_hertz(sim) - e0) / e0);
+  }
+  ASSERT_TRUE(sim.status().stable) << sim.status().reason;
+  EXPECT_TRUE(all_finite(sim.system()));
+  EXPECT_LT(worst, 5e-3);
+  EXPECT_GT(sim.system().rebuilds, 10);  // the spheres did move about (history carried over rebuilds)
+}
+
+// Pairs of a fixed sphere (r = 1 mm) with a free one hanging under it, whose weight at full gravity is
+// `ratio` x `edge_force`; gravity ramps from 0 over 20 ms (quasi-static) and holds for 10 ms.
+// Returns, per pair, whether the hanging sphere was released (fell away).
+std::vector<bool> hanging_pairs_released(ModelChoice model, const Interaction& in, double edge_force,
+                                         double initial_gap, const std::vector<double>& ratios) {
+  const Material soil{"soil", 2600.0, 30e6, 0.3};
+  const double r = 0.001, g = 9.81;
+  System s = testing::one_material_system(soil, in, model);
+  const double volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  for (size_t k = 0; k < ratios.size(); ++k) {
+    const Vec3 top(4.0 * r * k, 0, 0);
+    s.particles.add_sphere(top, Vec3::Zero(), Vec3::Zero(), r, 2600.0, 0, true);
+    s.particles.add_sphere(top - Vec3(0, 0, 2.0 * r + initial_gap), Vec3::Zero(), Vec3::Zero(), r,
+                           ratios[k] * edge_force / (g * volume), 0, false);
+  }
+  testing::set_step(s, 0.2);
+  s.settings.watchdog.max_speed = 5.0;
+  Simulation sim(std::move(s));
+  const double ramp = 0.02;
+  while (sim.system().time < ramp + 0.01 && sim.status().stable) {
+    sim.system().settings.gravity = Vec3(0, 0, -g * std::min(sim.system().time / ramp, 1.0));
+    sim.step();
+  }
+  EXPECT_TRUE(sim.status().stable) << sim.status().reason;
+  EXPECT_TRUE(all_finite(sim.system()));
+  std::vector<bool> released;
+  for (size_t k = 0; k < ratios.size(); ++k) {
+    const int top = sim.index_of(int(2 * k)), hung = sim.index_of(int(2 * k + 1));
+    const double drop = sim.system().particles.position(2, top) - 2.0 * r - initial_gap -
+                        sim.system().particles.position(2, hung);
+    released.push_back(drop > 0.05 * r);
+  }
+  return released;
+}
+
+TEST(HardCases, JkrSphereHoldsJustBelowPullOffAndFallsJustAbove) {
+  // Pull-off under force control is 1.5 pi gamma R* (R* = r/2). The spheres start at the unloaded JKR
+  // equilibrium delta_0 = a_0^2 / (3 R*), a_0^3 = 9 pi gamma R*^2 / (2 E*).
+  Interaction in;
+  in.restitution = 0.5;
+  in.friction = 0.3;
+  in.surface_energy = 0.05;
+  const double r_eff = 0.0005, e_star = 30e6 / (2.0 * (1.0 - 0.09));
+  const double a_0 = std::cbrt(9.0 * std::numbers::pi * in.surface_energy * r_eff * r_eff / (2.0 * e_star));
+  const auto released = hanging_pairs_released(
+      {NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::Jkr, RollingKind::None}, in,
+      1.5 * std::numbers::pi * in.surface_energy * r_eff, -a_0 * a_0 / (3.0 * r_eff), {0.9, 0.97, 1.03, 1.1});
+  EXPECT_EQ(released, (std::vector<bool>{false, false, true, true}));
+}
+
+TEST(HardCases, BondHoldsJustBelowItsStrengthAndBreaksJustAbove) {
+  // Pure tension: the bond breaks when W / A exceeds sigma_max, A = pi R_B^2.
+  Interaction in;
+  in.restitution = 0.5;
+  in.friction = 0.3;
+  in.bond_radius_ratio = 0.5;
+  in.bond_normal_stiffness = 1.5e10;
+  in.bond_shear_stiffness = 5e9;
+  in.bond_normal_strength = 150.0;
+  in.bond_shear_strength = 1e9;
+  in.bond_gap = 1e-5;
+  const double r_b = 0.0005;
+  const auto released = hanging_pairs_released(
+      {NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::Bonded, RollingKind::None}, in,
+      in.bond_normal_strength * std::numbers::pi * r_b * r_b, 1e-7, {0.9, 0.97, 1.03, 1.1});
+  EXPECT_EQ(released, (std::vector<bool>{false, false, true, true}));
 }
 
 }  // namespace

@@ -1,0 +1,91 @@
+// 10^7 steps of an elastic box of particles, with the drift of the total energy reported. 64 spheres
+// (r = 5 mm, E = 30 MPa) in a closed box of six planes (100 mm), thrown in random directions at
+// 0.5 m/s under gravity: a granular gas with some thousand collisions per second. Nothing dissipates:
+// restitution 1 (the Hertz dashpot is zero) and no friction (mu = 0: no tangential force, so no
+// friction work and no spin; friction with e = 1 would still dissipate in sliding). Total energy =
+// kinetic + gravitational (zero at the floor) + Hertz elastic (2/5 F delta).
+// Velocity Verlet is symplectic and has no secular drift on a smooth potential, but the Hertz force
+// switches on between two steps, so each collision (about 15 steps at 0.2 x Rayleigh and 0.5 m/s)
+// misses its pair's energy by a little, with either sign, and the total error random-walks
+// (tests/kernel/test_hard_cases.cpp: +-1.7e-3 of E_0 over 5e4 steps of 27 spheres; a random walk
+// over 200 times as many collisions reaches ~sqrt(200) times that). The case runs 10^7 steps at two
+// steps (0.2 and 0.1 x Rayleigh) and reports the relative drift at the end and the largest relative
+// deviation, whose ratio between the two steps shows the order. Pass: stable, no NaN, largest
+// deviation < 5 % at both steps and smaller at the smaller step.
+#include <random>
+
+#include "bench/stress_cases.hpp"
+#include "bench/stress_support.hpp"
+#include "kernel/scenes/scene_parts.hpp"
+
+namespace demcal::bench {
+
+namespace {
+
+struct DriftRun {
+  RunStatus status;
+  bool finite = true;
+  EnergyTrack energy;
+  std::int64_t steps = 0;
+  double time_step = 0.0;
+};
+
+DriftRun run_box(double factor, std::int64_t steps) {
+  const double r = 0.005, side = 0.1;
+  const Material soil{"soil", 2600.0, 30e6, 0.3};
+  Interaction in;
+  in.restitution = 1.0;
+  in.friction = 0.0;
+  System s = one_material(soil, in, {contact::NormalKind::Hertz, contact::TangentialKind::Mindlin,
+                                     contact::AdhesionKind::None, contact::RollingKind::None},
+                          Vec3(0, 0, -9.81));
+  add_box_walls(s, side, side);
+  s.walls.push_back(plane_wall("ceiling", Vec3(0, 0, side), -Vec3::UnitZ(), 0));
+  std::mt19937_64 rng(6);
+  std::normal_distribution<double> gauss;
+  const double pitch = side / 4.0;
+  for (int k = 0; k < 64; ++k) {
+    const Vec3 x = Vec3(0.5 + k % 4, 0.5 + (k / 4) % 4, 0.5 + k / 16) * pitch;
+    const Vec3 v = 0.5 * Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    s.particles.add_sphere(x, v, Vec3::Zero(), r, soil.density, 0, false);
+  }
+  set_step_factor(s, factor);
+  Simulation sim(std::move(s));
+  DriftRun out;
+  out.time_step = sim.system().settings.time_step;
+  out.energy.sample(total_energy(sim));
+  constexpr std::int64_t kEvery = 10000;
+  while (out.steps < steps && sim.status().stable) {
+    out.steps += sim.run(std::min(kEvery, steps - out.steps));
+    out.finite = out.finite && state_finite(sim.system());
+    out.energy.sample(total_energy(sim));
+  }
+  out.status = sim.status();
+  return out;
+}
+
+}  // namespace
+
+StressResult stress_elastic_box_steps(const StressOptions&, std::int64_t steps) {
+  const DriftRun coarse = run_box(0.2, steps), fine = run_box(0.1, steps);
+  StressResult out;
+  out.status = coarse.status.stable && fine.status.stable ? "complete" : "unstable";
+  out.reason = coarse.status.reason.empty() ? fine.status.reason : coarse.status.reason;
+  out.steps = coarse.steps + fine.steps;
+  out.particles = 64;
+  out.energy_figure = coarse.energy.relative_drift();
+  out.energy_measure = "(E_end - E_0) / E_0 over " + std::to_string(steps) + " steps at 0.2 x Rayleigh";
+  const double dev_coarse = coarse.energy.max_deviation / coarse.energy.start;
+  const double dev_fine = fine.energy.max_deviation / fine.energy.start;
+  out.detail = "dt " + format_number(coarse.time_step) + " s: drift " + format_number(coarse.energy.relative_drift()) +
+               ", max |dE|/E0 " + format_number(dev_coarse) + "; dt " + format_number(fine.time_step) + " s: drift " +
+               format_number(fine.energy.relative_drift()) + ", max |dE|/E0 " + format_number(dev_fine) +
+               "; deviation ratio " + format_number(dev_coarse / dev_fine) + " for a halved step";
+  out.pass = coarse.status.stable && fine.status.stable && coarse.finite && fine.finite && dev_coarse < 0.05 &&
+             dev_fine < dev_coarse;
+  return out;
+}
+
+StressResult stress_elastic_box(const StressOptions& o) { return stress_elastic_box_steps(o, 10'000'000); }
+
+}  // namespace demcal::bench
