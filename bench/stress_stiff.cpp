@@ -27,18 +27,20 @@ StressResult stress_stiff_particles(const StressOptions&) {
   constexpr std::int64_t kSteps = 20000, kEvery = 200;
   std::int64_t done = 0;
   bool finite = true;
+  double peak_overlap = 0.0;  // largest overlap / smaller radius over the sampled steps
   while (done < kSteps && sim.status().stable) {
     done += sim.run(kEvery);
     finite = finite && state_finite(sim.system());
     e.sample(total_energy(sim));
+    peak_overlap = std::max(peak_overlap, sim.system().max_overlap_fraction_seen);
   }
   StressResult out;
   record_run(sim, done, out);
   out.energy_figure = e.relative_rise();
   out.energy_measure = "(E_peak - E_0) / E_0";
   out.detail = "step " + format_number(sim.system().settings.time_step) + " s, E_end / E_0 = " +
-               format_number(e.end / e.start) + ", largest overlap " +
-               format_number(100.0 * sim.system().max_overlap_fraction_seen) + " % of r at the end";
+               format_number(e.end / e.start) + ", largest sampled overlap " +
+               format_number(100.0 * peak_overlap) + " % of r";
   out.pass = sim.status().stable && finite && out.energy_figure <= 0.01 && e.end < e.start;
   return out;
 }

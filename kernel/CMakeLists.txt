@@ -6,3 +6,7 @@ endif()
 add_library(demcal_kernel STATIC ${DEMCAL_KERNEL_SOURCES})
 target_include_directories(demcal_kernel PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(demcal_kernel PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+# sqrt() may not set errno: otherwise every sqrt in the contact loop carries a compare and a branch to
+# the library call for negative arguments (and cannot be vectorised). The kernel never reads errno;
+# results are unchanged (sqrtsd is the same correctly rounded instruction either way).
+target_compile_options(demcal_kernel PRIVATE -fno-math-errno)

@@ -41,7 +41,10 @@ struct Mindlin {
     const double f2 = f.squaredNorm();
     if (f2 > cap * cap) {
       f *= cap / std::sqrt(f2);
-      x = k_t > 0.0 ? Vec3(-(f - damping) / k_t) : Vec3::Zero();
+      // Component by component: as one Eigen expression GCC emits an out-of-line call per sliding
+      // contact (same arithmetic either way).
+      if (k_t > 0.0) x = Vec3((damping.x() - f.x()) / k_t, (damping.y() - f.y()) / k_t, (damping.z() - f.z()) / k_t);
+      else x.setZero();
     }
     xi = x;
     return f;
