@@ -13,6 +13,11 @@ steps=${2:-500}
 shift $(( $# > 2 ? 2 : $# )) || true
 sizes=("$@")
 [ ${#sizes[@]} -gt 0 ] || sizes=(10000 50000 200000)
+# OpenMP threads that wait at a barrier sleep instead of spinning: on a machine shared with other jobs
+# (or running a campaign's trials side by side) a spinning thread burns the core its partner needs, and
+# demcal's 2-thread figures fall to a fifth (10k spheres, load 7 on 2 cores: 0.30 M/s spinning, 3.2 M/s
+# passive). Override with OMP_WAIT_POLICY=active on a dedicated machine.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 command -v liggghts >/dev/null || { echo "liggghts is not installed: apt-get install --no-install-recommends liggghts" >&2; exit 2; }
 demcal=$(realpath "$build/app/demcal")
 work=$(mktemp -d)
