@@ -40,12 +40,14 @@ contact::ModelChoice parse_model(const std::string& text) {
   return choice;
 }
 
-// `demcal bench --stress [--case NAME] [--json] [--cache DIR] [--threads T]`: the hard-case suite,
-// one line (or JSON object) per case; exit 1 when any case fails its expected behaviour.
-int stress(const std::string& only, bool as_json, const std::string& cache, int threads) {
+// `demcal bench --stress [--case NAME] [--json] [--cache DIR] [--threads T] [--steps S]`: the hard-case
+// suite, one line (or JSON object) per case; exit 1 when any case fails its expected behaviour.
+// --steps shortens (or lengthens) the elastic box's 10^7 steps, for a quick look.
+int stress(const std::string& only, bool as_json, const std::string& cache, int threads, long elastic_box_steps) {
   bench::StressOptions options;
   options.cache_dir = cache;
   options.threads = threads;
+  if (elastic_box_steps > 0) options.elastic_box_steps = elastic_box_steps;
   std::vector<bench::StressCase> cases = bench::stress_cases();
   if (!only.empty()) {
     std::string names;
@@ -86,6 +88,7 @@ int bench(const Args& args) {
   std::vector<int> sizes{10000, 50000, 200000};
   std::vector<int> threads{1, 2};
   long steps = 1000;
+  bool steps_given = false;
   bool as_json = false;
   std::string cache = ".demcal-bench";
   std::string liggghts_dir;
@@ -97,7 +100,7 @@ int bench(const Args& args) {
     const std::string& a = args[k];
     if (a == "--n") sizes = {int(parse_positive(args, k, a))};
     else if (a == "--threads") threads = {int(parse_positive(args, k, a))};
-    else if (a == "--steps") steps = parse_positive(args, k, a);
+    else if (a == "--steps") steps = parse_positive(args, k, a), steps_given = true;
     else if (a == "--json") as_json = true;
     else if (a == "--cache" && k + 1 < args.size()) cache = args[++k];
     else if (a == "--liggghts-dir" && k + 1 < args.size()) liggghts_dir = args[++k];
@@ -108,7 +111,7 @@ int bench(const Args& args) {
     else throw InputError("unknown option '" + a + "'; known: --n N, --threads T, --steps S, --json, --cache DIR, --liggghts-dir DIR, --model NORMAL,TANGENTIAL,ADHESION,ROLLING, --shape TEMPLATE, --stress [--case NAME]");
   }
   if (!stress_case.empty() && !stress_suite) throw InputError("--case NAME selects a stress case: give --stress too");
-  if (stress_suite) return stress(stress_case, as_json, cache, threads.size() == 1 ? threads[0] : 1);
+  if (stress_suite) return stress(stress_case, as_json, cache, threads.size() == 1 ? threads[0] : 1, steps_given ? steps : 0);
   if (!shape.empty()) {
     const auto& known = clump_template_names();
     if (std::find(known.begin(), known.end(), shape) == known.end())

@@ -16,6 +16,7 @@ namespace demcal::bench {
 struct StressOptions {
   std::string cache_dir = ".demcal-bench";  // settled beds are cached here (stress/ below it)
   int threads = 1;
+  std::int64_t elastic_box_steps = 10'000'000;  // the energy-drift case's length at its main step
 };
 
 struct StressResult {

@@ -16,7 +16,6 @@ StressResult stress_step_0_9_hertz(const StressOptions& options);    // stress_c
 StressResult stress_step_1_5_hertz(const StressOptions& options);
 StressResult stress_step_0_9_linear(const StressOptions& options);
 StressResult stress_step_1_5_linear(const StressOptions& options);
-StressResult stress_elastic_box(const StressOptions& options);       // stress_elastic_box.cpp, 10^7 steps
-StressResult stress_elastic_box_steps(const StressOptions& options, std::int64_t steps);
+StressResult stress_elastic_box(const StressOptions& options);       // stress_elastic_box.cpp
 
 }  // namespace demcal::bench

@@ -8,10 +8,13 @@
 // switches on between two steps, so each collision (about 15 steps at 0.2 x Rayleigh and 0.5 m/s)
 // misses its pair's energy by a little, with either sign, and the total error random-walks
 // (tests/kernel/test_hard_cases.cpp: +-1.7e-3 of E_0 over 5e4 steps of 27 spheres; a random walk
-// over 200 times as many collisions reaches ~sqrt(200) times that). The case runs 10^7 steps at two
-// steps (0.2 and 0.1 x Rayleigh) and reports the relative drift at the end and the largest relative
-// deviation, whose ratio between the two steps shows the order. Pass: stable, no NaN, largest
-// deviation < 5 % at both steps and smaller at the smaller step.
+// over 200 times as many collisions reaches ~sqrt(200) times that). The case runs 10^7 steps at
+// 0.2 x Rayleigh and, for the same simulated time (the same number of collisions), 5 x 10^6 steps
+// at 0.4 x Rayleigh, and reports the relative drift at the end and the largest relative deviation
+// of both; their ratio shows how the error scales with the step (4 for second order). Pass: stable,
+// no NaN, largest deviation < 5 % at 0.2 x Rayleigh and smaller than at 0.4 x.
+// The skin is 2.5 mm (half a radius, not the default tenth of a diameter): in a dilute gas the list
+// holds few pairs anyway, and rebuilding it every ~50 steps instead of ~20 keeps 10^7 steps cheap.
 #include <random>
 
 #include "bench/stress_cases.hpp"
@@ -50,6 +53,7 @@ DriftRun run_box(double factor, std::int64_t steps) {
     s.particles.add_sphere(x, v, Vec3::Zero(), r, soil.density, 0, false);
   }
   set_step_factor(s, factor);
+  s.settings.skin = 0.5 * r;
   Simulation sim(std::move(s));
   DriftRun out;
   out.time_step = sim.system().settings.time_step;
@@ -66,26 +70,26 @@ DriftRun run_box(double factor, std::int64_t steps) {
 
 }  // namespace
 
-StressResult stress_elastic_box_steps(const StressOptions&, std::int64_t steps) {
-  const DriftRun coarse = run_box(0.2, steps), fine = run_box(0.1, steps);
+StressResult stress_elastic_box(const StressOptions& options) {
+  const std::int64_t steps = options.elastic_box_steps;
+  const DriftRun fine = run_box(0.2, steps), coarse = run_box(0.4, steps / 2);
   StressResult out;
   out.status = coarse.status.stable && fine.status.stable ? "complete" : "unstable";
   out.reason = coarse.status.reason.empty() ? fine.status.reason : coarse.status.reason;
-  out.steps = coarse.steps + fine.steps;
+  out.steps = fine.steps + coarse.steps;
   out.particles = 64;
-  out.energy_figure = coarse.energy.relative_drift();
+  out.energy_figure = fine.energy.relative_drift();
   out.energy_measure = "(E_end - E_0) / E_0 over " + std::to_string(steps) + " steps at 0.2 x Rayleigh";
   const double dev_coarse = coarse.energy.max_deviation / coarse.energy.start;
   const double dev_fine = fine.energy.max_deviation / fine.energy.start;
-  out.detail = "dt " + format_number(coarse.time_step) + " s: drift " + format_number(coarse.energy.relative_drift()) +
-               ", max |dE|/E0 " + format_number(dev_coarse) + "; dt " + format_number(fine.time_step) + " s: drift " +
-               format_number(fine.energy.relative_drift()) + ", max |dE|/E0 " + format_number(dev_fine) +
-               "; deviation ratio " + format_number(dev_coarse / dev_fine) + " for a halved step";
-  out.pass = coarse.status.stable && fine.status.stable && coarse.finite && fine.finite && dev_coarse < 0.05 &&
+  out.detail = "dt " + format_number(fine.time_step) + " s x " + std::to_string(fine.steps) + ": drift " +
+               format_number(fine.energy.relative_drift()) + ", max |dE|/E0 " + format_number(dev_fine) + "; dt " +
+               format_number(coarse.time_step) + " s x " + std::to_string(coarse.steps) + ": drift " +
+               format_number(coarse.energy.relative_drift()) + ", max |dE|/E0 " + format_number(dev_coarse) +
+               "; deviation ratio " + format_number(dev_coarse / dev_fine) + " for a doubled step";
+  out.pass = coarse.status.stable && fine.status.stable && coarse.finite && fine.finite && dev_fine < 0.05 &&
              dev_fine < dev_coarse;
   return out;
 }
-
-StressResult stress_elastic_box(const StressOptions& o) { return stress_elastic_box_steps(o, 10'000'000); }
 
 }  // namespace demcal::bench
