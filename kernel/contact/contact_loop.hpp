@@ -136,11 +136,68 @@ class ContactLoop final : public ForceEngine {
     return out;
   }
 
+  // The particle owning a row of the pair list, read once per row.
+  struct RowParticle {
+    Vec3 x, v, w;
+    double r, inv_m, inv_I;
+    int row_material;
+  };
+  static RowParticle row_particle(const ParticleStore& P, int i, int n_materials) {
+    return {P.position.col(i), P.velocity.col(i), P.angular_velocity.col(i), P.radius[i], P.inv_mass[i],
+            P.inv_inertia[i], P.material[i] * n_materials};
+  }
+
+  // Row particle a's pair k with particle j: false (and the pair's history cleared) when they are
+  // apart, else the contact's outcome in `o` and its overlap / smaller radius in `overlap_fraction`.
+  DEMCAL_FORCE_INLINE bool pair_outcome(const ParticleStore& P, PairList& L, const RowParticle& a, int k, int j,
+                                        double dt, Outcome& o, double& overlap_fraction) const {
+    const Vec3 d = a.x - P.position.col(j);
+    const double r_j = P.radius[j];
+    const double r_sum = a.r + r_j;
+    const double dist2 = d.squaredNorm();
+    // A touching pair with adhesion acting beyond contact holds until its separation exceeds the reach;
+    // at the bond formation step, pairs within the bond gap are considered too.
+    double hold = r_sum;
+    if constexpr (Adhesion::kActsBeyondContact) {
+      const auto& ap = adhesion_[a.row_material + P.material[j]];
+      if (L.touching[k]) hold += Adhesion::reach(ap, a.r * r_j / r_sum);
+      else if constexpr (Adhesion::kBond)
+        if (time_ >= ap.time && time_ < ap.time + dt) hold += ap.gap;
+    }
+    if (dist2 >= hold * hold || a.inv_m + P.inv_mass[j] == 0.0) {
+      if (L.touching[k]) {
+        L.touching[k] = 0;
+        std::fill_n(&L.history[size_t(k) * kStride], kStride, 0.0);
+        L.normal_force[k] = 0.0;
+        L.overlap[k] = 0.0;
+      }
+      return false;
+    }
+    const double dist = std::sqrt(dist2);
+    const Vec3 nrm = d * (1.0 / dist);
+    const double overlap = r_sum - dist;
+    const double r_ci = a.r - 0.5 * overlap, r_cj = r_j - 0.5 * overlap;
+    const Vec3 w_j = P.angular_velocity.col(j);
+    // Named, not an expression temporary: GCC stops inlining Eigen's cross() of a sum here.
+    const Vec3 spin = r_ci * a.w + r_cj * w_j;
+    const Vec3 v_rel = a.v - P.velocity.col(j) - spin.cross(nrm);
+    const double m_eff = 1.0 / (a.inv_m + P.inv_mass[j]);
+    o = contact(a.row_material + P.material[j], overlap, nrm, a.r, r_j, r_ci, r_cj, a.r * r_j / r_sum, m_eff,
+                a.inv_I + P.inv_inertia[j], v_rel, a.w - w_j, dt, &L.history[size_t(k) * kStride]);
+    L.touching[k] = 1;
+    L.normal_force[k] = o.normal_force;
+    L.overlap[k] = overlap;
+    overlap_fraction = overlap / std::min(a.r, r_j);
+    return true;
+  }
+
   void compute_pairs(System& s, double& worst_out) {
     ParticleStore& P = s.particles;
     PairList& L = s.pairs;
     const int n = P.size();
     const double dt = s.settings.time_step;
+    // Multi-rate: pairs of two substep-material particles belong to compute_fast().
+    const int fast = s.settings.substeps > 1 ? s.settings.substep_material : -1;
     const int threads = threads_for(n);
     foreign_.resize(threads);
     std::vector<double> worst(threads, 0.0);
@@ -154,51 +211,17 @@ class ContactLoop final : public ForceEngine {
       double worst_t = 0.0;
       std::int64_t broken_t = 0;
       for (int i = begin; i < end; ++i) {
-        const Vec3 x_i = P.position.col(i), v_i = P.velocity.col(i), w_i = P.angular_velocity.col(i);
-        const double r_i = P.radius[i], inv_m_i = P.inv_mass[i], inv_I_i = P.inv_inertia[i];
-        const int row_material = P.material[i] * n_materials_;
+        const RowParticle a = row_particle(P, i, n_materials_);
+        const bool row_fast = P.material[i] == fast;
         Vec3 f_i = Vec3::Zero(), t_i = Vec3::Zero();
         for (int k = L.offsets[i]; k < L.offsets[i + 1]; ++k) {
           const int j = L.neighbor[k];
-          const Vec3 d = x_i - P.position.col(j);
-          const double r_j = P.radius[j];
-          const double r_sum = r_i + r_j;
-          const double dist2 = d.squaredNorm();
-          // A touching pair with adhesion acting beyond contact holds until its separation exceeds the reach;
-          // at the bond formation step, pairs within the bond gap are considered too.
-          double hold = r_sum;
-          if constexpr (Adhesion::kActsBeyondContact) {
-            const auto& ap = adhesion_[row_material + P.material[j]];
-            if (L.touching[k]) hold += Adhesion::reach(ap, r_i * r_j / r_sum);
-            else if constexpr (Adhesion::kBond)
-              if (time_ >= ap.time && time_ < ap.time + dt) hold += ap.gap;
-          }
-          if (dist2 >= hold * hold || inv_m_i + P.inv_mass[j] == 0.0) {
-            if (L.touching[k]) {
-              L.touching[k] = 0;
-              std::fill_n(&L.history[size_t(k) * kStride], kStride, 0.0);
-              L.normal_force[k] = 0.0;
-              L.overlap[k] = 0.0;
-            }
-            continue;
-          }
-          const double dist = std::sqrt(dist2);
-          const Vec3 nrm = d * (1.0 / dist);
-          const double overlap = r_sum - dist;
-          const double r_ci = r_i - 0.5 * overlap, r_cj = r_j - 0.5 * overlap;
-          const Vec3 w_j = P.angular_velocity.col(j);
-          // Named, not an expression temporary: GCC stops inlining Eigen's cross() of a sum here.
-          const Vec3 spin = r_ci * w_i + r_cj * w_j;
-          const Vec3 v_rel = v_i - P.velocity.col(j) - spin.cross(nrm);
-          const double m_eff = 1.0 / (inv_m_i + P.inv_mass[j]);
-          const Outcome o = contact(row_material + P.material[j], overlap, nrm, r_i, r_j, r_ci, r_cj, r_i * r_j / r_sum,
-                                    m_eff, inv_I_i + P.inv_inertia[j], v_rel, w_i - w_j, dt,
-                                    &L.history[size_t(k) * kStride]);
-          L.touching[k] = 1;
+          if (row_fast && P.material[j] == fast) continue;
+          Outcome o;
+          double fraction;
+          if (!pair_outcome(P, L, a, k, j, dt, o, fraction)) continue;
           if constexpr (Adhesion::kBond) broken_t += o.broke ? 1 : 0;
-          L.normal_force[k] = o.normal_force;
-          L.overlap[k] = overlap;
-          worst_t = std::max(worst_t, overlap / std::min(r_i, r_j));
+          worst_t = std::max(worst_t, fraction);
           f_i += o.force;
           t_i += o.torque_i;
           if (j < end) {
@@ -224,6 +247,39 @@ class ContactLoop final : public ForceEngine {
     for (double w : worst) worst_out = std::max(worst_out, w);
   }
 
+ public:
+  // Serial: the substepped group is small (a lining of ~10^2 discs) and runs ~10^2 times per step.
+  double compute_fast(System& s, const std::vector<int>& fast, Eigen::Matrix3Xd& force, Eigen::Matrix3Xd& torque,
+                      double dt, double time) override {
+    time_ = time;
+    const ParticleStore& P = s.particles;
+    PairList& L = s.pairs;
+    const int material = s.settings.substep_material;
+    for (int i : fast) {
+      force.col(i).setZero();
+      torque.col(i).setZero();
+    }
+    double worst = 0.0;
+    for (int i : fast) {
+      const RowParticle a = row_particle(P, i, n_materials_);
+      for (int k = L.offsets[i]; k < L.offsets[i + 1]; ++k) {
+        const int j = L.neighbor[k];
+        if (P.material[j] != material) continue;
+        Outcome o;
+        double fraction;
+        if (!pair_outcome(P, L, a, k, j, dt, o, fraction)) continue;
+        if constexpr (Adhesion::kBond) s.broken_bonds += o.broke ? 1 : 0;
+        worst = std::max(worst, fraction);
+        force.col(i) += o.force;
+        torque.col(i) += o.torque_i;
+        force.col(j) -= o.force;
+        torque.col(j) += o.torque_j;
+      }
+    }
+    return worst;
+  }
+
+ private:
   void compute_wall(System& s, WallState& ws, double& worst_out) {
     ParticleStore& P = s.particles;
     WallCandidates& C = ws.candidates;

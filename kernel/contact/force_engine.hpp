@@ -3,6 +3,7 @@
 // combination has its own compiled loop (ContactLoop<Normal, Tangential, Rolling>), so the per-contact
 // code is monomorphic: one virtual call per step, none per contact.
 #include <memory>
+#include <vector>
 
 #include "kernel/sim/system.hpp"
 
@@ -13,7 +14,14 @@ class ForceEngine {
   virtual ~ForceEngine() = default;
   // Zeroes forces and torques, adds gravity, then every particle-particle and particle-wall contact.
   // Also records per-contact normal force and overlap, and System::max_overlap_fraction_seen.
+  // With multi-rate integration (SimulationSettings::substeps > 1) the pairs of two substep-material
+  // particles are left out here; compute_fast() does them.
   virtual void compute(System& s) = 0;
+  // Multi-rate: the forces and torques of the pairs among the particles `fast` (all of
+  // settings.substep_material) alone, written to `force` and `torque` at those particles' columns, for
+  // an inner step `dt` at time `time` (bond formation). Returns the largest overlap / smaller radius.
+  virtual double compute_fast(System& s, const std::vector<int>& fast, Eigen::Matrix3Xd& force,
+                              Eigen::Matrix3Xd& torque, double dt, double time) = 0;
   // History doubles per contact for this combination.
   virtual int history_stride() const = 0;
   // How far beyond contact a touching pair still interacts (JKR), added to the neighbour cutoff [m].

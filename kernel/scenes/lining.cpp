@@ -183,7 +183,7 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
 
   const json& lining = object("lining");
   r.known_keys(lining, "/lining", {"material", "outer_diameter", "wall_thickness", "density_scale", "disc_diameter",
-                                   "tensile_strength", "max_ovalisation"});
+                                   "tensile_strength", "max_ovalisation", "substeps"});
   sc.lining_material = material_named(r, lining, "/lining", "material", sc.base.materials, -1);
   if (!lining.contains("material")) r.error("/lining/material", "missing; expected the name of the lining's material (HDPE)");
   sc.ring.outer_diameter = r.positive(lining, "/lining", "outer_diameter", 0.09);
@@ -192,6 +192,14 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
   sc.ring.disc_diameter = r.positive(lining, "/lining", "disc_diameter", 0.003);
   sc.ring.tensile_strength = r.positive(lining, "/lining", "tensile_strength", 2.5e7);
   sc.max_ovalisation = r.in_range(lining, "/lining", "max_ovalisation", 0.0, 1.0, true, false, 0.15);
+  if (lining.contains("substeps")) {
+    const json& m = lining["substeps"];
+    if (!m.is_number_integer() || m.get<long long>() < 1 || m.get<long long>() > 100000)
+      r.error("/lining/substeps", "expected a whole number of inner steps from 1 (one step for everything) to "
+                                  "100000, or leave it out for the automatic choice; got " + m.dump());
+    else
+      sc.substeps = int(m.get<long long>());
+  }
 
   const json& load = object("surcharge");
   r.known_keys(load, "/surcharge", {"force", "width", "length", "ramp_time", "hold_time"});
@@ -261,6 +269,15 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
   idle.normal_stiffness = 1e-12;
   probe.materials.set_interaction(L, L, idle);
   sc.pour_time_step = resolve_time_step(file, common.time_step, probe).time_step;
+  // Multi-rate (simulation.hpp): the soil's step outside, the lining's own bonds in substeps at the
+  // bonds' step, so the ~10^4 gravel discs do not pay for the stiff wall. The automatic choice is the
+  // fewest substeps that keep the inner step at or below the single-rate one; substeps 1 is one step for
+  // everything, as a check.
+  const double bond_step = sc.base.settings.time_step;
+  if (sc.substeps == 0) sc.substeps = std::max(1, int(std::ceil(sc.pour_time_step / bond_step * (1.0 - 1e-9))));
+  sc.base.settings.time_step = std::min(sc.pour_time_step, sc.substeps * bond_step);
+  sc.base.settings.substeps = sc.substeps;
+  sc.base.settings.substep_material = sc.substeps > 1 ? L : -1;
   return sc;
 }
 
@@ -286,6 +303,8 @@ json run_lining(const LiningScene& sc) {
 
   out["test"] = "lining";
   out["time_step"] = sc.base.settings.time_step;
+  out["substeps"] = sc.substeps;
+  out["lining_time_step"] = sc.base.settings.time_step / sc.substeps;
   out["pour_time_step"] = sc.pour_time_step;
   out["critical_time_step"] = sc.critical_time_step;
   out["time_step_rule"] = sc.step_rule;
@@ -331,6 +350,7 @@ json run_lining(const LiningScene& sc) {
   };
   System pour_base = sc.base;
   pour_base.settings.time_step = sc.pour_time_step;
+  pour_base.settings.substeps = 1;  // the lining is held: its bonds do not act
 
   // 1. The layer under the lining: enough lattice rows for depth_below once settled.
   DiscFill lower = fill;

@@ -17,7 +17,10 @@
 // (3) the cover struck off level at `cover` above the wall's crown (discs with centres above are
 // removed), the lining released, bonded stress-free on its circle, and the system (no contact history)
 // settled again under the cover's weight. Phases 1-2 run at the gravel's step (the held lining's bonds
-// are idle), phase 3 and the loading at the lining's (time_step.cpp: bond_spring).
+// are idle); phase 3 and the loading too, with the lining's own bonds substepped at theirs
+// (multi-rate, simulation.hpp; time_step.cpp: bond_spring), `lining.substeps` inner steps per step
+// (automatic by default: the fewest that keep the inner step at the single-rate one; 1 = one step for
+// all, 100 times slower at seed 002's stiffness).
 //
 // Surcharge: seed 002's lab load, a gravel bag whose resultant grew 0 -> 1250 N, over a strip 0.45 m
 // wide centred on the lining, on a lining (and box) 0.143 m long. Plane strain carries it per metre of
@@ -68,6 +71,7 @@ struct LiningScene {
   std::uint64_t seed = 1;
   double critical_time_step = 0.0;
   double pour_time_step = 0.0;  // [s] while the lining is held in place (its bonds idle)
+  int substeps = 0;  // inner steps of the lining's bonds per step (0 in the input: automatic)
   std::string step_rule;
   int threads = 0;
   SceneOutputSpec output;

@@ -47,10 +47,52 @@ Simulation::Simulation(System system) : s_(std::move(system)) {
   engine_ = contact::make_force_engine(s_);
   s_.pairs.stride = engine_->history_stride();
   rebuild(true);
+  if (multirate()) {
+    fast_force_ = Eigen::Matrix3Xd::Zero(3, P.size());
+    fast_torque_ = Eigen::Matrix3Xd::Zero(3, P.size());
+    const double h = s_.settings.time_step / s_.settings.substeps;
+    fast_worst_overlap_ = engine_->compute_fast(s_, fast_, fast_force_, fast_torque_, h, s_.time);
+  }
   engine_->compute(s_);
   constrain_to_plane();
+  s_.max_overlap_fraction_seen = std::max(s_.max_overlap_fraction_seen, fast_worst_overlap_);
   gather_member_loads(s_.clumps, s_.particles);
   check_state();
+}
+
+void Simulation::find_fast_particles() {
+  fast_.clear();
+  if (s_.settings.substeps <= 1 || s_.settings.substep_material < 0) return;
+  const ParticleStore& P = s_.particles;
+  for (int i = 0; i < P.size(); ++i)
+    if (P.material[i] == s_.settings.substep_material && P.body[i] < 0) fast_.push_back(i);
+}
+
+// The inner loop of an r-RESPA step: `substeps` velocity-Verlet steps of the substep material under the
+// forces among its own particles, while everything else drifts. The outer half kicks (all forces but
+// these) are done by step().
+void Simulation::substep_fast(double dt_outer) {
+  ParticleStore& P = s_.particles;
+  const int m = s_.settings.substeps;
+  const double h = dt_outer / m;
+  const bool plane = s_.settings.dimension == 2;
+  for (int sub = 1; sub <= m; ++sub) {
+    for (int i : fast_) {
+      P.velocity.col(i) += (0.5 * h * P.inv_mass[i]) * fast_force_.col(i);
+      P.angular_velocity.col(i) += (0.5 * h * P.inv_inertia[i]) * fast_torque_.col(i);
+      P.position.col(i) += h * P.velocity.col(i);
+    }
+    const double worst = engine_->compute_fast(s_, fast_, fast_force_, fast_torque_, h, s_.time + sub * h);
+    fast_worst_overlap_ = sub == 1 ? worst : std::max(fast_worst_overlap_, worst);
+    for (int i : fast_) {
+      if (plane) {
+        fast_force_(2, i) = 0.0;
+        fast_torque_(0, i) = fast_torque_(1, i) = 0.0;
+      }
+      P.velocity.col(i) += (0.5 * h * P.inv_mass[i]) * fast_force_.col(i);
+      P.angular_velocity.col(i) += (0.5 * h * P.inv_inertia[i]) * fast_torque_.col(i);
+    }
+  }
 }
 
 int Simulation::index_of(int id) const {
@@ -124,6 +166,13 @@ void Simulation::rebuild(bool sort) {
     const std::vector<int> order = s_.grid.sorted();
     P.permute(order);
     for (int k = 0; k < n; ++k) old_to_new[order[k]] = k;
+    if (fast_force_.cols() == n) {  // the substep material's own forces follow their particles
+      const Eigen::Matrix3Xd f = fast_force_, t = fast_torque_;
+      for (int k = 0; k < n; ++k) {
+        fast_force_.col(k) = f.col(order[k]);
+        fast_torque_.col(k) = t.col(order[k]);
+      }
+    }
     s_.grid.build(P.position, cell, max_cells);
     // Wall candidates refer to particle indices: remap them so their history can be carried.
     for (WallState& w : s_.walls)
@@ -138,6 +187,7 @@ void Simulation::rebuild(bool sort) {
   s_.position_at_build = P.position;
   for (WallState& w : s_.walls) w.pose_at_build = w.pose;
   ++s_.rebuilds;
+  find_fast_particles();
 }
 
 void Simulation::rebuild_wall_candidates() {
@@ -253,11 +303,18 @@ bool Simulation::step() {
   const int n = P.size();
   const double dt = s_.settings.time_step;
   double t0 = omp_get_wtime();
+  // Multi-rate: the substep material drifts in its own inner steps (substep_fast), not here.
+  fast_at_.resize(3, Eigen::Index(fast_.size()));
+  for (size_t k = 0; k < fast_.size(); ++k) fast_at_.col(k) = P.position.col(fast_[k]);
 #pragma omp parallel for schedule(static) num_threads(threads_for(n))
   for (int i = 0; i < n; ++i) {
     P.velocity.col(i) += (0.5 * dt * P.inv_mass[i]) * P.force.col(i);
     P.angular_velocity.col(i) += (0.5 * dt * P.inv_inertia[i]) * P.torque.col(i);
     P.position.col(i) += dt * P.velocity.col(i);
+  }
+  if (multirate()) {
+    for (size_t k = 0; k < fast_.size(); ++k) P.position.col(fast_[k]) = fast_at_.col(k);
+    substep_fast(dt);
   }
   if (s_.clumps.size() > 0) {
     kick_clumps(s_.clumps, 0.5 * dt);
@@ -274,6 +331,7 @@ bool Simulation::step() {
   s_.timers.neighbor += t2 - t1;
   engine_->compute(s_);
   constrain_to_plane();
+  s_.max_overlap_fraction_seen = std::max(s_.max_overlap_fraction_seen, fast_worst_overlap_);
   for (WallState& w : s_.walls) {
     w.force_sum += w.force;
     w.torque_sum += w.torque;

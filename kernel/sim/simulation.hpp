@@ -4,6 +4,7 @@
 // and a watchdog that ends the run with a reason instead of producing NaN.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "kernel/contact/force_engine.hpp"
 #include "kernel/sim/system.hpp"
@@ -41,12 +42,21 @@ class Simulation {
   void constrain_to_plane();
   bool check_state();
   void stop(std::string reason);
+  bool multirate() const { return s_.settings.substeps > 1 && !fast_.empty(); }
+  void find_fast_particles();
+  void substep_fast(double dt_outer);
 
   System s_;
   std::unique_ptr<contact::ForceEngine> engine_;
   RunStatus status_;
   double max_speed_ = 0.0;    // watchdog limit [m/s]
   double wall_extent_ = 0.0;  // bound on distances from wall pivots to the particles [m]
+  // Multi-rate integration (settings.substeps > 1): the substep material's particles, in index order,
+  // and the forces and torques among them alone (the rest of their load is in particles.force/torque).
+  std::vector<int> fast_;
+  Eigen::Matrix3Xd fast_force_, fast_torque_;
+  Eigen::Matrix3Xd fast_at_;  // their positions at the start of a step
+  double fast_worst_overlap_ = 0.0;
 };
 
 }  // namespace demcal

@@ -27,6 +27,14 @@ struct SimulationSettings {
   int sort_every = 20;                   // re-sort particles in memory every this many list rebuilds
   int dimension = 3;                     // 2: discs in the x-y plane, plane strain, unit thickness
   WatchdogLimits watchdog;
+  // Multi-rate integration of one stiff material (r-RESPA: Tuckerman, Berne & Martyna 1992). The forces
+  // among particles of `substep_material` (a bonded lining, say, whose bonds need a step 100 times
+  // smaller than the soil's contacts) advance in `substeps` inner velocity-Verlet steps of
+  // time_step / substeps; every other force (gravity, walls, contacts with other materials) acts as an
+  // impulse at the start and end of the outer time_step. Only that material's own pairs pay for the
+  // small step. substeps 1 or substep_material -1: one step for everything.
+  int substep_material = -1;
+  int substeps = 1;
 };
 
 // Contact slots of one sphere against one wall, kept from step to step. Planes and cylinders have

@@ -62,13 +62,15 @@ CriticalStep critical_time_step(const System& s) {
       best = std::min(best, rayleigh_time(ext[a].r_min, m.density, m.shear_modulus(), m.poisson));
     }
     const double bond = bond_step(s, ext);
-    return bond < best ? CriticalStep{bond, "bond_spring"} : CriticalStep{best, "rayleigh"};
+    return bond < best ? CriticalStep{bond, "bond_spring", best, bond} : CriticalStep{best, "rayleigh", best, bond};
   }
   // Linear springs: every pair of used particle materials, and each used material against every wall,
   // with the normal model's own stiffness rule. 3D: sqrt(m* / k). 2D (seed 002 eq. 16):
   // dt_c = (2 / omega) (sqrt(1 + eta^2) - eta), omega = sqrt(k / m*), eta the damping ratio.
   const bool plane = s.settings.dimension == 2;
-  auto consider = [&](int a, int b, double m_eff, double r_a, double r_b) {
+  double own = std::numeric_limits<double>::infinity();  // the substep material's own contacts
+  auto consider = [&](int a, int b, double m_eff, double r_a, double r_b, bool wall) {
+    double& limit = !wall && a == b && a == s.settings.substep_material ? own : best;
     if (!s.materials.has_interaction(a, b)) return;
     const Interaction& in = s.materials.interaction(a, b);
     const auto params = contact::normal::LinearSpringDashpot::resolve(
@@ -79,22 +81,22 @@ CriticalStep critical_time_step(const System& s) {
                                 ? k / (in.restitution * in.restitution) : k;
     if (plane) {
       const double eta = params.damping_ratio, omega = std::sqrt(stiffest / m_eff);
-      best = std::min(best, 2.0 / omega * (std::sqrt(1.0 + eta * eta) - eta));
+      limit = std::min(limit, 2.0 / omega * (std::sqrt(1.0 + eta * eta) - eta));
     } else {
-      best = std::min(best, std::sqrt(m_eff / stiffest));
+      limit = std::min(limit, std::sqrt(m_eff / stiffest));
     }
   };
   for (int a = 0; a < s.materials.size(); ++a) {
     if (!ext[a].used) continue;
     for (int b = a; b < s.materials.size(); ++b)
-      if (ext[b].used) consider(a, b, ext[a].m_min * ext[b].m_min / (ext[a].m_min + ext[b].m_min), ext[a].r_max, ext[b].r_max);
-    for (const WallState& w : s.walls) consider(a, w.wall.material, ext[a].m_min, ext[a].r_max, ext[a].r_max);
+      if (ext[b].used) consider(a, b, ext[a].m_min * ext[b].m_min / (ext[a].m_min + ext[b].m_min), ext[a].r_max, ext[b].r_max, false);
+    for (const WallState& w : s.walls) consider(a, w.wall.material, ext[a].m_min, ext[a].r_max, ext[a].r_max, true);
   }
+  const double bond = std::min(bond_step(s, ext), own);
   if (plane) {
-    const double bond = bond_step(s, ext);
-    return bond < best ? CriticalStep{bond, "bond_spring"} : CriticalStep{best, "seed002_damped_linear"};
+    return bond < best ? CriticalStep{bond, "bond_spring", best, bond} : CriticalStep{best, "seed002_damped_linear", best, bond};
   }
-  return {std::min(best, bond_step(s, ext)), "linear_spring"};
+  return {std::min(best, bond), bond < best ? "bond_spring" : "linear_spring", best, bond};
 }
 
 }  // namespace demcal

@@ -14,7 +14,12 @@ namespace demcal {
 
 struct CriticalStep {
   double seconds = 0.0;
-  std::string rule;  // "rayleigh", "linear_spring" or "seed002_damped_linear" (2D), for the output
+  std::string rule;  // "rayleigh", "linear_spring", "seed002_damped_linear" (2D) or "bond_spring"
+  // The two limits behind `seconds` (its minimum): the contacts' and the parallel bonds' (infinite
+  // without bonds). Multi-rate integration (SimulationSettings::substeps) runs at the contacts' step and
+  // substeps the bonded material at the bonds'. With settings.substep_material set, that material's own
+  // contacts (linear models) count in `bonds`, not `contacts`: they are integrated in the inner steps.
+  double contacts = 0.0, bonds = 0.0;
 };
 
 double rayleigh_time(double radius, double density, double shear_modulus, double poisson);
