@@ -351,6 +351,9 @@ json run_lining(const LiningScene& sc) {
   System pour_base = sc.base;
   pour_base.settings.time_step = sc.pour_time_step;
   pour_base.settings.substeps = 1;  // the lining is held: its bonds do not act
+  // Nor can any bond form (pairs of two held discs are skipped, and only lining pairs bond), so the
+  // pour runs the contact laws without the bond machinery (its 10 history doubles per contact).
+  pour_base.model.adhesion = contact::AdhesionKind::None;
 
   // 1. The layer under the lining: enough lattice rows for depth_below once settled.
   DiscFill lower = fill;
@@ -448,6 +451,12 @@ json run_lining(const LiningScene& sc) {
   double oval_sum = 0.0, dv_sum = 0.0, dh_sum = 0.0, ke_sum = 0.0;
   std::int64_t averaged = 0;
   std::string failure;
+  // The load-deformation curve, one point per check: surcharge [N/m], ovalisation, diameter changes [m].
+  std::vector<double> curve_load, curve_oval, curve_dv, curve_dh;
+  auto store_curve = [&] {
+    out["series"]["load_curve"] = {{"surcharge_per_metre", curve_load}, {"ovalisation", curve_oval},
+                                   {"vertical_diameter_change", curve_dv}, {"horizontal_diameter_change", curve_dh}};
+  };
   std::unique_ptr<VtkSeries> vtk;
   if (!sc.output.vtk_dir.empty()) vtk = std::make_unique<VtkSeries>(sc.output.vtk_dir);
   if (vtk) vtk->write_frame(sim.system());
@@ -466,6 +475,10 @@ json run_lining(const LiningScene& sc) {
     if (k % check == 0 || k == ramp + hold) {
       if (sim.system().broken_bonds > 0) break;
       const RingShape now = ring_shape(sim.system().particles, at);
+      curve_load.push_back(q_total * std::min(1.0, double(k) / double(ramp)));
+      curve_oval.push_back(now.ovalisation);
+      curve_dv.push_back(now.vertical - before.vertical);
+      curve_dh.push_back(now.horizontal - before.horizontal);
       if (now.ovalisation > sc.max_ovalisation) {
         failure = "lining collapsed: ovalisation " + fmt(now.ovalisation) + " above " + fmt(sc.max_ovalisation) +
                   " at " + fmt(100.0 * std::min(1.0, double(k) / double(ramp))) + " % of the surcharge (t = " +
@@ -486,6 +499,8 @@ json run_lining(const LiningScene& sc) {
   }
   phase("load", double(ramp + hold) * dt);
   out["phases"] = phases;
+  out["ovalisation_before_load"] = before.ovalisation;
+  store_curve();  // kept for a collapsed lining too: it shows how it went
   if (auto why = lining_failure(sim, "loading"); !why.empty()) return unstable(why);
   if (!failure.empty()) return unstable(failure);
 
