@@ -4,6 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -124,6 +127,16 @@ bool settle(Simulation& sim, const LiningScene& sc, double column_height, std::i
   return false;
 }
 
+// Why the lining test cannot go on: the watchdog stopped the run, or a lining bond broke.
+std::string lining_failure(const Simulation& sim, const LiningScene& sc, const std::string& stage) {
+  if (!sim.status().stable) return stage + ": " + sim.status().reason;
+  if (sim.system().broken_bonds > 0)
+    return "lining failed during " + stage + ": " + std::to_string(sim.system().broken_bonds) +
+           " bonds broke (wall bending stress reached the tensile strength " + fmt(sc.ring.tensile_strength) +
+           " Pa) by t = " + fmt(sim.system().time) + " s";
+  return "";
+}
+
 }  // namespace
 
 LiningScene read_lining(const json& root_in, const std::string& file) {
@@ -132,7 +145,7 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
   sc.file = file;
   r.known_keys(root_in, "", {"test", "gravity", "time_step", "materials", "interactions", "model", "watchdog",
                              "neighbor_skin", "threads", "seed", "soil", "box", "lining", "surcharge", "settle",
-                             "output"});
+                             "output", "preparation"});
   json root = root_in;
   if (!root.contains("gravity")) root["gravity"] = {0.0, -9.81, 0.0};  // 2D: discs in x-y, gravity along -y
   const SceneCommon common = read_common(r, root);
@@ -215,6 +228,13 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
   sc.settle_max_time = r.positive(st, "/settle", "max_time", 2.0);
   sc.check_every = r.positive(st, "/settle", "check_every", 0.01);
   sc.seed = std::uint64_t(r.number(root, "", "seed", 1.0).value_or(1.0));
+  const json& prep = object("preparation");
+  r.known_keys(prep, "/preparation", {"friction", "rolling_friction", "seed"});
+  std::optional<double> prep_friction, prep_rolling;
+  if (prep.contains("friction")) prep_friction = r.in_range(prep, "/preparation", "friction", 0.0, 1e300, true, false, 0.5);
+  if (prep.contains("rolling_friction"))
+    prep_rolling = r.in_range(prep, "/preparation", "rolling_friction", 0.0, 1e300, true, false, 0.0);
+  sc.preparation_seed = prep.contains("seed") ? std::uint64_t(r.positive(prep, "/preparation", "seed", 1.0)) : sc.seed;
   sc.output = read_scene_output(r, root, true);
   r.throw_if_errors();
 
@@ -252,6 +272,34 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
   const Interaction own = T.has_interaction(L, L) ? T.interaction(L, L) : T.interaction(sc.soil_material, L);
   T.set_interaction(L, L, ring_bond_interaction(sc.layout, own, 0.0));
 
+  // The preparation's materials: the gravel-gravel pair with the "preparation" block's values.
+  sc.preparation_materials = T;
+  if (prep_friction || prep_rolling) {
+    Interaction gg = T.interaction(sc.soil_material, sc.soil_material);
+    gg.friction = prep_friction.value_or(gg.friction);
+    gg.rolling_friction = prep_rolling.value_or(gg.rolling_friction);
+    sc.preparation_materials.set_interaction(sc.soil_material, sc.soil_material, gg);
+  }
+  const Interaction& trial_gg = T.interaction(sc.soil_material, sc.soil_material);
+  const Interaction& prep_gg = sc.preparation_materials.interaction(sc.soil_material, sc.soil_material);
+  sc.preparation_fixed = prep_gg.friction != trial_gg.friction || prep_gg.rolling_friction != trial_gg.rolling_friction ||
+                         sc.preparation_seed != sc.seed;
+  {
+    // Everything but the loading and the outputs, with the preparation's values in place.
+    json key = root;
+    for (const char* k : {"surcharge", "output", "preparation", "comment"}) key.erase(k);
+    key["seed"] = sc.preparation_seed;
+    const json soil_pair = {soil.value("material", ""), soil.value("material", "")};
+    if (key.contains("interactions") && key["interactions"].is_array())
+      for (json& in : key["interactions"])
+        if (in.is_object() && in.value("between", json()) == soil_pair) {
+          if (prep_friction) in.erase("friction");
+          if (prep_rolling) in.erase("rolling_friction");
+        }
+    key["gravel_gravel"] = {{"friction", prep_gg.friction}, {"rolling_friction", prep_gg.rolling_friction}};
+    sc.preparation_key = key.dump();
+  }
+
   const double W = sc.box_width;
   sc.base.walls.push_back(plane_wall("floor", Vec3::Zero(), Vec3::UnitY(), box_material));
   sc.base.walls.push_back(plane_wall("left", Vec3(-0.5 * W, 0, 0), Vec3::UnitX(), box_material));
@@ -281,66 +329,43 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
   return sc;
 }
 
-json run_lining(const LiningScene& sc) {
-  if (sc.threads > 0) omp_set_num_threads(sc.threads);
+namespace {
+
+// The bed after preparation (phases 1-3), ready to load; shared by the trials with its key.
+struct PreparedLining {
+  System state;               // after the lining took the cover's weight; the preparation's materials
+  std::vector<int> ring_ids;  // the lining discs' particle ids, marker 1 first, clockwise
+  int soil_discs = 0, poured_discs = 0, particles = 0;
+  bool base_settled = false, poured = false, resettled = false;
+  json phases = json::object();
+  std::int64_t steps = 0;
+  std::string failure;        // why the preparation went unstable ("" if it did not)
+};
+
+PreparedLining prepare_lining(const LiningScene& sc) {
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const double W = sc.box_width, D = sc.ring.outer_diameter, t = sc.ring.wall_thickness;
   const RingLayout& ring = sc.layout;
   const int n_ring = ring.discs;
-
-  json out;
+  PreparedLining out;
   DiscFill fill;
   fill.x_lo = -0.5 * W;
   fill.x_hi = 0.5 * W;
   fill.y_lo = 0.0;
   fill.r_lo = sc.r_lo;
   fill.r_hi = sc.r_hi;
-  fill.seed = sc.seed;
+  fill.seed = sc.preparation_seed;
   const double cell = disc_fill_cell(fill), area = mean_disc_area(sc.r_lo, sc.r_hi);
   const double ring_out = ring.mean_radius + ring.disc_radius;  // the lining discs' outer contact radius
   const double rho = sc.base.materials.material(sc.soil_material).density;
-
-  out["test"] = "lining";
-  out["time_step"] = sc.base.settings.time_step;
-  out["substeps"] = sc.substeps;
-  out["lining_time_step"] = sc.base.settings.time_step / sc.substeps;
-  out["pour_time_step"] = sc.pour_time_step;
-  out["critical_time_step"] = sc.critical_time_step;
-  out["time_step_rule"] = sc.step_rule;
-  out["lining"] = {{"discs", n_ring},
-                   {"disc_diameter", ring.chord},
-                   {"mean_radius", ring.mean_radius},
-                   {"bending_stiffness", ring.bending_stiffness},
-                   {"bond_normal_stiffness", ring.bond_normal_stiffness},
-                   {"bond_shear_stiffness", ring.bond_shear_stiffness},
-                   {"disc_density", ring.disc_density}};
-  std::int64_t steps = 0;
-  int particles = 0;
-  // Wall time, steps and simulated time of each phase, for the cost report.
-  json phases = json::object();
-  double phase_start = elapsed();
+  std::int64_t& steps = out.steps;
+  double phase_start = 0.0;
   std::int64_t phase_steps = 0;
   auto phase = [&](const std::string& name, double simulated) {
-    phases[name] = {{"wall_seconds", elapsed() - phase_start}, {"steps", steps - phase_steps}, {"simulated_time", simulated}};
+    out.phases[name] = {{"wall_seconds", elapsed() - phase_start}, {"steps", steps - phase_steps}, {"simulated_time", simulated}};
     phase_start = elapsed();
     phase_steps = steps;
-  };
-  auto unstable = [&](const std::string& why) {
-    out["status"] = "unstable";
-    out["phases"] = phases;
-    out["reason"] = why;
-    out["measurements"] = json::object();
-    out["cost"] = cost_json(elapsed(), steps, particles);
-    return out;
-  };
-  auto lining_failure = [&](const Simulation& sim, const std::string& stage) -> std::string {
-    if (!sim.status().stable) return stage + ": " + sim.status().reason;
-    if (sim.system().broken_bonds > 0)
-      return "lining failed during " + stage + ": " + std::to_string(sim.system().broken_bonds) +
-             " bonds broke (wall bending stress reached the tensile strength " + fmt(sc.ring.tensile_strength) +
-             " Pa) by t = " + fmt(sim.system().time) + " s";
-    return "";
   };
   auto soil_discs = [&](const Simulation& sim, double y_max, System& into) {
     const ParticleStore& P = sim.system().particles;
@@ -348,7 +373,9 @@ json run_lining(const LiningScene& sc) {
       if (P.material[i] == sc.soil_material && P.position(1, i) <= y_max)
         into.particles.add_disc(P.position.col(i), Vec3::Zero(), Vec3::Zero(), P.radius[i], rho, sc.soil_material, false);
   };
-  System pour_base = sc.base;
+  System prepared_base = sc.base;
+  prepared_base.materials = sc.preparation_materials;
+  System pour_base = prepared_base;
   pour_base.settings.time_step = sc.pour_time_step;
   pour_base.settings.substeps = 1;  // the lining is held: its bonds do not act
   // Nor can any bond form (pairs of two held discs are skipped, and only lining pairs bond), so the
@@ -364,11 +391,12 @@ json run_lining(const LiningScene& sc) {
     s1.particles.add_disc(d.centre, Vec3::Zero(), Vec3::Zero(), d.radius, rho, sc.soil_material, false);
     column = std::max(column, d.centre.y() + d.radius);
   }
-  particles = s1.particles.size();
+  out.particles = s1.particles.size();
   Simulation base_layer(std::move(s1));
-  const bool base_settled = settle(base_layer, sc, column, steps);
+  out.base_settled = settle(base_layer, sc, column, steps);
   phase("base_layer", base_layer.system().time);
-  if (auto why = lining_failure(base_layer, "pouring the base layer"); !why.empty()) return unstable(why);
+  out.failure = lining_failure(base_layer, sc, "pouring the base layer");
+  if (!out.failure.empty()) return out;
 
   // 2. The lining laid on it (held in place, as in the lab while the gravel is poured round it), the
   // rest poured on a lattice around and over it: 25 % more than the struck-off cover needs.
@@ -385,7 +413,7 @@ json run_lining(const LiningScene& sc) {
   add_ring(s2, spec, ring, sc.lining_material, true);
   DiscFill upper = fill;
   upper.y_lo = base_top + 0.01 * cell;
-  upper.seed = sc.seed + 1;
+  upper.seed = sc.preparation_seed + 1;
   const double above_area = W * (spec.centre.y() + 0.5 * D + sc.cover - base_top) - std::numbers::pi * 0.25 * D * D;
   upper.count = int(std::ceil(1.25 * kSettledPacking * std::max(above_area, 0.0) / area));
   const Vec3 centre = spec.centre;
@@ -394,26 +422,124 @@ json run_lining(const LiningScene& sc) {
     s2.particles.add_disc(d.centre, Vec3::Zero(), Vec3::Zero(), d.radius, rho, sc.soil_material, false);
     column = std::max(column, d.centre.y() + d.radius);
   }
-  particles = s2.particles.size();
+  out.particles = s2.particles.size();
   Simulation pour(std::move(s2));
-  const bool poured = settle(pour, sc, column - base_top, steps);
+  out.poured = settle(pour, sc, column - base_top, steps);
   phase("pour", pour.system().time);
-  if (auto why = lining_failure(pour, "pouring round the lining"); !why.empty()) return unstable(why);
+  out.failure = lining_failure(pour, sc, "pouring round the lining");
+  if (!out.failure.empty()) return out;
 
   // 3. Strike the cover off level, release the lining (bonded stress-free on its circle) and let it
   // take the weight of the cover.
   const double surface = centre.y() + ring.mean_radius + 0.5 * t + sc.cover;  // the wall's crown + cover
-  System s3 = sc.base;
+  System s3 = prepared_base;
   soil_discs(pour, surface, s3);
-  const int n_soil = s3.particles.size();
-  const int poured_discs = pour.system().particles.size() - n_ring;
-  std::vector<int> ring2 = add_ring(s3, spec, ring, sc.lining_material, false);
-  particles = s3.particles.size();
+  out.soil_discs = s3.particles.size();
+  out.poured_discs = pour.system().particles.size() - n_ring;
+  out.ring_ids = add_ring(s3, spec, ring, sc.lining_material, false);
+  out.particles = s3.particles.size();
   Simulation sim(std::move(s3));
   // Already packed: no free fall to wait for, a few grain diameters' worth.
-  const bool resettled = settle(sim, sc, 8.0 * sc.r_hi, steps);
+  out.resettled = settle(sim, sc, 8.0 * sc.r_hi, steps);
   phase("cover", sim.system().time);
-  if (auto why = lining_failure(sim, "settling under the cover"); !why.empty()) return unstable(why);
+  out.failure = lining_failure(sim, sc, "settling under the cover");
+  out.state = sim.system();
+  return out;
+}
+
+// Prepared beds of this process by preparation key: trials of a campaign that share the preparation
+// (a "preparation" block, or replicates of one point) prepare once. A few are kept; the oldest goes.
+std::shared_ptr<const PreparedLining> prepared_lining(const LiningScene& sc, bool& reused) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const PreparedLining>> cache;
+  static std::vector<std::string> order;
+  constexpr size_t kKept = 4;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = cache.find(sc.preparation_key); it != cache.end()) {
+      reused = true;
+      return it->second;
+    }
+  }
+  reused = false;
+  auto fresh = std::make_shared<const PreparedLining>(prepare_lining(sc));
+  std::lock_guard<std::mutex> lock(mutex);
+  if (cache.emplace(sc.preparation_key, fresh).second) {
+    order.push_back(sc.preparation_key);
+    if (order.size() > kKept) {
+      cache.erase(order.front());
+      order.erase(order.begin());
+    }
+  }
+  return fresh;
+}
+
+}  // namespace
+
+json run_lining(const LiningScene& sc) {
+  if (sc.threads > 0) omp_set_num_threads(sc.threads);
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const double W = sc.box_width, D = sc.ring.outer_diameter, t = sc.ring.wall_thickness;
+  const RingLayout& ring = sc.layout;
+  const int n_ring = ring.discs;
+
+  json out;
+  out["test"] = "lining";
+  out["time_step"] = sc.base.settings.time_step;
+  out["substeps"] = sc.substeps;
+  out["lining_time_step"] = sc.base.settings.time_step / sc.substeps;
+  out["pour_time_step"] = sc.pour_time_step;
+  out["critical_time_step"] = sc.critical_time_step;
+  out["time_step_rule"] = sc.step_rule;
+  out["lining"] = {{"discs", n_ring},
+                   {"disc_diameter", ring.chord},
+                   {"mean_radius", ring.mean_radius},
+                   {"bending_stiffness", ring.bending_stiffness},
+                   {"bond_normal_stiffness", ring.bond_normal_stiffness},
+                   {"bond_shear_stiffness", ring.bond_shear_stiffness},
+                   {"disc_density", ring.disc_density}};
+  bool reused = false;
+  const std::shared_ptr<const PreparedLining> prepared = prepared_lining(sc, reused);
+  // This trial's own work: none of the preparation's when it was reused.
+  std::int64_t steps = reused ? 0 : prepared->steps;
+  const int particles = prepared->particles;
+  json phases = reused ? json::object() : prepared->phases;
+  double phase_start = elapsed();
+  std::int64_t phase_steps = steps;
+  auto phase = [&](const std::string& name, double simulated) {
+    phases[name] = {{"wall_seconds", elapsed() - phase_start}, {"steps", steps - phase_steps}, {"simulated_time", simulated}};
+    phase_start = elapsed();
+    phase_steps = steps;
+  };
+  out["preparation"] = {{"soil_discs", prepared->soil_discs}, {"poured_discs", prepared->poured_discs},
+                        {"base_layer_settled", prepared->base_settled}, {"pour_settled", prepared->poured},
+                        {"cover_settled", prepared->resettled}, {"reused", reused}, {"seed", sc.preparation_seed},
+                        {"friction", sc.preparation_materials.interaction(sc.soil_material, sc.soil_material).friction},
+                        {"rolling_friction",
+                         sc.preparation_materials.interaction(sc.soil_material, sc.soil_material).rolling_friction}};
+  auto unstable = [&](const std::string& why) {
+    out["status"] = "unstable";
+    out["phases"] = phases;
+    out["reason"] = why;
+    out["measurements"] = json::object();
+    out["cost"] = cost_json(elapsed(), steps, particles);
+    return out;
+  };
+  if (!prepared->failure.empty()) return unstable(prepared->failure);
+
+  // The loading runs with the trial's materials; where the preparation's differ, the bed first settles
+  // under the trial's (contacts beyond the new friction limit slip) before the reference is taken.
+  System loaded = prepared->state;
+  loaded.materials = sc.base.materials;
+  Simulation sim(std::move(loaded));
+  if (sc.preparation_fixed) {
+    const double t0 = sim.system().time;
+    settle(sim, sc, 8.0 * sc.r_hi, steps);
+    phase("resettle", sim.system().time - t0);
+    if (auto why = lining_failure(sim, sc, "settling under the trial's friction"); !why.empty()) return unstable(why);
+  }
+  const std::vector<int>& ring2 = prepared->ring_ids;
 
   // 3. Reference state, loaded discs, ramp and hold.
   IdIndex ring_at(ring2);
@@ -501,7 +627,7 @@ json run_lining(const LiningScene& sc) {
   out["phases"] = phases;
   out["ovalisation_before_load"] = before.ovalisation;
   store_curve();  // kept for a collapsed lining too: it shows how it went
-  if (auto why = lining_failure(sim, "loading"); !why.empty()) return unstable(why);
+  if (auto why = lining_failure(sim, sc, "loading"); !why.empty()) return unstable(why);
   if (!failure.empty()) return unstable(failure);
 
   json markers = json::object(), rows = json::array();
@@ -526,8 +652,6 @@ json run_lining(const LiningScene& sc) {
   meas["loaded_discs"] = int(loaded_ids.size());
   out["measurements"] = meas;
   out["marker_displacements"] = {{"columns", {"marker", "dx_m", "dy_m"}}, {"rows", rows}};
-  out["preparation"] = {{"soil_discs", n_soil}, {"poured_discs", poured_discs}, {"base_layer_settled", base_settled},
-                        {"pour_settled", poured}, {"cover_settled", resettled}};
   if (!sc.output.csv.empty()) {
     std::ofstream csv(sc.output.csv);
     if (!csv) throw InputError(sc.output.csv + ": cannot write the marker displacements");

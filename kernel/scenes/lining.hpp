@@ -37,6 +37,14 @@
 // markers.K.dy; also ovalisation = (max - min of the lining's diameters) / mean diameter at the end, the
 // vertical and horizontal diameter changes under the load [m], and the soil's bulk density and cover.
 //
+// Preparation shared by trials: "preparation": {"friction", "rolling_friction", "seed"} prepares the
+// bed with these gravel-gravel values and packing seed whatever the trial's; the loading then runs with
+// the trial's values after a re-settle under them (contacts over the new friction limit slip before the
+// reference positions are taken). A campaign varying mu and epsilon then compares loadings of one
+// packing (no packing noise between its points, as in a twin experiment of the lining alone) and pays
+// for the preparation once per process. Without the block each trial prepares its own bed with its own
+// parameters and seed, as seed 002 did.
+//
 // Stability (seed 002 kept only the runs where the lining did not fail): the trial is "unstable", with
 // a reason, when any lining bond breaks (the wall's bending stress reached `lining.tensile_strength`),
 // when the ovalisation exceeds `lining.max_ovalisation` (collapse), or when the kernel's watchdog stops.
@@ -72,6 +80,14 @@ struct LiningScene {
   double critical_time_step = 0.0;
   double pour_time_step = 0.0;  // [s] while the lining is held in place (its bonds idle)
   int substeps = 0;  // inner steps of the lining's bonds per step (0 in the input: automatic)
+  // The bed's preparation (pour, strike-off, release) is done with `preparation_materials` and
+  // `preparation_seed`: the trial's own unless the scene's "preparation" block fixes the gravel's
+  // friction, rolling friction or packing seed (then trials that vary those only in their loading share
+  // one prepared bed, reused within the process: `preparation_key` holds everything it depends on).
+  MaterialTable preparation_materials;
+  std::uint64_t preparation_seed = 1;
+  bool preparation_fixed = false;  // a "preparation" block changed something: re-settle before loading
+  std::string preparation_key;
   std::string step_rule;
   int threads = 0;
   SceneOutputSpec output;

@@ -63,6 +63,41 @@ TEST(LiningScene, PreparesLoadsAndReportsTwentyFourMarkerComponents) {
   EXPECT_LT(m["cover"].get<double>(), 0.065);
 }
 
+// The small lining with its bed prepared at fixed gravel values (mu 0.4, epsilon 0.4, seed 5), loaded
+// with the gravel's mu = epsilon = `friction`; returns the result.
+json loaded_with_friction(double friction) {
+  json scene = small_lining();
+  scene["lining"]["max_ovalisation"] = 0.95;
+  scene["preparation"] = {{"friction", 0.4}, {"rolling_friction", 0.4}, {"seed", 5}};
+  scene["interactions"][0]["friction"] = friction;
+  scene["interactions"][0]["rolling_friction"] = friction;
+  return run_lining(read_lining(scene, "lining.json"));
+}
+
+TEST(LiningScene, MoreFrictionInTheGravelDeflectsTheLiningLess) {
+  // Seed 002's premise: the gravel's sliding and rolling friction decide how much the soil carries and
+  // the lining deforms. On one prepared packing (so packing noise cannot decide the comparison) the
+  // crown (marker 1) goes down by ~24 mm at mu = epsilon = 0.2 and ~2.5 mm at 0.7 under 100 N; the test
+  // asks for at least 2x, and the same sign for the vertical diameter change.
+  const json loose = loaded_with_friction(0.2);
+  const json firm = loaded_with_friction(0.7);
+  ASSERT_EQ(loose["status"], "complete") << loose.dump(1);
+  ASSERT_EQ(firm["status"], "complete") << firm.dump(1);
+  const double crown_loose = loose["measurements"]["markers"]["1"]["dy"], crown_firm = firm["measurements"]["markers"]["1"]["dy"];
+  EXPECT_LT(crown_loose, 0.0);
+  EXPECT_LT(crown_firm, 0.0);
+  EXPECT_GT(-crown_loose, 2.0 * -crown_firm) << "crown dy " << crown_loose << " m at 0.2, " << crown_firm << " m at 0.7";
+  EXPECT_LT(loose["measurements"]["vertical_diameter_change"].get<double>(),
+            firm["measurements"]["vertical_diameter_change"].get<double>());
+  // The second trial loaded the first one's prepared bed (same preparation key), and the first trial
+  // repeated on the reused bed gives its numbers again: the reuse changes nothing but the cost.
+  EXPECT_TRUE(firm["preparation"]["reused"].get<bool>());
+  const json again = loaded_with_friction(0.2);
+  EXPECT_TRUE(again["preparation"]["reused"].get<bool>());
+  EXPECT_EQ(loose["measurements"], again["measurements"]);
+  EXPECT_GT(firm["series"]["load_curve"]["ovalisation"].size(), 3u);
+}
+
 TEST(LiningScene, AWallTooWeakForTheLoadIsALossOfStability) {
   json scene = small_lining();
   scene["lining"]["tensile_strength"] = 1e4;  // [Pa]: the gravel's own weight bends it past this
