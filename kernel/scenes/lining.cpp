@@ -280,10 +280,10 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
     gg.rolling_friction = prep_rolling.value_or(gg.rolling_friction);
     sc.preparation_materials.set_interaction(sc.soil_material, sc.soil_material, gg);
   }
-  const Interaction& trial_gg = T.interaction(sc.soil_material, sc.soil_material);
   const Interaction& prep_gg = sc.preparation_materials.interaction(sc.soil_material, sc.soil_material);
-  sc.preparation_fixed = prep_gg.friction != trial_gg.friction || prep_gg.rolling_friction != trial_gg.rolling_friction ||
-                         sc.preparation_seed != sc.seed;
+  // With a "preparation" block every trial re-settles under its own values before loading, also where
+  // they equal the preparation's: the same path at every point of a campaign, no jump at one of them.
+  sc.preparation_fixed = !prep.empty();
   {
     // Everything but the loading and the outputs, with the preparation's values in place.
     json key = root;

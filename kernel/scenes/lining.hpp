@@ -86,7 +86,7 @@ struct LiningScene {
   // one prepared bed, reused within the process: `preparation_key` holds everything it depends on).
   MaterialTable preparation_materials;
   std::uint64_t preparation_seed = 1;
-  bool preparation_fixed = false;  // a "preparation" block changed something: re-settle before loading
+  bool preparation_fixed = false;  // a "preparation" block is given: re-settle before loading
   std::string preparation_key;
   std::string step_rule;
   int threads = 0;
