@@ -64,15 +64,22 @@ class BatchCost : public ceres::CostFunction {
   bool& stopped_;
 };
 
+// Stops the solve once the evaluator has stopped, and keeps the last accepted iterate: a solve ended
+// by SOLVER_ABORT returns without writing its iterate to the parameter block.
 class StopCallback : public ceres::IterationCallback {
  public:
-  explicit StopCallback(const bool& stopped) : stopped_(stopped) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+  StopCallback(const bool& stopped, const std::vector<double>& x) : stopped_(stopped), x_(x), accepted_(x) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    // With update_state_every_iteration the block holds this iteration's point when we are called.
+    if (summary.iteration == 0 || summary.step_is_successful) accepted_ = x_;
     return stopped_ ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
   }
+  const std::vector<double>& accepted() const { return accepted_; }
 
  private:
   const bool& stopped_;
+  const std::vector<double>& x_;
+  std::vector<double> accepted_;
 };
 
 }  // namespace
@@ -93,7 +100,7 @@ OptimizerResult least_squares_ceres(const OptimizerSpec& spec, int dims, int res
     problem.SetParameterUpperBound(x.data(), i, 1.0);
   }
 
-  StopCallback callback(stopped);
+  StopCallback callback(stopped, x);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.logging_type = ceres::SILENT;
@@ -103,8 +110,13 @@ OptimizerResult least_squares_ceres(const OptimizerSpec& spec, int dims, int res
   options.function_tolerance = spec.ftol_rel.value_or(1e-6);
   options.parameter_tolerance = spec.xtol_rel.value_or(1e-8);
   options.callbacks.push_back(&callback);
+  // The callback reads the iterate from the block (a budget-limited fit ends by SOLVER_ABORT, which
+  // would otherwise report the starting point however far the fit got).
+  options.update_state_every_iteration = true;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
+  if (summary.termination_type == ceres::USER_FAILURE || summary.termination_type == ceres::USER_SUCCESS)
+    x = callback.accepted();
 
   OptimizerResult result;
   solve_counter.fill(result);

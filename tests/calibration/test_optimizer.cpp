@@ -147,6 +147,21 @@ TEST(CeresOptimizer, FindsTheRosenbrockMinimum) {
   EXPECT_LE(r.evaluations, 400);
 }
 
+TEST(CeresOptimizer, ABudgetLimitedFitReportsWhereItGotNotWhereItStarted) {
+  // Stopped by max_evaluations, Ceres returns SOLVER_ABORT and leaves its parameter block alone: the
+  // result must still be the last accepted iterate, with a lower objective than the start (0.5, 0.5),
+  // whose objective is 1 (x = y = 0).
+  FunctionEvaluator f(rosenbrock);
+  OptimizerSpec s = spec("ceres", 25, 1e-12);
+  s.relative_step = 1e-4;
+  const OptimizerResult r = least_squares_ceres(s, 2, 2, f);
+  EXPECT_EQ(r.status, "max_evaluations") << r.message;
+  ASSERT_TRUE(r.best_unit);
+  ASSERT_TRUE(r.best_objective);
+  EXPECT_NE(*r.best_unit, Eigen::Vector2d(0.5, 0.5));
+  EXPECT_LT(*r.best_objective, rosenbrock(Eigen::Vector2d(0.5, 0.5)).objective.value());
+}
+
 TEST(CeresOptimizer, CovarianceIsInverseOfJTJForALinearFit) {
   // Straight-line fit y = a t + b to 5 points with unit-variance residuals (y - data) / sigma;
   // a in [0, 4], b in [-1, 1]. The model is linear, so central differences give J exactly and
