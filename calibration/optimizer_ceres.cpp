@@ -137,6 +137,13 @@ OptimizerResult least_squares_ceres(const OptimizerSpec& spec, int dims, int res
     return result;
   }
 
+  // A fit stopped by its budget has not converged: of everything it evaluated (its accepted iterates and
+  // the difference points around them) the point of lowest cost is the better estimate, the more so on
+  // a noisy DEM response, and the uncertainty is computed there.
+  if (result.status == "max_evaluations" && result.best_unit) {
+    Eigen::Map<Eigen::VectorXd>(x.data(), dims) = *result.best_unit;
+    result.message += " Stopped by max_evaluations before convergence: the result is the evaluated point of lowest cost.";
+  }
   // Ceres' solution is the least-squares optimum, which with several targets weighted by their
   // tolerances need not be the point of lowest ranking objective: report that one as the best.
   const Eigen::VectorXd solution = Eigen::Map<const Eigen::VectorXd>(x.data(), dims);
