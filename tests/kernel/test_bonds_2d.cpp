@@ -11,6 +11,7 @@
 #include "kernel/scenes/custom_scene.hpp"
 #include "kernel/scenes/lining_ring.hpp"
 #include "kernel_test_support.hpp"
+#include "pinched_ring.hpp"
 
 namespace demcal {
 namespace {
@@ -103,54 +104,13 @@ TEST(Bonds2D, DiscCantileverDeflectsLikeEulerBernoulliWithThe2DSecondMoment) {
 }
 
 TEST(Bonds2D, BondedRingUnderOppositePointLoadsDeflectsAsAThinElasticRing) {
-  // Seed 002's HDPE lining (D 90 mm, t 0.75 mm, E 500 MPa) as bonded discs of ~5 mm (lining_ring.hpp),
-  // pinched by F [N per m of length] at the crown (downwards) and the invert (upwards), no gravity.
-  // Thin-ring theory (Roark, ring under two opposite point loads): the loaded diameter shortens by
-  // 0.1488 F R^3 / EI and the perpendicular one lengthens by 0.1366 F R^3 / EI. The load ramps over five
-  // periods of the ring's lowest (ovalling, n = 2) mode and is held for twelve; the bonds are undamped,
-  // so the diameters are averaged over the hold. Tolerance 10 % (the issue's): the 48-segment polygon,
-  // the hoop and shear compliance of the bonds and the residual oscillation each account for ~1 %.
-  RingSpec spec;
-  spec.disc_diameter = 0.006;
-  spec.density_scale = 1.0;
-  const RingLayout ring = ring_layout(spec);
-  ASSERT_EQ(ring.discs % 12, 0);
-  Interaction in;
-  in.damping_ratio = 0.5;
-  in.friction = 0.3;
-  in.tangential_stiffness_ratio = 0.45;
-  const Material hdpe{"hdpe", ring.disc_density, spec.young, 0.45};
-  System s = testing::one_material_system(hdpe, ring_bond_interaction(ring, in, 0.0), kLinearBonded);
-  s.settings.dimension = 2;
-  const std::vector<int> ids = add_ring(s, spec, ring, 0, false);
-  const int n = ring.discs, crown = ids[0], right = ids[n / 4], invert = ids[n / 2], left = ids[3 * n / 4];
-  testing::set_step(s, 0.5);
-  EXPECT_EQ(critical_time_step(s).rule, "bond_spring");
-  const double F = 0.5;  // [N/m]: ~0.4 mm, 1 % of the radius
-  const double R = ring.mean_radius, EI = ring.bending_stiffness;
-  const double mu = spec.density * spec.wall_thickness;  // mass per unit arc length [kg/m^2]
-  const double omega2 = 6.0 / std::sqrt(5.0) * std::sqrt(EI / (mu * std::pow(R, 4)));
-  const double period = 2 * std::numbers::pi / omega2;
-  Simulation sim(std::move(s));
-  const double dt = sim.system().settings.time_step;
-  const auto ramp = std::int64_t(5 * period / dt), hold = std::int64_t(12 * period / dt);
-  auto& P = sim.system().particles;
-  double dv = 0.0, dh = 0.0;
-  for (std::int64_t k = 0; k < ramp + hold; ++k) {
-    ASSERT_TRUE(sim.step()) << sim.status().reason;
-    // The point loads as impulses f dt / m per step (as the lining scene applies its surcharge).
-    const double f = F * std::min(1.0, double(k) / double(ramp));
-    P.velocity(1, sim.index_of(crown)) -= f * dt * P.inv_mass[sim.index_of(crown)];
-    P.velocity(1, sim.index_of(invert)) += f * dt * P.inv_mass[sim.index_of(invert)];
-    if (k >= ramp) {
-      dv += P.position(1, sim.index_of(crown)) - P.position(1, sim.index_of(invert)) - 2 * R;
-      dh += P.position(0, sim.index_of(right)) - P.position(0, sim.index_of(left)) - 2 * R;
-    }
-  }
-  EXPECT_EQ(sim.system().broken_bonds, 0);
-  dv /= double(hold);
-  dh /= double(hold);
-  const double scale = F * R * R * R / EI;
+  // Seed 002's HDPE lining as bonded discs of ~6 mm (pinched_ring.hpp). Thin-ring theory (Roark, ring
+  // under two opposite point loads): the loaded diameter shortens by 0.1488 F R^3 / EI and the
+  // perpendicular one lengthens by 0.1366 F R^3 / EI. Tolerance 10 % (the issue's): the 48-segment
+  // polygon, the hoop and shear compliance of the bonds and the residual oscillation each account for ~1 %.
+  double scale = 0.0;  // F R^3 / EI [m]
+  const Vec3 change = testing::pinched_ring(1, scale);
+  const double dv = change.x(), dh = change.y();
   std::printf("ring: loaded diameter %.4f, perpendicular %.4f of thin-ring theory\n", -dv / (0.1488 * scale),
               dh / (0.1366 * scale));
   EXPECT_NEAR(-dv / (0.1488 * scale), 1.0, 0.10) << "loaded diameter change " << dv << " m";

@@ -12,6 +12,7 @@
 
 #include "kernel/scenes/lining_ring.hpp"
 #include "kernel_test_support.hpp"
+#include "pinched_ring.hpp"
 
 namespace demcal {
 namespace {
@@ -98,58 +99,12 @@ TEST(MultiRate, SoftDiscReboundsFromAStiffBondedDimerAsFromARigidBody) {
   EXPECT_LT(multi.outer_steps * 10, single.outer_steps);
 }
 
-// Seed 002's ring pinched at the crown and invert, as in Bonds2D's ring test, with the loads applied as
-// impulses at the step of the run; returns the loaded and the perpendicular diameter changes [m].
-Vec3 pinched_ring(int substeps, double& theory_scale) {
-  RingSpec spec;
-  spec.disc_diameter = 0.006;
-  spec.density_scale = 1.0;
-  const RingLayout ring = ring_layout(spec);
-  Interaction in;
-  in.damping_ratio = 0.5;
-  in.friction = 0.3;
-  in.tangential_stiffness_ratio = 0.45;
-  const Material hdpe{"hdpe", ring.disc_density, spec.young, 0.45};
-  System s = testing::one_material_system(hdpe, ring_bond_interaction(ring, in, 0.0), kLinearBonded);
-  s.settings.dimension = 2;
-  const std::vector<int> ids = add_ring(s, spec, ring, 0, false);
-  const int n = ring.discs, crown = ids[0], right = ids[n / 4], invert = ids[n / 2], left = ids[3 * n / 4];
-  testing::set_step(s, 0.5);
-  if (substeps > 1) {
-    s.settings.substep_material = 0;
-    s.settings.substeps = substeps;
-    s.settings.time_step *= substeps;
-  }
-  const double F = 0.5;  // [N/m]
-  const double R = ring.mean_radius, EI = ring.bending_stiffness;
-  theory_scale = F * R * R * R / EI;
-  const double mu = spec.density * spec.wall_thickness;
-  const double period = 2 * std::numbers::pi / (6.0 / std::sqrt(5.0) * std::sqrt(EI / (mu * std::pow(R, 4))));
-  Simulation sim(std::move(s));
-  const double dt = sim.system().settings.time_step;
-  const auto ramp = std::int64_t(5 * period / dt), hold = std::int64_t(12 * period / dt);
-  auto& P = sim.system().particles;
-  double dv = 0.0, dh = 0.0;
-  for (std::int64_t k = 0; k < ramp + hold; ++k) {
-    EXPECT_TRUE(sim.step()) << sim.status().reason;
-    const double f = F * std::min(1.0, double(k) / double(ramp));
-    P.velocity(1, sim.index_of(crown)) -= f * dt * P.inv_mass[sim.index_of(crown)];
-    P.velocity(1, sim.index_of(invert)) += f * dt * P.inv_mass[sim.index_of(invert)];
-    if (k >= ramp) {
-      dv += P.position(1, sim.index_of(crown)) - P.position(1, sim.index_of(invert)) - 2 * R;
-      dh += P.position(0, sim.index_of(right)) - P.position(0, sim.index_of(left)) - 2 * R;
-    }
-  }
-  EXPECT_EQ(sim.system().broken_bonds, 0);
-  return Vec3(dv / double(hold), dh / double(hold), 0.0);
-}
-
 TEST(MultiRate, RingPinchedAtTheOuterStepDeflectsAsAThinElasticRing) {
   // Thin-ring theory (Roark): -0.1488 and +0.1366 F R^3 / EI, within the 10 %; and within 2 % of
   // the single-rate ring (the loads enter 20 times less often, an O(dt) lag on a ramp of 5 periods).
   double scale = 0.0;
-  const Vec3 single = pinched_ring(1, scale);
-  const Vec3 multi = pinched_ring(20, scale);
+  const Vec3 single = testing::pinched_ring(1, scale);
+  const Vec3 multi = testing::pinched_ring(20, scale);
   EXPECT_NEAR(-multi.x() / (0.1488 * scale), 1.0, 0.10);
   EXPECT_NEAR(multi.y() / (0.1366 * scale), 1.0, 0.10);
   EXPECT_NEAR(multi.x() / single.x(), 1.0, 0.02);
