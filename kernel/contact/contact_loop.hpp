@@ -56,11 +56,10 @@ class ContactLoop final : public ForceEngine {
     ParticleStore& P = s.particles;
     const int n = P.size();
     const Vec3 g = s.settings.gravity;
-#pragma omp parallel for schedule(static) num_threads(threads_for(n))
-    for (int i = 0; i < n; ++i) {
+    parallel_for(n, [&](int i) {
       P.force.col(i) = P.mass[i] * g;
       P.torque.col(i).setZero();
-    }
+    });
     double worst = 0.0;
     compute_pairs(s, worst);
     for (WallState& w : s.walls) compute_wall(s, w, worst);
@@ -191,6 +190,36 @@ class ContactLoop final : public ForceEngine {
     return true;
   }
 
+  // Rows [begin, end) of the pair list: forces on the rows' particles and on later ones inside the
+  // range go straight into P; those on particles past `end` (a later thread's) are queued in `foreign`.
+  void pairs_range(ParticleStore& P, PairList& L, int begin, int end, int fast, double dt,
+                   std::vector<Foreign>& foreign, double& worst_t, std::int64_t& broken_t) const {
+    for (int i = begin; i < end; ++i) {
+      const RowParticle a = row_particle(P, i, n_materials_);
+      const bool row_fast = P.material[i] == fast;
+      Vec3 f_i = Vec3::Zero(), t_i = Vec3::Zero();
+      for (int k = L.offsets[i]; k < L.offsets[i + 1]; ++k) {
+        const int j = L.neighbor[k];
+        if (row_fast && P.material[j] == fast) continue;
+        Outcome o;
+        double fraction;
+        if (!pair_outcome(P, L, a, k, j, dt, o, fraction)) continue;
+        if constexpr (Adhesion::kBond) broken_t += o.broke ? 1 : 0;
+        worst_t = std::max(worst_t, fraction);
+        f_i += o.force;
+        t_i += o.torque_i;
+        if (j < end) {
+          P.force.col(j) -= o.force;
+          P.torque.col(j) += o.torque_j;
+        } else {
+          foreign.push_back({j, -o.force, o.torque_j});
+        }
+      }
+      P.force.col(i) += f_i;
+      P.torque.col(i) += t_i;
+    }
+  }
+
   void compute_pairs(System& s, double& worst_out) {
     ParticleStore& P = s.particles;
     PairList& L = s.pairs;
@@ -199,6 +228,17 @@ class ContactLoop final : public ForceEngine {
     // Multi-rate: pairs of two substep-material particles belong to compute_fast().
     const int fast = s.settings.substeps > 1 ? s.settings.substep_material : -1;
     const int threads = threads_for(n);
+    if (threads == 1) {
+      // No OpenMP region (see parallel_for) and no foreign contributions: one range holds every row.
+      double worst_t = 0.0;
+      std::int64_t broken_t = 0;
+      foreign_.resize(1);
+      foreign_[0].clear();
+      pairs_range(P, L, 0, n, fast, dt, foreign_[0], worst_t, broken_t);
+      s.broken_bonds += broken_t;
+      worst_out = std::max(worst_out, worst_t);
+      return;
+    }
     foreign_.resize(threads);
     std::vector<double> worst(threads, 0.0);
     std::vector<std::int64_t> broken(threads, 0);
@@ -210,30 +250,7 @@ class ContactLoop final : public ForceEngine {
       foreign.clear();
       double worst_t = 0.0;
       std::int64_t broken_t = 0;
-      for (int i = begin; i < end; ++i) {
-        const RowParticle a = row_particle(P, i, n_materials_);
-        const bool row_fast = P.material[i] == fast;
-        Vec3 f_i = Vec3::Zero(), t_i = Vec3::Zero();
-        for (int k = L.offsets[i]; k < L.offsets[i + 1]; ++k) {
-          const int j = L.neighbor[k];
-          if (row_fast && P.material[j] == fast) continue;
-          Outcome o;
-          double fraction;
-          if (!pair_outcome(P, L, a, k, j, dt, o, fraction)) continue;
-          if constexpr (Adhesion::kBond) broken_t += o.broke ? 1 : 0;
-          worst_t = std::max(worst_t, fraction);
-          f_i += o.force;
-          t_i += o.torque_i;
-          if (j < end) {
-            P.force.col(j) -= o.force;
-            P.torque.col(j) += o.torque_j;
-          } else {
-            foreign.push_back({j, -o.force, o.torque_j});
-          }
-        }
-        P.force.col(i) += f_i;
-        P.torque.col(i) += t_i;
-      }
+      pairs_range(P, L, begin, end, fast, dt, foreign, worst_t, broken_t);
       worst[t] = worst_t;
       broken[t] = broken_t;
     }
@@ -280,94 +297,115 @@ class ContactLoop final : public ForceEngine {
   }
 
  private:
-  void compute_wall(System& s, WallState& ws, double& worst_out) {
-    ParticleStore& P = s.particles;
+  // A thread's working buffers and running sums over the candidates it handles in compute_wall.
+  struct WallScratch {
+    std::vector<WallContactPoint> points;
+    std::vector<geometry::MeshContact> scratch;
+    Vec3 f_wall = Vec3::Zero(), t_wall = Vec3::Zero();
+    double worst = 0.0;
+  };
+
+  // Candidate c of a wall: its contacts' forces on the particle (into P) and on the wall (into w), and
+  // the candidate's history slots rewritten for the contacts that are live now.
+  void wall_candidate(ParticleStore& P, WallState& ws, int c, bool is_mesh, double dt, WallScratch& w) const {
     WallCandidates& C = ws.candidates;
     const Wall& wall = ws.wall;
-    const int candidates = static_cast<int>(C.particle.size());
+    double new_history[kMaxMeshContacts * (kStride > 0 ? kStride : 1)];
+    int new_feature[kMaxMeshContacts];
+    Vec3 new_normal[kMaxMeshContacts];
+    double new_fn[kMaxMeshContacts], new_overlap[kMaxMeshContacts];
+    const int i = C.particle[c];
+    const Vec3 x_i = P.position.col(i);
+    const double r_i = P.radius[i];
+    w.points.clear();
+    const int* tris = is_mesh ? C.triangles.data() + C.tri_offset[c] : nullptr;
+    const int n_tris = is_mesh ? C.tri_offset[c + 1] - C.tri_offset[c] : 0;
+    wall_contacts(wall, ws.pose, x_i, r_i, tris, n_tris, w.scratch, w.points);
+    const int slots = C.slots;
+    const int base = c * slots;
+    const int live_before = C.active[c];
+    int live = 0;
+    for (const WallContactPoint& cp : w.points) {
+      const double overlap = r_i - cp.distance;
+      if (overlap <= 0.0 || live == slots) continue;
+      double* h = &new_history[live * kStride];
+      std::fill_n(h, kStride, 0.0);
+      // History follows the same feature, or failing that a contact with nearly the same normal
+      // (a sphere sliding from one triangle of a flat face onto the next keeps its friction spring).
+      int match = -1;
+      for (int q = 0; q < live_before; ++q)
+        if (C.feature[base + q] == cp.feature) match = q;
+      if (match < 0)
+        for (int q = 0; q < live_before; ++q)
+          if (C.normal[base + q].dot(cp.normal) > 0.99) match = q;
+      if (match >= 0) std::copy_n(&C.history[size_t(base + match) * kStride], kStride, h);
+      const Vec3& nrm = cp.normal;
+      const double r_c = r_i - 0.5 * overlap;
+      const Vec3 contact_point = x_i - r_c * nrm;
+      const Vec3 v_wall = wall.velocity_at(ws.pose, contact_point);
+      const Vec3 w_i = P.angular_velocity.col(i);
+      const Vec3 v_rel = P.velocity.col(i) - v_wall - (r_c * w_i).cross(nrm);
+      const Vec3 w_wall = wall.motion.angular_speed * wall.motion.axis;
+      const int pair = P.material[i] * n_materials_ + wall.material;
+      const double m_eff = P.inv_mass[i] > 0.0 ? 1.0 / P.inv_mass[i] : P.mass[i];
+      // A wall is a body of the particle's radius for the linear series rule, and of infinite
+      // radius for Hertz (R* = r_i); see the sub-model headers.
+      // Walls are never bonded: they take the contact law directly.
+      const Outcome o =
+          contact_law(pair, overlap, overlap, nrm, r_i, r_i, r_c, r_c, r_i, m_eff, P.inv_inertia[i], v_rel, w_i - w_wall, dt, h);
+      P.force.col(i) += o.force;
+      P.torque.col(i) += o.torque_i;
+      w.f_wall -= o.force;
+      w.t_wall += (contact_point - ws.pose.centre).cross(-o.force);
+      new_feature[live] = cp.feature;
+      new_normal[live] = nrm;
+      new_fn[live] = o.normal_force;
+      new_overlap[live] = overlap;
+      w.worst = std::max(w.worst, overlap / r_i);
+      ++live;
+    }
+    for (int q = 0; q < live; ++q) {
+      std::copy_n(&new_history[q * kStride], kStride, &C.history[size_t(base + q) * kStride]);
+      C.feature[base + q] = new_feature[q];
+      C.normal[base + q] = new_normal[q];
+      C.normal_force[base + q] = new_fn[q];
+      C.overlap[base + q] = new_overlap[q];
+    }
+    C.active[c] = live;
+  }
+
+  void compute_wall(System& s, WallState& ws, double& worst_out) {
+    ParticleStore& P = s.particles;
+    const int candidates = static_cast<int>(ws.candidates.particle.size());
     const double dt = s.settings.time_step;
     const int threads = threads_for(candidates);
+    const bool is_mesh = ws.wall.kind == WallKind::Mesh;
+    ws.force.setZero();
+    ws.torque.setZero();
+    if (threads == 1) {
+      // No OpenMP region (see parallel_for); the buffers are kept, so no allocation per step either.
+      WallScratch& w = wall_scratch_;
+      w.f_wall.setZero();
+      w.t_wall.setZero();
+      w.worst = 0.0;
+      for (int c = 0; c < candidates; ++c) wall_candidate(P, ws, c, is_mesh, dt, w);
+      ws.force += w.f_wall;
+      ws.torque += w.t_wall;
+      worst_out = std::max(worst_out, w.worst);
+      return;
+    }
     std::vector<Vec3> force_t(threads, Vec3::Zero()), torque_t(threads, Vec3::Zero());
     std::vector<double> worst(threads, 0.0);
-    const bool is_mesh = wall.kind == WallKind::Mesh;
 #pragma omp parallel num_threads(threads)
     {
       const int t = omp_get_thread_num();
-      std::vector<WallContactPoint> points;
-      std::vector<geometry::MeshContact> scratch;
-      double new_history[kMaxMeshContacts * (kStride > 0 ? kStride : 1)];
-      int new_feature[kMaxMeshContacts];
-      Vec3 new_normal[kMaxMeshContacts];
-      double new_fn[kMaxMeshContacts], new_overlap[kMaxMeshContacts];
-      Vec3 f_wall = Vec3::Zero(), t_wall = Vec3::Zero();
-      double worst_t = 0.0;
+      WallScratch w;
 #pragma omp for schedule(static)
-      for (int c = 0; c < candidates; ++c) {
-        const int i = C.particle[c];
-        const Vec3 x_i = P.position.col(i);
-        const double r_i = P.radius[i];
-        points.clear();
-        const int* tris = is_mesh ? C.triangles.data() + C.tri_offset[c] : nullptr;
-        const int n_tris = is_mesh ? C.tri_offset[c + 1] - C.tri_offset[c] : 0;
-        wall_contacts(wall, ws.pose, x_i, r_i, tris, n_tris, scratch, points);
-        const int slots = C.slots;
-        const int base = c * slots;
-        const int live_before = C.active[c];
-        int live = 0;
-        for (const WallContactPoint& cp : points) {
-          const double overlap = r_i - cp.distance;
-          if (overlap <= 0.0 || live == slots) continue;
-          double* h = &new_history[live * kStride];
-          std::fill_n(h, kStride, 0.0);
-          // History follows the same feature, or failing that a contact with nearly the same normal
-          // (a sphere sliding from one triangle of a flat face onto the next keeps its friction spring).
-          int match = -1;
-          for (int q = 0; q < live_before; ++q)
-            if (C.feature[base + q] == cp.feature) match = q;
-          if (match < 0)
-            for (int q = 0; q < live_before; ++q)
-              if (C.normal[base + q].dot(cp.normal) > 0.99) match = q;
-          if (match >= 0) std::copy_n(&C.history[size_t(base + match) * kStride], kStride, h);
-          const Vec3& nrm = cp.normal;
-          const double r_c = r_i - 0.5 * overlap;
-          const Vec3 contact_point = x_i - r_c * nrm;
-          const Vec3 v_wall = wall.velocity_at(ws.pose, contact_point);
-          const Vec3 w_i = P.angular_velocity.col(i);
-          const Vec3 v_rel = P.velocity.col(i) - v_wall - (r_c * w_i).cross(nrm);
-          const Vec3 w_wall = wall.motion.angular_speed * wall.motion.axis;
-          const int pair = P.material[i] * n_materials_ + wall.material;
-          const double m_eff = P.inv_mass[i] > 0.0 ? 1.0 / P.inv_mass[i] : P.mass[i];
-          // A wall is a body of the particle's radius for the linear series rule, and of infinite
-          // radius for Hertz (R* = r_i); see the sub-model headers.
-          // Walls are never bonded: they take the contact law directly.
-          const Outcome o =
-              contact_law(pair, overlap, overlap, nrm, r_i, r_i, r_c, r_c, r_i, m_eff, P.inv_inertia[i], v_rel, w_i - w_wall, dt, h);
-          P.force.col(i) += o.force;
-          P.torque.col(i) += o.torque_i;
-          f_wall -= o.force;
-          t_wall += (contact_point - ws.pose.centre).cross(-o.force);
-          new_feature[live] = cp.feature;
-          new_normal[live] = nrm;
-          new_fn[live] = o.normal_force;
-          new_overlap[live] = overlap;
-          worst_t = std::max(worst_t, overlap / r_i);
-          ++live;
-        }
-        for (int q = 0; q < live; ++q) {
-          std::copy_n(&new_history[q * kStride], kStride, &C.history[size_t(base + q) * kStride]);
-          C.feature[base + q] = new_feature[q];
-          C.normal[base + q] = new_normal[q];
-          C.normal_force[base + q] = new_fn[q];
-          C.overlap[base + q] = new_overlap[q];
-        }
-        C.active[c] = live;
-      }
-      force_t[t] = f_wall;
-      torque_t[t] = t_wall;
-      worst[t] = worst_t;
+      for (int c = 0; c < candidates; ++c) wall_candidate(P, ws, c, is_mesh, dt, w);
+      force_t[t] = w.f_wall;
+      torque_t[t] = w.t_wall;
+      worst[t] = w.worst;
     }
-    ws.force.setZero();
-    ws.torque.setZero();
     for (int t = 0; t < threads; ++t) {
       ws.force += force_t[t];
       ws.torque += torque_t[t];
@@ -383,6 +421,7 @@ class ContactLoop final : public ForceEngine {
   std::vector<typename Adhesion::Params> adhesion_;
   std::vector<typename Rolling::Params> rolling_;
   std::vector<std::vector<Foreign>> foreign_;
+  WallScratch wall_scratch_;  // the serial compute_wall's buffers
 };
 
 }  // namespace demcal::contact

@@ -18,9 +18,7 @@ void build_pair_list(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, d
   std::vector<int> chunk_begin(threads + 1);
   for (int t = 0; t <= threads; ++t) chunk_begin[t] = int(std::int64_t(n) * t / threads);
 
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num();
+  const auto rows_of = [&](int t) {
     std::vector<int>& mine = rows_of_thread[t];
     mine.clear();
     std::vector<int> row;
@@ -53,6 +51,13 @@ void build_pair_list(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, d
       count[i + 1] = static_cast<int>(row.size());
       mine.insert(mine.end(), row.begin(), row.end());
     }
+  };
+  // One thread: no OpenMP region (see parallel_for).
+  if (threads == 1) {
+    rows_of(0);
+  } else {
+#pragma omp parallel num_threads(threads)
+    rows_of(omp_get_thread_num());
   }
   out.offsets.assign(n + 1, 0);
   for (int i = 0; i < n; ++i) out.offsets[i + 1] = out.offsets[i] + count[i + 1];
@@ -90,10 +95,9 @@ void carry_history(const PairList& old, const std::vector<int>& old_to_new, Pair
         const auto [a, b] = new_pair(i, k);
         carried[fill[a]++] = {b, k};
       }
-#pragma omp parallel for schedule(static) num_threads(threads_for(n))
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     auto first = carried.begin() + bucket_start[i], last = carried.begin() + bucket_start[i + 1];
-    if (first == last) continue;
+    if (first == last) return;
     std::sort(first, last, [](const Carried& l, const Carried& r) { return l.j < r.j; });
     int k = fresh.offsets[i];
     const int k_end = fresh.offsets[i + 1];
@@ -107,7 +111,7 @@ void carry_history(const PairList& old, const std::vector<int>& old_to_new, Pair
       fresh.normal_force[k] = old.normal_force[c->old_slot];
       fresh.overlap[k] = old.overlap[c->old_slot];
     }
-  }
+  });
 }
 
 }  // namespace demcal

@@ -136,8 +136,14 @@ bool Simulation::needs_rebuild() const {
   const ParticleStore& P = s_.particles;
   const int n = P.size();
   double max2 = 0.0;
+  const auto moved2 = [&](int i) { return (P.position.col(i) - s_.position_at_build.col(i)).squaredNorm(); };
+  // One thread: no OpenMP region (see parallel_for); a max is exact in any order.
+  if (threads_for(n) == 1) {
+    for (int i = 0; i < n; ++i) max2 = std::max(max2, moved2(i));
+  } else {
 #pragma omp parallel for schedule(static) reduction(max : max2) num_threads(threads_for(n))
-  for (int i = 0; i < n; ++i) max2 = std::max(max2, (P.position.col(i) - s_.position_at_build.col(i)).squaredNorm());
+    for (int i = 0; i < n; ++i) max2 = std::max(max2, moved2(i));
+  }
   const double half = 0.5 * s_.settings.skin;
   const double moved = std::sqrt(max2);
   if (moved > half) return true;
@@ -247,11 +253,22 @@ bool Simulation::check_state() {
   const int n = P.size();
   const double limit2 = max_speed_ * max_speed_;
   int bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad) num_threads(threads_for(n))
-  for (int i = 0; i < n; ++i) {
+  const auto is_bad = [&](int i) {
     const double v2 = P.velocity.col(i).squaredNorm();
-    if (!(v2 <= limit2) || !P.position.col(i).allFinite() || !P.angular_velocity.col(i).allFinite()) bad = std::min(bad, i);
+    return !(v2 <= limit2) || !P.position.col(i).allFinite() || !P.angular_velocity.col(i).allFinite();
+  };
+  // One thread: no OpenMP region (see parallel_for); the first bad index is found either way.
+  if (threads_for(n) == 1) {
+    for (int i = 0; i < n && bad == n; ++i)
+      if (is_bad(i)) bad = i;
+  } else {
+#pragma omp parallel for schedule(static) reduction(min : bad) num_threads(threads_for(n))
+    for (int i = 0; i < n; ++i)
+      if (is_bad(i)) bad = std::min(bad, i);
   }
+  if (bad == n && s_.max_overlap_fraction_seen <= s_.settings.watchdog.max_overlap_fraction) return true;
+  // Only a stopping step formats its message: an ostringstream every step costs as much as a small
+  // system's forces.
   const std::string where = " at step " + std::to_string(s_.step) + " (t = " + format_g(s_.time) + " s)";
   if (bad < n) {
     const int id = P.id[bad];
@@ -306,12 +323,11 @@ bool Simulation::step() {
   // Multi-rate: the substep material drifts in its own inner steps (substep_fast), not here.
   fast_at_.resize(3, Eigen::Index(fast_.size()));
   for (size_t k = 0; k < fast_.size(); ++k) fast_at_.col(k) = P.position.col(fast_[k]);
-#pragma omp parallel for schedule(static) num_threads(threads_for(n))
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     P.velocity.col(i) += (0.5 * dt * P.inv_mass[i]) * P.force.col(i);
     P.angular_velocity.col(i) += (0.5 * dt * P.inv_inertia[i]) * P.torque.col(i);
     P.position.col(i) += dt * P.velocity.col(i);
-  }
+  });
   if (multirate()) {
     for (size_t k = 0; k < fast_.size(); ++k) P.position.col(fast_[k]) = fast_at_.col(k);
     substep_fast(dt);
@@ -338,11 +354,10 @@ bool Simulation::step() {
   }
   const double t3 = omp_get_wtime();
   s_.timers.forces += t3 - t2;
-#pragma omp parallel for schedule(static) num_threads(threads_for(n))
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     P.velocity.col(i) += (0.5 * dt * P.inv_mass[i]) * P.force.col(i);
     P.angular_velocity.col(i) += (0.5 * dt * P.inv_inertia[i]) * P.torque.col(i);
-  }
+  });
   if (s_.clumps.size() > 0) {
     gather_member_loads(s_.clumps, P);
     kick_clumps(s_.clumps, 0.5 * dt);
