@@ -22,15 +22,8 @@ StressResult run_at(const StressOptions& options, const contact::ModelChoice& mo
   set_step_factor(s, factor);
   Simulation sim(std::move(s));
   EnergyTrack e;
-  e.sample(total_energy(sim));
-  constexpr std::int64_t kSteps = 2000, kEvery = 50;
-  std::int64_t done = 0;
   bool finite = true;
-  while (done < kSteps && sim.status().stable) {
-    done += sim.run(kEvery);
-    finite = finite && state_finite(sim.system());
-    e.sample(total_energy(sim));
-  }
+  const std::int64_t done = run_tracking_energy(sim, 2000, 50, e, finite);
   StressResult out;
   record_run(sim, done, out);
   out.energy_figure = e.relative_rise();

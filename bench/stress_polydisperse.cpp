@@ -12,14 +12,7 @@ namespace demcal::bench {
 
 StressResult stress_polydisperse(const StressOptions& options) {
   const double side = 0.06;
-  const Material soil{"soil", 2600.0, 30e6, 0.3};
-  Interaction in;
-  in.restitution = 0.3;
-  in.friction = 0.5;
-  in.rolling_friction = 0.1;
-  System base = one_material(soil, in, {contact::NormalKind::Hertz, contact::TangentialKind::Mindlin,
-                                        contact::AdhesionKind::None, contact::RollingKind::ConstantTorque},
-                             Vec3(0, 0, -9.81));
+  System base = soil_system();
   add_box_walls(base, side, side);
   BedSpec spec;
   spec.particles.sizes = {{0.001, 0.001, 0.25}, {0.005, 0.005, 0.75}};
@@ -32,15 +25,8 @@ StressResult stress_polydisperse(const StressOptions& options) {
   const bool settled = bed.settled;
   Simulation sim(std::move(bed.system));
   EnergyTrack e;
-  e.sample(total_energy(sim));
-  constexpr std::int64_t kSteps = 5000, kEvery = 100;
-  std::int64_t done = 0;
   bool finite = true;
-  while (done < kSteps && sim.status().stable) {
-    done += sim.run(kEvery);
-    finite = finite && state_finite(sim.system());
-    e.sample(total_energy(sim));
-  }
+  const std::int64_t done = run_tracking_energy(sim, 5000, 100, e, finite);
   const ParticleStore& P = sim.system().particles;
   int large = 0, outside = 0;
   for (int i = 0; i < P.size(); ++i) {

@@ -23,17 +23,11 @@ StressResult stress_stiff_particles(const StressOptions&) {
   set_step_factor(s, 0.2);
   Simulation sim(std::move(s));
   EnergyTrack e;
-  e.sample(total_energy(sim));
-  constexpr std::int64_t kSteps = 20000, kEvery = 200;
-  std::int64_t done = 0;
   bool finite = true;
   double peak_overlap = 0.0;  // largest overlap / smaller radius over the sampled steps
-  while (done < kSteps && sim.status().stable) {
-    done += sim.run(kEvery);
-    finite = finite && state_finite(sim.system());
-    e.sample(total_energy(sim));
-    peak_overlap = std::max(peak_overlap, sim.system().max_overlap_fraction_seen);
-  }
+  const std::int64_t done = run_tracking_energy(sim, 20000, 200, e, finite, [&](const Simulation& at) {
+    peak_overlap = std::max(peak_overlap, at.system().max_overlap_fraction_seen);
+  });
   StressResult out;
   record_run(sim, done, out);
   out.energy_figure = e.relative_rise();

@@ -51,6 +51,31 @@ void EnergyTrack::sample(double e) {
   max_deviation = std::max(max_deviation, std::abs(e - start));
 }
 
+std::int64_t run_tracking_energy(Simulation& sim, std::int64_t steps, std::int64_t every, EnergyTrack& track,
+                                 bool& finite, const std::function<void(const Simulation&)>& after_chunk) {
+  track.sample(total_energy(sim));
+  finite = true;
+  std::int64_t done = 0;
+  while (done < steps && sim.status().stable) {
+    done += sim.run(std::min(every, steps - done));
+    finite = finite && state_finite(sim.system());
+    track.sample(total_energy(sim));
+    if (after_chunk) after_chunk(sim);
+  }
+  return done;
+}
+
+System soil_system() {
+  const Material soil{"soil", 2600.0, 30e6, 0.3};
+  Interaction in;
+  in.restitution = 0.3;
+  in.friction = 0.5;
+  in.rolling_friction = 0.1;
+  return one_material(soil, in, {contact::NormalKind::Hertz, contact::TangentialKind::Mindlin,
+                                 contact::AdhesionKind::None, contact::RollingKind::ConstantTorque},
+                      Vec3(0, 0, -9.81));
+}
+
 double EnergyTrack::relative_rise() const { return (peak - start) / std::max(std::abs(start), 1e-300); }
 double EnergyTrack::relative_drift() const { return (end - start) / std::max(std::abs(start), 1e-300); }
 

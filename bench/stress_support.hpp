@@ -1,5 +1,7 @@
 #pragma once
 // Pieces the stress cases share: energy bookkeeping, finiteness checks, a box of planes, settled beds.
+#include <cstdint>
+#include <functional>
 #include <string>
 
 #include "bench/stress_case.hpp"
@@ -29,6 +31,16 @@ struct EnergyTrack {
 
 // No NaN or infinity in positions, velocities, spins or forces.
 bool state_finite(const System& s);
+
+// Runs up to `steps` steps in chunks of `every` while the run is stable, sampling the total energy
+// into `track` (once before the first chunk, then after each) and whether the state stayed finite;
+// `after_chunk` (optional) sees the simulation after each chunk. Returns the steps taken.
+std::int64_t run_tracking_energy(Simulation& sim, std::int64_t steps, std::int64_t every, EnergyTrack& track,
+                                 bool& finite, const std::function<void(const Simulation&)>& after_chunk = {});
+
+// The bed-based cases' soil: 2600 kg/m^3, E 30 MPa, nu 0.3, e 0.3, mu 0.5, mu_r 0.1, Hertz-Mindlin
+// with constant-torque rolling, gravity -z.
+System soil_system();
 
 // Plane floor at z = 0 and four side planes bounding [0, side_x] x [0, side_y], of material 0.
 void add_box_walls(System& s, double side_x, double side_y);

@@ -45,14 +45,7 @@ std::vector<std::array<Vec3, 3>> box_soup(const Vec3& lo, const Vec3& hi) {
 StressResult stress_fast_tool(const StressOptions& options) {
   const double r = 0.0005, v_tool = 2.5;
   const double side_x = 0.036, side_y = 0.018;
-  const Material soil{"soil", 2600.0, 30e6, 0.3};
-  Interaction in;
-  in.restitution = 0.3;
-  in.friction = 0.5;
-  in.rolling_friction = 0.1;
-  System base = one_material(soil, in, {contact::NormalKind::Hertz, contact::TangentialKind::Mindlin,
-                                        contact::AdhesionKind::None, contact::RollingKind::ConstantTorque},
-                             Vec3(0, 0, -9.81));
+  System base = soil_system();
   add_box_walls(base, side_x, side_y);
   auto blade = std::make_shared<geometry::TriangleMesh>(geometry::TriangleMesh::from_triangles(
       box_soup(Vec3(0.004, 0.5 * side_y - 0.004, 0.001), Vec3(0.006, 0.5 * side_y + 0.004, 0.03))));
