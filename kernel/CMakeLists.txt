@@ -10,3 +10,10 @@ target_link_libraries(demcal_kernel PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nloh
 # the library call for negative arguments (and cannot be vectorised). The kernel never reads errno;
 # results are unchanged (sqrtsd is the same correctly rounded instruction either way).
 target_compile_options(demcal_kernel PRIVATE -fno-math-errno)
+# The contact laws run over a batch of contacts in one vectorised loop, compiled for several vector
+# widths (target_clones in contact/contact_loop.hpp):
+#  -fno-trapping-math lets GCC turn the laws' selects (a ? b : c) into vector blends, computing both
+#   sides; nothing in the kernel reads floating-point exception flags, and no result changes.
+#  -ffp-contract=off keeps a * b + c two roundings in every clone: without it the AVX2 clone fuses
+#   them into FMAs and a run would give different numbers on different CPUs.
+target_compile_options(demcal_kernel PRIVATE -fno-trapping-math -ffp-contract=off)

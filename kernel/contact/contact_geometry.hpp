@@ -5,9 +5,12 @@
 //   overlap  delta = r_i + r_j - |x_i - x_j| (> 0 when the surfaces interpenetrate) [m]
 //   v_rel    velocity of i's contact point minus j's [m/s]; v_n = v_rel . n < 0 while approaching
 //   forces   returned as the force ON i; j receives the opposite
+// Vectors are PlainVec3 (plain_vec3.hpp), and the laws that ContactLoop runs over a batch of contacts
+// choose with selects (a ? b : c on values) rather than branches or early returns, so that the batch
+// loop vectorises; a law that branches still works, one contact at a time.
 #include <cmath>
 
-#include "kernel/common/vec.hpp"
+#include "kernel/contact/plain_vec3.hpp"
 
 // Force laws run once per contact per step: they must inline into the contact loop.
 #define DEMCAL_FORCE_INLINE [[gnu::always_inline]] inline
@@ -30,8 +33,8 @@ struct NormalResult {
 };
 
 struct TangentialInput {
-  Vec3 v_t;           // tangential relative velocity at the contact point [m/s]
-  Vec3 n;             // contact normal
+  PlainVec3 v_t;           // tangential relative velocity at the contact point [m/s]
+  PlainVec3 n;             // contact normal
   double overlap;     // [m]
   double r_eff;       // [m]
   double m_eff;       // [kg]
@@ -54,10 +57,10 @@ struct AdhesionResult {
 };
 
 struct RollingInput {
-  Vec3 w_rel;          // omega_i - omega_j [rad/s]
+  PlainVec3 w_rel;          // omega_i - omega_j [rad/s]
   double r_i, r_j;     // radii [m] (a wall: r_j = r_i)
   double tangential_stiffness;  // k_t from the tangential model [N/m]; 0 unless the rolling model asks
-  Vec3 n;              // contact normal
+  PlainVec3 n;              // contact normal
   double normal_force; // repulsive normal force (>= 0) [N]
   double r_eff;        // [m]
   double inertia_eff;  // I_i I_j / (I_i + I_j), or I_i for a wall [kg m^2]
@@ -65,13 +68,14 @@ struct RollingInput {
 };
 
 // Removes the component of a stored tangential vector along the current normal and restores its length:
-// contact history must follow the contact plane as the pair rotates (objectivity).
-DEMCAL_FORCE_INLINE void rotate_onto_plane(Vec3& h, const Vec3& n) {
+// contact history must follow the contact plane as the pair rotates (objectivity). A zero vector stays
+// as it is.
+DEMCAL_FORCE_INLINE void rotate_onto_plane(PlainVec3& h, const PlainVec3& n) {
   const double before2 = h.squaredNorm();
-  if (before2 == 0.0) return;
-  h -= h.dot(n) * n;
-  const double after2 = h.squaredNorm();
-  if (after2 > 0.0) h *= std::sqrt(before2 / after2);
+  const PlainVec3 in_plane = h - h.dot(n) * n;
+  const double after2 = in_plane.squaredNorm();
+  const double scale = after2 > 0.0 ? std::sqrt(before2 / after2) : 1.0;
+  h = select(before2 == 0.0, h, in_plane * scale);
 }
 
 }  // namespace demcal::contact

@@ -1,6 +1,8 @@
 #pragma once
 // The per-contact loop, compiled once per sub-model combination. Geometry first, then normal force,
 // then friction capped by the repulsive normal force, then rolling resistance (LAMMPS GRANULAR order).
+// Particle pairs go through in batches (see Batch): gather the touching pairs' inputs, run the contact
+// laws over the batch in one loop that the compiler vectorises, then add the results to the particles.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -74,82 +76,127 @@ class ContactLoop final : public ForceEngine {
 
   // One contact's force on i and torques on i and j, from the shared geometry.
   struct Outcome {
-    Vec3 force, torque_i, torque_j;
+    PlainVec3 force, torque_i, torque_j;
     double normal_force;
     bool broke = false;  // a bond broke this step
   };
 
-  // r_ci, r_cj: lever arms from the centres to the contact point [m].
-  DEMCAL_FORCE_INLINE Outcome contact(int pair, double overlap, const Vec3& n, double r_i, double r_j, double r_ci,
-                                      double r_cj, double r_eff, double m_eff, double inv_inertia_sum,
-                                      const Vec3& v_rel, const Vec3& w_rel, double dt, double* history) const {
+  // The sub-models' constants for one material pair.
+  struct PairConstants {
+    const typename Normal::Params& normal;
+    const typename Tangential::Params& tangential;
+    const typename Adhesion::Params& adhesion;
+    const typename Rolling::Params& rolling;
+  };
+  PairConstants constants(int pair) const { return {normal_[pair], tangential_[pair], adhesion_[pair], rolling_[pair]}; }
+
+  // r_ci, r_cj: lever arms from the centres to the contact point [m]. `time`: of the step (bond formation).
+  DEMCAL_FORCE_INLINE static Outcome contact(const PairConstants& k, double time, double overlap, const PlainVec3& n,
+                                             double r_i, double r_j, double r_ci, double r_cj, double r_eff,
+                                             double m_eff, double inv_inertia_sum, const PlainVec3& v_rel,
+                                             const PlainVec3& w_rel, double dt, double* history) {
     if constexpr (Adhesion::kBond) {
       double* bond = history + kAdhesionAt;
-      Adhesion::maybe_form(adhesion_[pair], bond, time_, dt, overlap);
+      Adhesion::maybe_form(k.adhesion, bond, time, dt, overlap);
       if (Adhesion::formed(bond)) {
-        const auto b = Adhesion::bond(adhesion_[pair], bond, n, r_i, r_j, r_ci, r_cj, v_rel, w_rel, dt);
+        const auto b = Adhesion::bond(k.adhesion, bond, n, r_i, r_j, r_ci, r_cj, v_rel, w_rel, dt);
         if (!b.broke) return {b.force, b.torque_i, b.torque_j, b.normal_force, false};
-        if (overlap <= 0.0) return {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0, true};
+        if (overlap <= 0.0) return {PlainVec3::Zero(), PlainVec3::Zero(), PlainVec3::Zero(), 0.0, true};
         // Broken while pressed together: the contact law takes over from this step on.
-        Outcome o = contact_law(pair, std::max(overlap, 0.0), overlap, n, r_i, r_j, r_ci, r_cj, r_eff, m_eff,
+        Outcome o = contact_law(k, std::max(overlap, 0.0), overlap, n, r_i, r_j, r_ci, r_cj, r_eff, m_eff,
                                 inv_inertia_sum, v_rel, w_rel, dt, history);
         o.broke = true;
         return o;
       }
-      if (overlap <= 0.0) return {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0, false};
+      if (overlap <= 0.0) return {PlainVec3::Zero(), PlainVec3::Zero(), PlainVec3::Zero(), 0.0, false};
     }
     const double pressed = Adhesion::kActsBeyondContact ? std::max(overlap, 0.0) : overlap;
-    return contact_law(pair, pressed, overlap, n, r_i, r_j, r_ci, r_cj, r_eff, m_eff, inv_inertia_sum, v_rel, w_rel, dt,
+    return contact_law(k, pressed, overlap, n, r_i, r_j, r_ci, r_cj, r_eff, m_eff, inv_inertia_sum, v_rel, w_rel, dt,
                        history);
   }
 
   // Normal, adhesion, friction and rolling of an unbonded contact. `pressed` is the overlap the normal
   // laws see (>= 0 when adhesion acts beyond contact), `overlap` the signed one.
-  DEMCAL_FORCE_INLINE Outcome contact_law(int pair, double pressed, double overlap, const Vec3& n, double r_i,
-                                          double r_j, double r_ci, double r_cj, double r_eff, double m_eff,
-                                          double inv_inertia_sum, const Vec3& v_rel, const Vec3& w_rel, double dt,
-                                          double* history) const {
+  DEMCAL_FORCE_INLINE static Outcome contact_law(const PairConstants& k, double pressed, double overlap,
+                                                 const PlainVec3& n, double r_i, double r_j, double r_ci, double r_cj,
+                                                 double r_eff, double m_eff, double inv_inertia_sum,
+                                                 const PlainVec3& v_rel, const PlainVec3& w_rel, double dt,
+                                                 double* history) {
     const double v_n = v_rel.dot(n);
-    const Vec3 v_t = v_rel - v_n * n;
+    const PlainVec3 v_t = v_rel - v_n * n;
     // Adhesion beyond contact can hand the loop a negative overlap; the normal laws see only >= 0.
-    const NormalResult nr = Normal::force(normal_[pair], {pressed, v_n, r_i, r_j, r_eff, m_eff}, history);
+    const NormalResult nr = Normal::force(k.normal, {pressed, v_n, r_i, r_j, r_eff, m_eff}, history);
     double normal_force = nr.force;
     double load = std::max(nr.force, 0.0);
     if constexpr (Adhesion::kActive) {
-      const AdhesionResult ar = Adhesion::force(adhesion_[pair], {overlap, r_eff, nr.elastic_force, load}, history + kAdhesionAt);
+      const AdhesionResult ar =
+          Adhesion::force(k.adhesion, {overlap, r_eff, nr.elastic_force, load}, history + kAdhesionAt);
       normal_force += ar.force;
       load = ar.friction_load;
     }
     const TangentialInput tin{v_t, n, pressed, r_eff, m_eff, load, nr.stiffness, nr.contact_radius, dt};
-    const Vec3 f_t = Tangential::force(tangential_[pair], tin, history + kTangentialAt);
-    Outcome out{normal_force * n + f_t, -r_ci * n.cross(f_t), -r_cj * n.cross(f_t), normal_force, false};
+    const PlainVec3 f_t = Tangential::force(k.tangential, tin, history + kTangentialAt);
+    const PlainVec3 lever = n.cross(f_t);
+    Outcome out{normal_force * n + f_t, -r_ci * lever, -r_cj * lever, normal_force, false};
     if constexpr (Rolling::kActive) {
       const double inertia_eff = inv_inertia_sum > 0.0 ? 1.0 / inv_inertia_sum : 0.0;
       double k_t = 0.0;
-      if constexpr (Rolling::kNeedsTangentialStiffness) k_t = Tangential::stiffness(tangential_[pair], tin);
-      const Vec3 m_r = Rolling::torque(rolling_[pair], {w_rel, r_i, r_j, k_t, n, load, r_eff, inertia_eff, dt},
-                                       history + kRollingAt);
+      if constexpr (Rolling::kNeedsTangentialStiffness) k_t = Tangential::stiffness(k.tangential, tin);
+      const PlainVec3 m_r = Rolling::torque(k.rolling, {w_rel, r_i, r_j, k_t, n, load, r_eff, inertia_eff, dt},
+                                            history + kRollingAt);
       out.torque_i += m_r;
       out.torque_j -= m_r;
     }
     return out;
   }
 
-  // The particle owning a row of the pair list, read once per row.
+  // What the candidate test needs of the particle owning a row of the pair list, read once per row.
   struct RowParticle {
-    Vec3 x, v, w;
-    double r, inv_m, inv_I;
+    Vec3 x;
+    double r, inv_m;
     int row_material;
   };
   static RowParticle row_particle(const ParticleStore& P, int i, int n_materials) {
-    return {P.position.col(i), P.velocity.col(i), P.angular_velocity.col(i), P.radius[i], P.inv_mass[i],
-            P.inv_inertia[i], P.material[i] * n_materials};
+    return {P.position.col(i), P.radius[i], P.inv_mass[i], P.material[i] * n_materials};
   }
 
-  // Row particle a's pair k with particle j: false (and the pair's history cleared) when they are
-  // apart, else the contact's outcome in `o` and its overlap / smaller radius in `overlap_fraction`.
-  DEMCAL_FORCE_INLINE bool pair_outcome(const ParticleStore& P, PairList& L, const RowParticle& a, int k, int j,
-                                        double dt, Outcome& o, double& overlap_fraction) const {
+  // Touching pairs go through in batches. gather() copies each touching pair's inputs into the batch's
+  // arrays (one array per quantity), batch_laws() runs the contact laws over the whole batch in one
+  // loop in which no contact reads another's data, so the compiler runs several contacts per vector
+  // instruction (the square roots and divisions dominate the cost), and the caller then adds the
+  // results up in pair-list order. Each contact's arithmetic is the one-contact-at-a-time arithmetic,
+  // operation for operation, so the results do not depend on the batching or the vector width.
+  static constexpr int kBatch = 64;  // ~20 KiB of arrays: the batch stays in the L1 cache
+  static constexpr int kSlots = kStride > 0 ? kStride : 1;
+  struct Batch {
+    int count = 0;
+    // Where each contact comes from: its pair-list slot, its row particle i and its partner j.
+    alignas(64) int slot[kBatch], row[kBatch], other[kBatch], pair[kBatch];
+    // Inputs: centre offset x_i - x_j and its squared length, radii, v_i - v_j, spins, summed inverse
+    // masses and inertias, and the pair's history.
+    alignas(64) double dx[kBatch], dy[kBatch], dz[kBatch], dist2[kBatch], r_i[kBatch], r_j[kBatch];
+    alignas(64) double dvx[kBatch], dvy[kBatch], dvz[kBatch];
+    alignas(64) double wix[kBatch], wiy[kBatch], wiz[kBatch], wjx[kBatch], wjy[kBatch], wjz[kBatch];
+    alignas(64) double inv_m[kBatch], inv_I[kBatch];
+    alignas(64) double history[kSlots][kBatch];
+    // Outputs: force on i, torques on i and j, normal force, overlap, overlap / smaller radius; the
+    // updated history goes back into `history`.
+    alignas(64) double fx[kBatch], fy[kBatch], fz[kBatch];
+    alignas(64) double tix[kBatch], tiy[kBatch], tiz[kBatch], tjx[kBatch], tjy[kBatch], tjz[kBatch];
+    alignas(64) double fn[kBatch], overlap[kBatch], fraction[kBatch];
+    alignas(64) unsigned char broke[kBatch];
+
+    PlainVec3 force(int c) const { return {fx[c], fy[c], fz[c]}; }
+    PlainVec3 torque_i(int c) const { return {tix[c], tiy[c], tiz[c]}; }
+    PlainVec3 torque_j(int c) const { return {tjx[c], tjy[c], tjz[c]}; }
+  };
+
+  // Row particle a's pair k with particle j: appended to the batch (pair-list slot, particles, centre
+  // offset) when they touch; when they have come apart, the pair's history is cleared. The entry is
+  // written either way and the count only moves on when they touch: no branch on touching, which a
+  // dense bed makes unpredictable (about a third of the candidates are apart).
+  DEMCAL_FORCE_INLINE void gather(const ParticleStore& P, PairList& L, const RowParticle& a, int i, int k, int j,
+                                  double dt, Batch& B) const {
     const Vec3 d = a.x - P.position.col(j);
     const double r_j = P.radius[j];
     const double r_sum = a.r + r_j;
@@ -163,61 +210,163 @@ class ContactLoop final : public ForceEngine {
       else if constexpr (Adhesion::kBond)
         if (time_ >= ap.time && time_ < ap.time + dt) hold += ap.gap;
     }
-    if (dist2 >= hold * hold || a.inv_m + P.inv_mass[j] == 0.0) {
-      if (L.touching[k]) {
-        L.touching[k] = 0;
-        std::fill_n(&L.history[size_t(k) * kStride], kStride, 0.0);
-        L.normal_force[k] = 0.0;
-        L.overlap[k] = 0.0;
-      }
-      return false;
+    const bool apart = (dist2 >= hold * hold) | (a.inv_m + P.inv_mass[j] == 0.0);
+    if (apart & (L.touching[k] != 0)) {
+      L.touching[k] = 0;
+      std::fill_n(&L.history[size_t(k) * kStride], kStride, 0.0);
+      L.normal_force[k] = 0.0;
+      L.overlap[k] = 0.0;
     }
-    const double dist = std::sqrt(dist2);
-    const Vec3 nrm = d * (1.0 / dist);
-    const double overlap = r_sum - dist;
-    const double r_ci = a.r - 0.5 * overlap, r_cj = r_j - 0.5 * overlap;
-    const Vec3 w_j = P.angular_velocity.col(j);
-    // Named, not an expression temporary: GCC stops inlining Eigen's cross() of a sum here.
-    const Vec3 spin = r_ci * a.w + r_cj * w_j;
-    const Vec3 v_rel = a.v - P.velocity.col(j) - spin.cross(nrm);
-    const double m_eff = 1.0 / (a.inv_m + P.inv_mass[j]);
-    o = contact(a.row_material + P.material[j], overlap, nrm, a.r, r_j, r_ci, r_cj, a.r * r_j / r_sum, m_eff,
-                a.inv_I + P.inv_inertia[j], v_rel, a.w - w_j, dt, &L.history[size_t(k) * kStride]);
-    L.touching[k] = 1;
-    L.normal_force[k] = o.normal_force;
-    L.overlap[k] = overlap;
-    overlap_fraction = overlap / std::min(a.r, r_j);
-    return true;
+    const int c = B.count;
+    B.slot[c] = k, B.row[c] = i, B.other[c] = j;
+    B.dx[c] = d.x(), B.dy[c] = d.y(), B.dz[c] = d.z(), B.dist2[c] = dist2;
+    B.count = c + (apart ? 0 : 1);
+  }
+
+  // The rest of the batch's inputs, read by particle index: only for pairs that touch, and in a loop
+  // of its own, which is shorter and schedules better than one that also decides which pairs touch.
+  // (Compiled for AVX-512 the loop runs on vector gathers and is slower on the development machine's
+  // AMD EPYC: measured 1.47 against 1.63 times the old pair loop. So it has no target_clones.)
+  void fill_batch(const ParticleStore& P, const PairList& L, Batch& B) const {
+    fill_batch(&B, P.velocity.data(), P.angular_velocity.data(), P.radius.data(), P.inv_mass.data(),
+               P.inv_inertia.data(), P.material.data(), L.history.data(), n_materials_);
+  }
+  static void fill_batch(
+      Batch* __restrict batch, const double* __restrict v, const double* __restrict w, const double* __restrict r,
+      const double* __restrict inv_m, const double* __restrict inv_I, const int* __restrict material,
+      const double* __restrict history, int n_materials) {
+    Batch& B = *batch;
+    const int m = B.count;
+    for (int c = 0; c < m; ++c) {
+      const int i = B.row[c], j = B.other[c];
+      B.pair[c] = material[i] * n_materials + material[j];
+      B.r_i[c] = r[i], B.r_j[c] = r[j];
+      B.dvx[c] = v[3 * i] - v[3 * j], B.dvy[c] = v[3 * i + 1] - v[3 * j + 1], B.dvz[c] = v[3 * i + 2] - v[3 * j + 2];
+      B.wix[c] = w[3 * i], B.wiy[c] = w[3 * i + 1], B.wiz[c] = w[3 * i + 2];
+      B.wjx[c] = w[3 * j], B.wjy[c] = w[3 * j + 1], B.wjz[c] = w[3 * j + 2];
+      B.inv_m[c] = inv_m[i] + inv_m[j];
+      B.inv_I[c] = inv_I[i] + inv_I[j];
+      for (int q = 0; q < kStride; ++q) B.history[q][c] = history[size_t(B.slot[c]) * kStride + q];
+    }
+  }
+
+  void batch_laws(Batch& B, double dt) const {
+    batch_laws(&B, normal_.data(), tangential_.data(), adhesion_.data(), rolling_.data(), time_, dt);
+  }
+
+  // The contact laws of entries [0, count) of the batch. The pointers are restrict so that the
+  // vectoriser knows the constants are not written by the loop; target_clones compiles the loop for
+  // AVX-512 and AVX2 as well and picks the widest the CPU runs, at load time. The kernel is built with
+  // -ffp-contract=off, so the wider clones give bit for bit the same numbers as the default one.
+  [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] static void batch_laws(
+      Batch* __restrict batch, const typename Normal::Params* __restrict normal,
+      const typename Tangential::Params* __restrict tangential, const typename Adhesion::Params* __restrict adhesion,
+      const typename Rolling::Params* __restrict rolling, double time, double dt) {
+    Batch& B = *batch;
+    const int m = B.count;
+    for (int c = 0; c < m; ++c) {
+      const int p = B.pair[c];
+      const PairConstants k{normal[p], tangential[p], adhesion[p], rolling[p]};
+      const double dist = std::sqrt(B.dist2[c]);
+      const PlainVec3 nrm = PlainVec3(B.dx[c], B.dy[c], B.dz[c]) * (1.0 / dist);
+      const double r_i = B.r_i[c], r_j = B.r_j[c];
+      const double r_sum = r_i + r_j;
+      const double overlap = r_sum - dist;
+      const double r_ci = r_i - 0.5 * overlap, r_cj = r_j - 0.5 * overlap;
+      const PlainVec3 w_i(B.wix[c], B.wiy[c], B.wiz[c]), w_j(B.wjx[c], B.wjy[c], B.wjz[c]);
+      const PlainVec3 spin = r_ci * w_i + r_cj * w_j;
+      const PlainVec3 v_rel = PlainVec3(B.dvx[c], B.dvy[c], B.dvz[c]) - spin.cross(nrm);
+      const double m_eff = 1.0 / B.inv_m[c];
+      double h[kSlots];
+      for (int q = 0; q < kSlots; ++q) h[q] = B.history[q][c];
+      const Outcome o = contact(k, time, overlap, nrm, r_i, r_j, r_ci, r_cj, r_i * r_j / r_sum, m_eff, B.inv_I[c],
+                                v_rel, w_i - w_j, dt, h);
+      for (int q = 0; q < kSlots; ++q) B.history[q][c] = h[q];
+      B.fx[c] = o.force.x(), B.fy[c] = o.force.y(), B.fz[c] = o.force.z();
+      B.tix[c] = o.torque_i.x(), B.tiy[c] = o.torque_i.y(), B.tiz[c] = o.torque_i.z();
+      B.tjx[c] = o.torque_j.x(), B.tjy[c] = o.torque_j.y(), B.tjz[c] = o.torque_j.z();
+      B.fn[c] = o.normal_force;
+      B.overlap[c] = overlap;
+      B.fraction[c] = overlap / std::min(r_i, r_j);
+      if constexpr (Adhesion::kBond) B.broke[c] = o.broke ? 1 : 0;
+    }
+  }
+
+  // The batch's contacts back into the pair list (touching flag, normal force, overlap, history).
+  static void store_contacts(PairList& L, const Batch& B) {
+    for (int c = 0; c < B.count; ++c) {
+      const int k = B.slot[c];
+      L.touching[k] = 1;
+      L.normal_force[k] = B.fn[c];
+      L.overlap[k] = B.overlap[c];
+      for (int q = 0; q < kStride; ++q) L.history[size_t(k) * kStride + q] = B.history[q][c];
+    }
+  }
+
+  // The touching pairs of rows row_of(0), ..., row_of(n_rows - 1) (ascending particles) whose partner
+  // j keep(i, j) accepts, a batch at a time: their laws run and `take(B)` adds the batch's results up.
+  template <class RowOf, class Keep, class Take>
+  void run_batches(const ParticleStore& P, PairList& L, int n_rows, RowOf row_of, Keep keep, double dt, Batch& B,
+                   Take take) const {
+    auto flush = [&] {
+      fill_batch(P, L, B);
+      batch_laws(B, dt);
+      store_contacts(L, B);
+      take(B);
+      B.count = 0;
+    };
+    B.count = 0;
+    for (int r = 0; r < n_rows; ++r) {
+      const int i = row_of(r);
+      const RowParticle a = row_particle(P, i, n_materials_);
+      for (int k = L.offsets[i]; k < L.offsets[i + 1]; ++k) {
+        const int j = L.neighbor[k];
+        if (!keep(i, j)) continue;
+        gather(P, L, a, i, k, j, dt, B);
+        if (B.count == kBatch) flush();
+      }
+    }
+    if (B.count > 0) flush();
   }
 
   // Rows [begin, end) of the pair list: forces on the rows' particles and on later ones inside the
   // range go straight into P; those on particles past `end` (a later thread's) are queued in `foreign`.
+  // A row particle's own contacts are summed first and added once at the end of its row, and the pairs
+  // are taken in list order, so the sums are the same whatever the batch boundaries.
   void pairs_range(ParticleStore& P, PairList& L, int begin, int end, int fast, double dt,
-                   std::vector<Foreign>& foreign, double& worst_t, std::int64_t& broken_t) const {
-    for (int i = begin; i < end; ++i) {
-      const RowParticle a = row_particle(P, i, n_materials_);
-      const bool row_fast = P.material[i] == fast;
-      Vec3 f_i = Vec3::Zero(), t_i = Vec3::Zero();
-      for (int k = L.offsets[i]; k < L.offsets[i + 1]; ++k) {
-        const int j = L.neighbor[k];
-        if (row_fast && P.material[j] == fast) continue;
-        Outcome o;
-        double fraction;
-        if (!pair_outcome(P, L, a, k, j, dt, o, fraction)) continue;
-        if constexpr (Adhesion::kBond) broken_t += o.broke ? 1 : 0;
-        worst_t = std::max(worst_t, fraction);
-        f_i += o.force;
-        t_i += o.torque_i;
+                   std::vector<Foreign>& foreign, double& worst_t, std::int64_t& broken_t, Batch& B) const {
+    int row = -1;  // the row whose own sum is open
+    Vec3 f_row = Vec3::Zero(), t_row = Vec3::Zero();
+    auto close_row = [&](int next) {
+      if (row >= 0) {
+        P.force.col(row) += f_row;
+        P.torque.col(row) += t_row;
+      }
+      row = next;
+      f_row.setZero();
+      t_row.setZero();
+    };
+    auto take = [&](const Batch& b) {
+      for (int c = 0; c < b.count; ++c) {
+        const int i = b.row[c], j = b.other[c];
+        if (i != row) close_row(i);
+        if constexpr (Adhesion::kBond) broken_t += b.broke[c];
+        worst_t = std::max(worst_t, b.fraction[c]);
+        const Vec3 f = b.force(c).eigen(), t_j = b.torque_j(c).eigen();
+        f_row += f;
+        t_row += b.torque_i(c).eigen();
         if (j < end) {
-          P.force.col(j) -= o.force;
-          P.torque.col(j) += o.torque_j;
+          P.force.col(j) -= f;
+          P.torque.col(j) += t_j;
         } else {
-          foreign.push_back({j, -o.force, o.torque_j});
+          foreign.push_back({j, -f, t_j});
         }
       }
-      P.force.col(i) += f_i;
-      P.torque.col(i) += t_i;
-    }
+    };
+    // Multi-rate: pairs of two substep-material particles belong to compute_fast().
+    auto keep = [&](int i, int j) { return !(P.material[i] == fast && P.material[j] == fast); };
+    run_batches(P, L, end - begin, [begin](int r) { return begin + r; }, keep, dt, B, take);
+    close_row(-1);
   }
 
   void compute_pairs(System& s, double& worst_out) {
@@ -225,7 +374,6 @@ class ContactLoop final : public ForceEngine {
     PairList& L = s.pairs;
     const int n = P.size();
     const double dt = s.settings.time_step;
-    // Multi-rate: pairs of two substep-material particles belong to compute_fast().
     const int fast = s.settings.substeps > 1 ? s.settings.substep_material : -1;
     const int threads = threads_for(n);
     if (threads == 1) {
@@ -234,12 +382,14 @@ class ContactLoop final : public ForceEngine {
       std::int64_t broken_t = 0;
       foreign_.resize(1);
       foreign_[0].clear();
-      pairs_range(P, L, 0, n, fast, dt, foreign_[0], worst_t, broken_t);
+      batches_.resize(1);
+      pairs_range(P, L, 0, n, fast, dt, foreign_[0], worst_t, broken_t, batches_[0]);
       s.broken_bonds += broken_t;
       worst_out = std::max(worst_out, worst_t);
       return;
     }
     foreign_.resize(threads);
+    batches_.resize(threads);
     std::vector<double> worst(threads, 0.0);
     std::vector<std::int64_t> broken(threads, 0);
 #pragma omp parallel num_threads(threads)
@@ -250,7 +400,7 @@ class ContactLoop final : public ForceEngine {
       foreign.clear();
       double worst_t = 0.0;
       std::int64_t broken_t = 0;
-      pairs_range(P, L, begin, end, fast, dt, foreign, worst_t, broken_t);
+      pairs_range(P, L, begin, end, fast, dt, foreign, worst_t, broken_t, batches_[t]);
       worst[t] = worst_t;
       broken[t] = broken_t;
     }
@@ -277,22 +427,21 @@ class ContactLoop final : public ForceEngine {
       torque.col(i).setZero();
     }
     double worst = 0.0;
-    for (int i : fast) {
-      const RowParticle a = row_particle(P, i, n_materials_);
-      for (int k = L.offsets[i]; k < L.offsets[i + 1]; ++k) {
-        const int j = L.neighbor[k];
-        if (P.material[j] != material) continue;
-        Outcome o;
-        double fraction;
-        if (!pair_outcome(P, L, a, k, j, dt, o, fraction)) continue;
-        if constexpr (Adhesion::kBond) s.broken_bonds += o.broke ? 1 : 0;
-        worst = std::max(worst, fraction);
-        force.col(i) += o.force;
-        torque.col(i) += o.torque_i;
-        force.col(j) -= o.force;
-        torque.col(j) += o.torque_j;
+    batches_.resize(std::max<size_t>(batches_.size(), 1));
+    auto take = [&](const Batch& b) {
+      for (int c = 0; c < b.count; ++c) {
+        const int i = b.row[c], j = b.other[c];
+        if constexpr (Adhesion::kBond) s.broken_bonds += b.broke[c];
+        worst = std::max(worst, b.fraction[c]);
+        const Vec3 f = b.force(c).eigen();
+        force.col(i) += f;
+        torque.col(i) += b.torque_i(c).eigen();
+        force.col(j) -= f;
+        torque.col(j) += b.torque_j(c).eigen();
       }
-    }
+    };
+    auto keep = [&](int, int j) { return P.material[j] == material; };
+    run_batches(P, L, int(fast.size()), [&](int r) { return fast[r]; }, keep, dt, batches_[0], take);
     return worst;
   }
 
@@ -351,12 +500,13 @@ class ContactLoop final : public ForceEngine {
       // A wall is a body of the particle's radius for the linear series rule, and of infinite
       // radius for Hertz (R* = r_i); see the sub-model headers.
       // Walls are never bonded: they take the contact law directly.
-      const Outcome o =
-          contact_law(pair, overlap, overlap, nrm, r_i, r_i, r_c, r_c, r_i, m_eff, P.inv_inertia[i], v_rel, w_i - w_wall, dt, h);
-      P.force.col(i) += o.force;
-      P.torque.col(i) += o.torque_i;
-      w.f_wall -= o.force;
-      w.t_wall += (contact_point - ws.pose.centre).cross(-o.force);
+      const Outcome o = contact_law(constants(pair), overlap, overlap, PlainVec3(nrm), r_i, r_i, r_c, r_c, r_i, m_eff,
+                                    P.inv_inertia[i], PlainVec3(v_rel), PlainVec3(w_i - w_wall), dt, h);
+      const Vec3 force = o.force.eigen();
+      P.force.col(i) += force;
+      P.torque.col(i) += o.torque_i.eigen();
+      w.f_wall -= force;
+      w.t_wall += (contact_point - ws.pose.centre).cross(-force);
       new_feature[live] = cp.feature;
       new_normal[live] = nrm;
       new_fn[live] = o.normal_force;
@@ -421,6 +571,7 @@ class ContactLoop final : public ForceEngine {
   std::vector<typename Adhesion::Params> adhesion_;
   std::vector<typename Rolling::Params> rolling_;
   std::vector<std::vector<Foreign>> foreign_;
+  std::vector<Batch> batches_;  // one per thread
   WallScratch wall_scratch_;  // the serial compute_wall's buffers
 };
 

@@ -265,7 +265,7 @@ TEST(MindlinDeresiewicz, MonotonicLoadingFollowsMindlinAndLoopsDissipate) {
   const int steps = 20000;
   const double dt = 1e-6, v = slip / (steps * dt);
   auto push = [&](double velocity) {
-    const contact::TangentialInput in{Vec3(velocity, 0, 0), Vec3::UnitZ(), 1e-6, 1e-3, 1e-3, N, 0.0, a, dt};
+    const contact::TangentialInput in{{velocity, 0, 0}, {0, 0, 1}, 1e-6, 1e-3, 1e-3, N, 0.0, a, dt};
     return -MindlinDeresiewicz::force(p, in, h).x();  // force opposes the displacement
   };
   double d = 0.0, worst = 0.0;
@@ -299,7 +299,7 @@ TEST(MindlinDeresiewicz, UnloadingStartsStifferThanLoadingEnded) {
   const double N = 10.0, a = 1e-4, dt = 1e-6, v = 1e-3;
   double h[MindlinDeresiewicz::kHistory] = {};
   auto push = [&](double velocity) {
-    const contact::TangentialInput in{Vec3(velocity, 0, 0), Vec3::UnitZ(), 1e-6, 1e-3, 1e-3, N, 0.0, a, dt};
+    const contact::TangentialInput in{{velocity, 0, 0}, {0, 0, 1}, 1e-6, 1e-3, 1e-3, N, 0.0, a, dt};
     return -MindlinDeresiewicz::force(p, in, h).x();
   };
   double before = 0.0, t = 0.0;

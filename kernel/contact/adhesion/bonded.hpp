@@ -72,7 +72,7 @@ struct Bonded {
   }
 
   struct Outcome {
-    Vec3 force, torque_i, torque_j;
+    PlainVec3 force, torque_i, torque_j;
     double normal_force;
     bool broke;
   };
@@ -85,20 +85,20 @@ struct Bonded {
       h[0] = 1.0;
     }
   }
-  DEMCAL_FORCE_INLINE static Outcome bond(const Params& p, double* h, const Vec3& n, double r_i, double r_j,
-                                          double r_ci, double r_cj, const Vec3& v_rel, const Vec3& w_rel, double dt) {
+  DEMCAL_FORCE_INLINE static Outcome bond(const Params& p, double* h, const PlainVec3& n, double r_i, double r_j,
+                                          double r_ci, double r_cj, const PlainVec3& v_rel, const PlainVec3& w_rel,
+                                          double dt) {
     const Section sec = section(p, r_i, r_j);
     const double r_b = sec.r_b, area = sec.area, bending = sec.bending, polar = sec.polar;
-    Eigen::Map<Vec3> f_t_stored(h + 3), m_t_stored(h + 7);
-    Vec3 f_t = f_t_stored, m_t = m_t_stored;
+    PlainVec3 f_t = PlainVec3::load(h + 3), m_t = PlainVec3::load(h + 7);
     double& f_n = h[2];
     double& m_n = h[6];
     rotate_onto_plane(f_t, n);
     rotate_onto_plane(m_t, n);
     const double v_n = v_rel.dot(n);
-    const Vec3 v_t = v_rel - v_n * n;
+    const PlainVec3 v_t = v_rel - v_n * n;
     const double w_n = w_rel.dot(n);
-    const Vec3 w_t = w_rel - w_n * n;
+    const PlainVec3 w_t = w_rel - w_n * n;
     f_n -= v_n * p.normal_stiffness * area * dt;
     f_t -= v_t * p.shear_stiffness * area * dt;
     m_n -= w_n * p.shear_stiffness * polar * dt;
@@ -108,11 +108,11 @@ struct Bonded {
     if (tension > p.normal_strength || shear > p.shear_strength) {
       h[0] = 0.0;
       h[1] = 1.0;  // broken for good
-      return {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0, true};
+      return {PlainVec3::Zero(), PlainVec3::Zero(), PlainVec3::Zero(), 0.0, true};
     }
-    f_t_stored = f_t;
-    m_t_stored = m_t;
-    const Vec3 twist_bend = m_n * n + m_t;
+    f_t.store(h + 3);
+    m_t.store(h + 7);
+    const PlainVec3 twist_bend = m_n * n + m_t;
     return {f_n * n + f_t, -r_ci * n.cross(f_t) + twist_bend, -r_cj * n.cross(f_t) - twist_bend, f_n, false};
   }
 };

@@ -21,13 +21,13 @@ struct ConstantTorque {
     double rolling_friction;  // mu_r [-]
   };
   static Params resolve(const PairProperties& p) { return {p.interaction.rolling_friction}; }
-  DEMCAL_FORCE_INLINE static Vec3 torque(const Params& p, const RollingInput& in, double*) {
-    const Vec3 w_r = in.w_rel - in.w_rel.dot(in.n) * in.n;
+  DEMCAL_FORCE_INLINE static PlainVec3 torque(const Params& p, const RollingInput& in, double*) {
+    const PlainVec3 w_r = in.w_rel - in.w_rel.dot(in.n) * in.n;
     const double w = w_r.norm();
-    if (w == 0.0) return Vec3::Zero();
     const double limit = in.inertia_eff * w / in.dt;
     const double m = std::min(p.rolling_friction * in.r_eff * in.normal_force, limit);
-    return (-m / w) * w_r;  // w > 0 here
+    const double scale = w > 0.0 ? -m / w : 0.0;
+    return scale * w_r;
   }
 };
 

@@ -29,24 +29,19 @@ struct Epsd {
   static Params resolve(const PairProperties& p) {
     return {p.interaction.rolling_friction, p.interaction.rolling_stiffness_factor, p.interaction.rolling_damping_ratio};
   }
-  DEMCAL_FORCE_INLINE static Vec3 torque(const Params& p, const RollingInput& in, double* history) {
-    Eigen::Map<Vec3> stored(history);
-    const Vec3 w_r = in.w_rel - in.w_rel.dot(in.n) * in.n;
+  DEMCAL_FORCE_INLINE static PlainVec3 torque(const Params& p, const RollingInput& in, double* history) {
+    const PlainVec3 w_r = in.w_rel - in.w_rel.dot(in.n) * in.n;
     const double k_theta = p.stiffness_factor * in.tangential_stiffness * in.r_i * in.r_j;
-    Vec3 m = stored;
+    PlainVec3 m = PlainVec3::load(history);
     rotate_onto_plane(m, in.n);
     m -= k_theta * in.dt * w_r;
     const double limit = p.epsilon * 0.5 * (in.r_i + in.r_j) * in.normal_force;
     const double m2 = m.squaredNorm();
-    Vec3 out;
-    if (m2 > limit * limit) {
-      m *= limit / std::sqrt(m2);  // plastic: full mobilisation, no damping
-      out = m;
-    } else {
-      out = m - 2.0 * p.damping_ratio * std::sqrt(in.inertia_eff * k_theta) * w_r;
-    }
-    stored = m;
-    return out;
+    const bool plastic = m2 > limit * limit;  // full mobilisation, no damping
+    const PlainVec3 elastic = m - 2.0 * p.damping_ratio * std::sqrt(in.inertia_eff * k_theta) * w_r;
+    m = select(plastic, m * (limit / std::sqrt(m2)), m);
+    m.store(history);
+    return select(plastic, m, elastic);
   }
 };
 

@@ -14,7 +14,7 @@ struct None {
   static constexpr bool kNeedsTangentialStiffness = false;
   struct Params {};
   static Params resolve(const PairProperties&) { return {}; }
-  DEMCAL_FORCE_INLINE static Vec3 torque(const Params&, const RollingInput&, double*) { return Vec3::Zero(); }
+  DEMCAL_FORCE_INLINE static PlainVec3 torque(const Params&, const RollingInput&, double*) { return PlainVec3::Zero(); }
 };
 
 }  // namespace demcal::contact::rolling

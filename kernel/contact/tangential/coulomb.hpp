@@ -25,11 +25,10 @@ struct Coulomb {
   DEMCAL_FORCE_INLINE static double stiffness(const Params& p, const TangentialInput& in) {
     return p.stiffness_ratio * in.normal_stiffness;
   }
-  DEMCAL_FORCE_INLINE static Vec3 force(const Params& p, const TangentialInput& in, double*) {
+  DEMCAL_FORCE_INLINE static PlainVec3 force(const Params& p, const TangentialInput& in, double*) {
     const double slip = in.v_t.norm();
-    if (slip == 0.0) return Vec3::Zero();
     const double f = std::min(p.friction * in.normal_force, (2.0 / 7.0) * in.m_eff * slip / in.dt);
-    return (-f / slip) * in.v_t;
+    return (slip > 0.0 ? -f / slip : 0.0) * in.v_t;  // no slip: no force
   }
 };
 

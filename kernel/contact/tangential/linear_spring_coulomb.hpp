@@ -25,15 +25,15 @@ struct LinearSpringCoulomb {
   DEMCAL_FORCE_INLINE static double stiffness(const Params& p, const TangentialInput& in) {
     return p.stiffness_ratio * in.normal_stiffness;
   }
-  DEMCAL_FORCE_INLINE static Vec3 force(const Params& p, const TangentialInput& in, double* history) {
-    Eigen::Map<Vec3> stored(history);
-    Vec3 f = stored;
+  DEMCAL_FORCE_INLINE static PlainVec3 force(const Params& p, const TangentialInput& in, double* history) {
+    PlainVec3 f = PlainVec3::load(history);
     rotate_onto_plane(f, in.n);
     f -= p.stiffness_ratio * in.normal_stiffness * in.dt * in.v_t;
     const double cap = p.friction * in.normal_force;
     const double f2 = f.squaredNorm();
-    if (f2 > cap * cap) f *= cap / std::sqrt(f2);
-    stored = f;
+    const bool slides = f2 > cap * cap;
+    f = select(slides, f * (cap / std::sqrt(f2)), f);
+    f.store(history);
     return f;
   }
 };

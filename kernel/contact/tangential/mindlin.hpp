@@ -29,25 +29,20 @@ struct Mindlin {
   DEMCAL_FORCE_INLINE static double stiffness(const Params& p, const TangentialInput& in) {
     return 8.0 * p.g_star * in.contact_radius;
   }
-  DEMCAL_FORCE_INLINE static Vec3 force(const Params& p, const TangentialInput& in, double* history) {
-    Eigen::Map<Vec3> xi(history);
-    Vec3 x = xi;
+  DEMCAL_FORCE_INLINE static PlainVec3 force(const Params& p, const TangentialInput& in, double* history) {
+    PlainVec3 x = PlainVec3::load(history);
     rotate_onto_plane(x, in.n);
     x += in.v_t * in.dt;
     const double k_t = 8.0 * p.g_star * in.contact_radius;
-    const Vec3 damping = -p.damping_coefficient * std::sqrt(in.m_eff * k_t) * in.v_t;
-    Vec3 f = -k_t * x + damping;
+    const PlainVec3 damping = -p.damping_coefficient * std::sqrt(in.m_eff * k_t) * in.v_t;
+    const PlainVec3 f = -k_t * x + damping;
     const double cap = p.friction * in.normal_force;
     const double f2 = f.squaredNorm();
-    if (f2 > cap * cap) {
-      f *= cap / std::sqrt(f2);
-      // Component by component: as one Eigen expression GCC emits an out-of-line call per sliding
-      // contact (same arithmetic either way).
-      if (k_t > 0.0) x = Vec3((damping.x() - f.x()) / k_t, (damping.y() - f.y()) / k_t, (damping.z() - f.z()) / k_t);
-      else x.setZero();
-    }
-    xi = x;
-    return f;
+    const bool slides = f2 > cap * cap;
+    const PlainVec3 capped = f * (slides ? cap / std::sqrt(f2) : 1.0);
+    const PlainVec3 reset = select(k_t > 0.0, (damping - capped) / k_t, PlainVec3::Zero());
+    select(slides, reset, x).store(history);
+    return select(slides, capped, f);
   }
 };
 

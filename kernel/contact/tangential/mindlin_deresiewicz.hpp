@@ -42,15 +42,14 @@ struct MindlinDeresiewicz {
   DEMCAL_FORCE_INLINE static double stiffness(const Params& p, const TangentialInput& in) {
     return 8.0 * p.g_star * in.contact_radius;  // the no-slip (theta = 1) value, for rolling models
   }
-  DEMCAL_FORCE_INLINE static Vec3 force(const Params& p, const TangentialInput& in, double* h) {
-    Eigen::Map<Vec3> stored(h), axis(h + 3);
+  DEMCAL_FORCE_INLINE static PlainVec3 force(const Params& p, const TangentialInput& in, double* h) {
     double& turn = h[6];
     double& peak = h[7];
     double& state_d = h[8];
-    Vec3 f = stored, u = axis;
+    PlainVec3 f = PlainVec3::load(h), u = PlainVec3::load(h + 3);
     rotate_onto_plane(f, in.n);
     rotate_onto_plane(u, in.n);
-    const Vec3 d = in.v_t * in.dt;  // relative tangential displacement of i against j this step
+    const PlainVec3 d = in.v_t * in.dt;  // relative tangential displacement of i against j this step
     const double mu_n = p.friction * in.normal_force;
     if (u.squaredNorm() == 0.0) {
       const double dn = d.norm();
@@ -81,8 +80,8 @@ struct MindlinDeresiewicz {
     const double f2 = f.squaredNorm();
     if (f2 > mu_n * mu_n) f *= mu_n / std::sqrt(f2);
     if (state == kLoading) peak = std::max(peak, f.dot(u));
-    stored = f;
-    axis = u;
+    f.store(h);
+    u.store(h + 3);
     state_d = state;
     return f;
   }
