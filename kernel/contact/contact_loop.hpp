@@ -331,30 +331,20 @@ class ContactLoop final : public ForceEngine {
 
   // Rows [begin, end) of the pair list: forces on the rows' particles and on later ones inside the
   // range go straight into P; those on particles past `end` (a later thread's) are queued in `foreign`.
-  // A row particle's own contacts are summed first and added once at the end of its row, and the pairs
-  // are taken in list order, so the sums are the same whatever the batch boundaries.
+  // Contacts are added one by one in pair-list order, so the sums do not depend on the batch
+  // boundaries. (Summing a row's own contacts first and adding them once, as the loop did before
+  // batches, costs a branch per contact that a dense bed cannot predict: 1.55 against 1.9 times the
+  // old pair loop's speed, measured.)
   void pairs_range(ParticleStore& P, PairList& L, int begin, int end, int fast, double dt,
                    std::vector<Foreign>& foreign, double& worst_t, std::int64_t& broken_t, Batch& B) const {
-    int row = -1;  // the row whose own sum is open
-    Vec3 f_row = Vec3::Zero(), t_row = Vec3::Zero();
-    auto close_row = [&](int next) {
-      if (row >= 0) {
-        P.force.col(row) += f_row;
-        P.torque.col(row) += t_row;
-      }
-      row = next;
-      f_row.setZero();
-      t_row.setZero();
-    };
     auto take = [&](const Batch& b) {
       for (int c = 0; c < b.count; ++c) {
         const int i = b.row[c], j = b.other[c];
-        if (i != row) close_row(i);
         if constexpr (Adhesion::kBond) broken_t += b.broke[c];
         worst_t = std::max(worst_t, b.fraction[c]);
         const Vec3 f = b.force(c).eigen(), t_j = b.torque_j(c).eigen();
-        f_row += f;
-        t_row += b.torque_i(c).eigen();
+        P.force.col(i) += f;
+        P.torque.col(i) += b.torque_i(c).eigen();
         if (j < end) {
           P.force.col(j) -= f;
           P.torque.col(j) += t_j;
@@ -366,7 +356,6 @@ class ContactLoop final : public ForceEngine {
     // Multi-rate: pairs of two substep-material particles belong to compute_fast().
     auto keep = [&](int i, int j) { return !(P.material[i] == fast && P.material[j] == fast); };
     run_batches(P, L, end - begin, [begin](int r) { return begin + r; }, keep, dt, B, take);
-    close_row(-1);
   }
 
   void compute_pairs(System& s, double& worst_out) {
