@@ -221,6 +221,13 @@ class ContactLoop final : public ForceEngine {
     B.slot[c] = k, B.row[c] = i, B.other[c] = j;
     B.dx[c] = d.x(), B.dy[c] = d.y(), B.dz[c] = d.z(), B.dist2[c] = dist2;
     B.count = c + (apart ? 0 : 1);
+    // What fill_batch will read of j and the take step will add to, fetched now: by then (up to a
+    // batch later) the lines are in cache. In a bed of 200k spheres these are cache misses otherwise
+    // (the partners of a row come from nine cell rows spread over the particle arrays).
+    __builtin_prefetch(P.velocity.col(j).data());
+    __builtin_prefetch(P.angular_velocity.col(j).data());
+    __builtin_prefetch(P.force.col(j).data(), 1);
+    __builtin_prefetch(P.torque.col(j).data(), 1);
   }
 
   // The rest of the batch's inputs, read by particle index: only for pairs that touch, and in a loop
