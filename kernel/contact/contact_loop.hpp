@@ -452,7 +452,13 @@ class ContactLoop final : public ForceEngine {
 
   // Candidate c of a wall: its contacts' forces on the particle (into P) and on the wall (into w), and
   // the candidate's history slots rewritten for the contacts that are live now.
-  void wall_candidate(ParticleStore& P, WallState& ws, int c, bool is_mesh, double dt, WallScratch& w) const {
+  // A plane wall where it is this step, in world coordinates: worked out once per step, not per sphere.
+  struct PlaneNow {
+    Vec3 point, normal;
+  };
+
+  void wall_candidate(ParticleStore& P, WallState& ws, int c, bool is_mesh, const PlaneNow* plane, double dt,
+                      WallScratch& w) const {
     WallCandidates& C = ws.candidates;
     const Wall& wall = ws.wall;
     double new_history[kMaxMeshContacts * (kStride > 0 ? kStride : 1)];
@@ -465,7 +471,14 @@ class ContactLoop final : public ForceEngine {
     w.points.clear();
     const int* tris = is_mesh ? C.triangles.data() + C.tri_offset[c] : nullptr;
     const int n_tris = is_mesh ? C.tri_offset[c + 1] - C.tri_offset[c] : 0;
-    wall_contacts(wall, ws.pose, x_i, r_i, tris, n_tris, w.scratch, w.points);
+    if (plane) {
+      // As wall_contacts() for a plane (the sphere touches while its centre is within one radius of
+      // either side), without mapping every sphere into the wall's body frame and back.
+      const double distance = (x_i - plane->point).dot(plane->normal);
+      if (distance < r_i && distance > -r_i) w.points.push_back({0, x_i - distance * plane->normal, plane->normal, distance});
+    } else {
+      wall_contacts(wall, ws.pose, x_i, r_i, tris, n_tris, w.scratch, w.points);
+    }
     const int slots = C.slots;
     const int base = c * slots;
     const int live_before = C.active[c];
@@ -526,6 +539,10 @@ class ContactLoop final : public ForceEngine {
     const double dt = s.settings.time_step;
     const int threads = threads_for(candidates);
     const bool is_mesh = ws.wall.kind == WallKind::Mesh;
+    const Wall& wall = ws.wall;
+    const PlaneNow plane_now{ws.pose.centre + ws.pose.rotation * (wall.point - wall.motion.pivot),
+                             ws.pose.rotation * wall.normal};
+    const PlaneNow* plane = wall.kind == WallKind::Plane ? &plane_now : nullptr;
     ws.force.setZero();
     ws.torque.setZero();
     if (threads == 1) {
@@ -534,7 +551,7 @@ class ContactLoop final : public ForceEngine {
       w.f_wall.setZero();
       w.t_wall.setZero();
       w.worst = 0.0;
-      for (int c = 0; c < candidates; ++c) wall_candidate(P, ws, c, is_mesh, dt, w);
+      for (int c = 0; c < candidates; ++c) wall_candidate(P, ws, c, is_mesh, plane, dt, w);
       ws.force += w.f_wall;
       ws.torque += w.t_wall;
       worst_out = std::max(worst_out, w.worst);
@@ -547,7 +564,7 @@ class ContactLoop final : public ForceEngine {
       const int t = omp_get_thread_num();
       WallScratch w;
 #pragma omp for schedule(static)
-      for (int c = 0; c < candidates; ++c) wall_candidate(P, ws, c, is_mesh, dt, w);
+      for (int c = 0; c < candidates; ++c) wall_candidate(P, ws, c, is_mesh, plane, dt, w);
       force_t[t] = w.f_wall;
       torque_t[t] = w.t_wall;
       worst[t] = w.worst;
