@@ -258,45 +258,73 @@ class ContactLoop final : public ForceEngine {
   }
 
   void batch_laws(Batch& B, double dt) const {
-    batch_laws(&B, normal_.data(), tangential_.data(), adhesion_.data(), rolling_.data(), time_, dt);
+    if constexpr (kVectorLaws) {
+      vector_laws(&B, normal_.data(), tangential_.data(), adhesion_.data(), rolling_.data(), time_, dt);
+    } else {
+      for (int c = 0; c < B.count; ++c)
+        scalar_law(B, c, normal_.data(), tangential_.data(), adhesion_.data(), rolling_.data(), time_, dt);
+    }
+  }
+
+  // Whether this combination's laws run vectorised: every sub-model's law, unless it says otherwise
+  // (kVectorLaw = false: laws whose branches carry much work, such as a bond's, which in a vector loop
+  // would run both sides for every contact: the bonded bed ran at half speed that way).
+  template <class M>
+  static constexpr bool vector_law() {
+    if constexpr (requires { M::kVectorLaw; }) return M::kVectorLaw;
+    else return true;
+  }
+  static constexpr bool kVectorLaws =
+      vector_law<Normal>() && vector_law<Tangential>() && vector_law<Adhesion>() && vector_law<Rolling>();
+
+  // The contact law of batch entry c.
+  DEMCAL_FORCE_INLINE static void entry_law(Batch& B, int c, const typename Normal::Params* normal,
+                                            const typename Tangential::Params* tangential,
+                                            const typename Adhesion::Params* adhesion,
+                                            const typename Rolling::Params* rolling, double time, double dt) {
+    const int p = B.pair[c];
+    const PairConstants k{normal[p], tangential[p], adhesion[p], rolling[p]};
+    const double dist = std::sqrt(B.dist2[c]);
+    const PlainVec3 nrm = PlainVec3(B.dx[c], B.dy[c], B.dz[c]) * (1.0 / dist);
+    const double r_i = B.r_i[c], r_j = B.r_j[c];
+    const double r_sum = r_i + r_j;
+    const double overlap = r_sum - dist;
+    const double r_ci = r_i - 0.5 * overlap, r_cj = r_j - 0.5 * overlap;
+    const PlainVec3 w_i(B.wix[c], B.wiy[c], B.wiz[c]), w_j(B.wjx[c], B.wjy[c], B.wjz[c]);
+    const PlainVec3 spin = r_ci * w_i + r_cj * w_j;
+    const PlainVec3 v_rel = PlainVec3(B.dvx[c], B.dvy[c], B.dvz[c]) - spin.cross(nrm);
+    const double m_eff = 1.0 / B.inv_m[c];
+    double h[kSlots];
+    for (int q = 0; q < kSlots; ++q) h[q] = B.history[q][c];
+    const Outcome o = contact(k, time, overlap, nrm, r_i, r_j, r_ci, r_cj, r_i * r_j / r_sum, m_eff, B.inv_I[c],
+                              v_rel, w_i - w_j, dt, h);
+    for (int q = 0; q < kSlots; ++q) B.history[q][c] = h[q];
+    B.fx[c] = o.force.x(), B.fy[c] = o.force.y(), B.fz[c] = o.force.z();
+    B.tix[c] = o.torque_i.x(), B.tiy[c] = o.torque_i.y(), B.tiz[c] = o.torque_i.z();
+    B.tjx[c] = o.torque_j.x(), B.tjy[c] = o.torque_j.y(), B.tjz[c] = o.torque_j.z();
+    B.fn[c] = o.normal_force;
+    B.overlap[c] = overlap;
+    B.fraction[c] = overlap / std::min(r_i, r_j);
+    if constexpr (Adhesion::kBond) B.broke[c] = o.broke ? 1 : 0;
   }
 
   // The contact laws of entries [0, count) of the batch. The pointers are restrict so that the
   // vectoriser knows the constants are not written by the loop; target_clones compiles the loop for
   // AVX-512 and AVX2 as well and picks the widest the CPU runs, at load time. The kernel is built with
   // -ffp-contract=off, so the wider clones give bit for bit the same numbers as the default one.
-  [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] static void batch_laws(
+  [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] static void vector_laws(
       Batch* __restrict batch, const typename Normal::Params* __restrict normal,
       const typename Tangential::Params* __restrict tangential, const typename Adhesion::Params* __restrict adhesion,
       const typename Rolling::Params* __restrict rolling, double time, double dt) {
-    Batch& B = *batch;
-    const int m = B.count;
-    for (int c = 0; c < m; ++c) {
-      const int p = B.pair[c];
-      const PairConstants k{normal[p], tangential[p], adhesion[p], rolling[p]};
-      const double dist = std::sqrt(B.dist2[c]);
-      const PlainVec3 nrm = PlainVec3(B.dx[c], B.dy[c], B.dz[c]) * (1.0 / dist);
-      const double r_i = B.r_i[c], r_j = B.r_j[c];
-      const double r_sum = r_i + r_j;
-      const double overlap = r_sum - dist;
-      const double r_ci = r_i - 0.5 * overlap, r_cj = r_j - 0.5 * overlap;
-      const PlainVec3 w_i(B.wix[c], B.wiy[c], B.wiz[c]), w_j(B.wjx[c], B.wjy[c], B.wjz[c]);
-      const PlainVec3 spin = r_ci * w_i + r_cj * w_j;
-      const PlainVec3 v_rel = PlainVec3(B.dvx[c], B.dvy[c], B.dvz[c]) - spin.cross(nrm);
-      const double m_eff = 1.0 / B.inv_m[c];
-      double h[kSlots];
-      for (int q = 0; q < kSlots; ++q) h[q] = B.history[q][c];
-      const Outcome o = contact(k, time, overlap, nrm, r_i, r_j, r_ci, r_cj, r_i * r_j / r_sum, m_eff, B.inv_I[c],
-                                v_rel, w_i - w_j, dt, h);
-      for (int q = 0; q < kSlots; ++q) B.history[q][c] = h[q];
-      B.fx[c] = o.force.x(), B.fy[c] = o.force.y(), B.fz[c] = o.force.z();
-      B.tix[c] = o.torque_i.x(), B.tiy[c] = o.torque_i.y(), B.tiz[c] = o.torque_i.z();
-      B.tjx[c] = o.torque_j.x(), B.tjy[c] = o.torque_j.y(), B.tjz[c] = o.torque_j.z();
-      B.fn[c] = o.normal_force;
-      B.overlap[c] = overlap;
-      B.fraction[c] = overlap / std::min(r_i, r_j);
-      if constexpr (Adhesion::kBond) B.broke[c] = o.broke ? 1 : 0;
-    }
+    const int m = batch->count;
+    for (int c = 0; c < m; ++c) entry_law(*batch, c, normal, tangential, adhesion, rolling, time, dt);
+  }
+  // One entry per call, so that the compiler keeps the laws' branches as branches.
+  [[gnu::noinline]] static void scalar_law(Batch& B, int c, const typename Normal::Params* normal,
+                                           const typename Tangential::Params* tangential,
+                                           const typename Adhesion::Params* adhesion,
+                                           const typename Rolling::Params* rolling, double time, double dt) {
+    entry_law(B, c, normal, tangential, adhesion, rolling, time, dt);
   }
 
   // The batch's contacts back into the pair list (touching flag, normal force, overlap, history).

@@ -34,6 +34,8 @@ struct Bonded {
   static constexpr bool kActive = false;            // no extra normal force on unbonded contacts
   static constexpr bool kActsBeyondContact = true;  // a bond holds across a gap
   static constexpr bool kBond = true;
+  // Bond or contact law, formation, breakage: branches with much work on each side (ContactLoop).
+  static constexpr bool kVectorLaw = false;
   struct Params {
     double normal_stiffness;  // S_n [N/m^3]
     double shear_stiffness;   // S_t [N/m^3]

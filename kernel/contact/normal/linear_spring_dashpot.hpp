@@ -32,18 +32,22 @@ struct LinearSpringDashpot {
   static constexpr std::string_view kName = "linear_spring_dashpot";
   static constexpr int kHistory = 0;
   struct Params {
-    double normal_stiffness;  // [N/m]; <= 0: derived per contact from the moduli and radii
+    // [N/m]: the given normal stiffness, or for 2D discs (plane strain, k_i = E_i) the series
+    // stiffness of the moduli; <= 0: derived per contact from the moduli and radii.
+    double fixed_stiffness;
     double young_i, young_j;  // [Pa], for the derived stiffness
     double damping_ratio;     // zeta [-]
-    bool plane_strain;        // 2D discs: k_i = E_i
   };
   static Params resolve(const PairProperties& p) {
-    return {p.interaction.normal_stiffness.value_or(0.0), p.a.young, p.b.young,
-            p.interaction.damping_ratio.value_or(linear_damping_ratio(p.interaction.restitution)), p.dimension == 2};
+    const double given = p.interaction.normal_stiffness.value_or(0.0);
+    const double plane = p.a.young * p.b.young / (p.a.young + p.b.young);
+    return {given > 0.0 ? given : p.dimension == 2 ? plane : 0.0, p.a.young, p.b.young,
+            p.interaction.damping_ratio.value_or(linear_damping_ratio(p.interaction.restitution))};
   }
+  // A select, not a branch: the contact loop runs this law vectorised.
   DEMCAL_FORCE_INLINE static double stiffness(const Params& p, double r_i, double r_j) {
-    if (p.normal_stiffness > 0.0) return p.normal_stiffness;
-    return p.plane_strain ? p.young_i * p.young_j / (p.young_i + p.young_j) : series_stiffness(p.young_i, r_i, p.young_j, r_j);
+    const double derived = series_stiffness(p.young_i, r_i, p.young_j, r_j);
+    return p.fixed_stiffness > 0.0 ? p.fixed_stiffness : derived;
   }
   DEMCAL_FORCE_INLINE static NormalResult force(const Params& p, const NormalInput& in, double*) {
     const double k = stiffness(p, in.r_i, in.r_j);

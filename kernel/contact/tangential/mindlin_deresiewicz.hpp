@@ -24,6 +24,8 @@ namespace demcal::contact::tangential {
 struct MindlinDeresiewicz {
   static constexpr std::string_view kName = "mindlin_deresiewicz";
   static constexpr int kHistory = 9;
+  // Loading / unloading / reloading states with a cube root each: kept as branches (ContactLoop).
+  static constexpr bool kVectorLaw = false;
   enum State { kLoading = 0, kUnloading = 1, kReloading = 2 };
   struct Params {
     double g_star;    // [Pa]
