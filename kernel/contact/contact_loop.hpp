@@ -295,10 +295,10 @@ class ContactLoop final : public ForceEngine {
     const PlainVec3 v_rel = PlainVec3(B.dvx[c], B.dvy[c], B.dvz[c]) - spin.cross(nrm);
     const double m_eff = 1.0 / B.inv_m[c];
     double h[kSlots];
-    for (int q = 0; q < kSlots; ++q) h[q] = B.history[q][c];
+    for (int q = 0; q < kStride; ++q) h[q] = B.history[q][c];
     const Outcome o = contact(k, time, overlap, nrm, r_i, r_j, r_ci, r_cj, r_i * r_j / r_sum, m_eff, B.inv_I[c],
                               v_rel, w_i - w_j, dt, h);
-    for (int q = 0; q < kSlots; ++q) B.history[q][c] = h[q];
+    for (int q = 0; q < kStride; ++q) B.history[q][c] = h[q];
     B.fx[c] = o.force.x(), B.fy[c] = o.force.y(), B.fz[c] = o.force.z();
     B.tix[c] = o.torque_i.x(), B.tiy[c] = o.torque_i.y(), B.tiz[c] = o.torque_i.z();
     B.tjx[c] = o.torque_j.x(), B.tjy[c] = o.torque_j.y(), B.tjz[c] = o.torque_j.z();
@@ -470,52 +470,72 @@ class ContactLoop final : public ForceEngine {
   }
 
  private:
+  // Wall contacts go through batches as pairs do: wall_candidate() finds a candidate's contact points,
+  // carries their history over and appends the law's inputs to the batch; wall_laws() runs the contact
+  // law over the batch, vectorised like batch_laws(); take_wall_batch() adds the results up in
+  // candidate order (so the sums are those of one contact at a time).
+  struct WallBatch {
+    int count = 0;
+    alignas(64) int candidate[kBatch], slot[kBatch], particle[kBatch], pair[kBatch];
+    // Inputs: normal (wall towards sphere), overlap, radius, lever arm to the contact point, the
+    // sphere's mass (as m*), 1 / inertia, velocity of the sphere's contact point against the wall's,
+    // spin against the wall's, contact point, history.
+    alignas(64) double nx[kBatch], ny[kBatch], nz[kBatch], overlap[kBatch], r[kBatch], r_c[kBatch];
+    alignas(64) double m_eff[kBatch], inv_I[kBatch];
+    alignas(64) double vx[kBatch], vy[kBatch], vz[kBatch], wx[kBatch], wy[kBatch], wz[kBatch];
+    alignas(64) double px[kBatch], py[kBatch], pz[kBatch];
+    alignas(64) double history[kSlots][kBatch];
+    // Outputs: force and torque on the sphere, normal force; the history goes back into `history`.
+    alignas(64) double fx[kBatch], fy[kBatch], fz[kBatch], tx[kBatch], ty[kBatch], tz[kBatch], fn[kBatch];
+  };
+
   // A thread's working buffers and running sums over the candidates it handles in compute_wall.
   struct WallScratch {
     std::vector<WallContactPoint> points;
     std::vector<geometry::MeshContact> scratch;
+    WallBatch batch;
     Vec3 f_wall = Vec3::Zero(), t_wall = Vec3::Zero();
     double worst = 0.0;
   };
 
-  // Candidate c of a wall: its contacts' forces on the particle (into P) and on the wall (into w), and
-  // the candidate's history slots rewritten for the contacts that are live now.
   // A plane wall where it is this step, in world coordinates: worked out once per step, not per sphere.
   struct PlaneNow {
     Vec3 point, normal;
   };
 
-  void wall_candidate(ParticleStore& P, WallState& ws, int c, bool is_mesh, const PlaneNow* plane, double dt,
+  // Candidate c of a wall: its contacts appended to the batch, with the history each carries over
+  // from the contacts of the last step; the candidate's features, normals and count of live slots
+  // rewritten (its history, normal force and overlap follow when the batch is added up).
+  void wall_candidate(const ParticleStore& P, WallState& ws, int c, bool is_mesh, const PlaneNow* plane,
                       WallScratch& w) const {
     WallCandidates& C = ws.candidates;
     const Wall& wall = ws.wall;
-    double new_history[kMaxMeshContacts * (kStride > 0 ? kStride : 1)];
     int new_feature[kMaxMeshContacts];
     Vec3 new_normal[kMaxMeshContacts];
-    double new_fn[kMaxMeshContacts], new_overlap[kMaxMeshContacts];
     const int i = C.particle[c];
     const Vec3 x_i = P.position.col(i);
     const double r_i = P.radius[i];
     w.points.clear();
-    const int* tris = is_mesh ? C.triangles.data() + C.tri_offset[c] : nullptr;
-    const int n_tris = is_mesh ? C.tri_offset[c + 1] - C.tri_offset[c] : 0;
     if (plane) {
       // As wall_contacts() for a plane (the sphere touches while its centre is within one radius of
       // either side), without mapping every sphere into the wall's body frame and back.
       const double distance = (x_i - plane->point).dot(plane->normal);
       if (distance < r_i && distance > -r_i) w.points.push_back({0, x_i - distance * plane->normal, plane->normal, distance});
     } else {
+      const int* tris = is_mesh ? C.triangles.data() + C.tri_offset[c] : nullptr;
+      const int n_tris = is_mesh ? C.tri_offset[c + 1] - C.tri_offset[c] : 0;
       wall_contacts(wall, ws.pose, x_i, r_i, tris, n_tris, w.scratch, w.points);
     }
     const int slots = C.slots;
     const int base = c * slots;
     const int live_before = C.active[c];
+    const Vec3 w_wall = wall.motion.angular_speed * wall.motion.axis;
+    WallBatch& B = w.batch;
     int live = 0;
     for (const WallContactPoint& cp : w.points) {
       const double overlap = r_i - cp.distance;
       if (overlap <= 0.0 || live == slots) continue;
-      double* h = &new_history[live * kStride];
-      std::fill_n(h, kStride, 0.0);
+      const int e = B.count++;
       // History follows the same feature, or failing that a contact with nearly the same normal
       // (a sphere sliding from one triangle of a flat face onto the next keeps its friction spring).
       int match = -1;
@@ -524,41 +544,105 @@ class ContactLoop final : public ForceEngine {
       if (match < 0)
         for (int q = 0; q < live_before; ++q)
           if (C.normal[base + q].dot(cp.normal) > 0.99) match = q;
-      if (match >= 0) std::copy_n(&C.history[size_t(base + match) * kStride], kStride, h);
+      for (int q = 0; q < kStride; ++q)
+        B.history[q][e] = match >= 0 ? C.history[size_t(base + match) * kStride + q] : 0.0;
       const Vec3& nrm = cp.normal;
       const double r_c = r_i - 0.5 * overlap;
       const Vec3 contact_point = x_i - r_c * nrm;
       const Vec3 v_wall = wall.velocity_at(ws.pose, contact_point);
       const Vec3 w_i = P.angular_velocity.col(i);
       const Vec3 v_rel = P.velocity.col(i) - v_wall - (r_c * w_i).cross(nrm);
-      const Vec3 w_wall = wall.motion.angular_speed * wall.motion.axis;
-      const int pair = P.material[i] * n_materials_ + wall.material;
-      const double m_eff = P.inv_mass[i] > 0.0 ? 1.0 / P.inv_mass[i] : P.mass[i];
-      // A wall is a body of the particle's radius for the linear series rule, and of infinite
-      // radius for Hertz (R* = r_i); see the sub-model headers.
-      // Walls are never bonded: they take the contact law directly.
-      const Outcome o = contact_law(constants(pair), overlap, overlap, PlainVec3(nrm), r_i, r_i, r_c, r_c, r_i, m_eff,
-                                    P.inv_inertia[i], PlainVec3(v_rel), PlainVec3(w_i - w_wall), dt, h);
-      const Vec3 force = o.force.eigen();
-      P.force.col(i) += force;
-      P.torque.col(i) += o.torque_i.eigen();
-      w.f_wall -= force;
-      w.t_wall += (contact_point - ws.pose.centre).cross(-force);
+      const Vec3 w_rel = w_i - w_wall;
+      B.candidate[e] = c, B.slot[e] = live, B.particle[e] = i, B.pair[e] = P.material[i] * n_materials_ + wall.material;
+      B.nx[e] = nrm.x(), B.ny[e] = nrm.y(), B.nz[e] = nrm.z(), B.overlap[e] = overlap, B.r[e] = r_i, B.r_c[e] = r_c;
+      B.m_eff[e] = P.inv_mass[i] > 0.0 ? 1.0 / P.inv_mass[i] : P.mass[i];
+      B.inv_I[e] = P.inv_inertia[i];
+      B.vx[e] = v_rel.x(), B.vy[e] = v_rel.y(), B.vz[e] = v_rel.z();
+      B.wx[e] = w_rel.x(), B.wy[e] = w_rel.y(), B.wz[e] = w_rel.z();
+      B.px[e] = contact_point.x(), B.py[e] = contact_point.y(), B.pz[e] = contact_point.z();
       new_feature[live] = cp.feature;
       new_normal[live] = nrm;
-      new_fn[live] = o.normal_force;
-      new_overlap[live] = overlap;
-      w.worst = std::max(w.worst, overlap / r_i);
       ++live;
     }
     for (int q = 0; q < live; ++q) {
-      std::copy_n(&new_history[q * kStride], kStride, &C.history[size_t(base + q) * kStride]);
       C.feature[base + q] = new_feature[q];
       C.normal[base + q] = new_normal[q];
-      C.normal_force[base + q] = new_fn[q];
-      C.overlap[base + q] = new_overlap[q];
     }
     C.active[c] = live;
+  }
+
+  // The contact law of wall batch entry e. A wall is a body of the particle's radius for the linear
+  // series rule, and of infinite radius for Hertz (R* = r_i); see the sub-model headers. Walls are
+  // never bonded: they take the contact law directly.
+  DEMCAL_FORCE_INLINE static void wall_entry_law(WallBatch& B, int e, const typename Normal::Params* normal,
+                                                 const typename Tangential::Params* tangential,
+                                                 const typename Adhesion::Params* adhesion,
+                                                 const typename Rolling::Params* rolling, double dt) {
+    const int p = B.pair[e];
+    const PairConstants k{normal[p], tangential[p], adhesion[p], rolling[p]};
+    const double r = B.r[e], r_c = B.r_c[e], overlap = B.overlap[e];
+    double h[kSlots];
+    for (int q = 0; q < kStride; ++q) h[q] = B.history[q][e];
+    const Outcome o = contact_law(k, overlap, overlap, PlainVec3(B.nx[e], B.ny[e], B.nz[e]), r, r, r_c, r_c, r,
+                                  B.m_eff[e], B.inv_I[e], PlainVec3(B.vx[e], B.vy[e], B.vz[e]),
+                                  PlainVec3(B.wx[e], B.wy[e], B.wz[e]), dt, h);
+    for (int q = 0; q < kStride; ++q) B.history[q][e] = h[q];
+    B.fx[e] = o.force.x(), B.fy[e] = o.force.y(), B.fz[e] = o.force.z();
+    B.tx[e] = o.torque_i.x(), B.ty[e] = o.torque_i.y(), B.tz[e] = o.torque_i.z();
+    B.fn[e] = o.normal_force;
+  }
+  [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] static void vector_wall_laws(
+      WallBatch* __restrict batch, const typename Normal::Params* __restrict normal,
+      const typename Tangential::Params* __restrict tangential, const typename Adhesion::Params* __restrict adhesion,
+      const typename Rolling::Params* __restrict rolling, double dt) {
+    const int m = batch->count;
+    for (int e = 0; e < m; ++e) wall_entry_law(*batch, e, normal, tangential, adhesion, rolling, dt);
+  }
+  [[gnu::noinline]] static void scalar_wall_law(WallBatch& B, int e, const typename Normal::Params* normal,
+                                                const typename Tangential::Params* tangential,
+                                                const typename Adhesion::Params* adhesion,
+                                                const typename Rolling::Params* rolling, double dt) {
+    wall_entry_law(B, e, normal, tangential, adhesion, rolling, dt);
+  }
+
+  // The wall batch's laws, then its results added to the spheres, to the wall's sums (w) and to the
+  // candidates' slots, in batch order.
+  void flush_wall_batch(ParticleStore& P, WallState& ws, double dt, WallScratch& w) const {
+    WallBatch& B = w.batch;
+    if constexpr (kVectorLaws) {
+      vector_wall_laws(&B, normal_.data(), tangential_.data(), adhesion_.data(), rolling_.data(), dt);
+    } else {
+      for (int e = 0; e < B.count; ++e)
+        scalar_wall_law(B, e, normal_.data(), tangential_.data(), adhesion_.data(), rolling_.data(), dt);
+    }
+    WallCandidates& C = ws.candidates;
+    for (int e = 0; e < B.count; ++e) {
+      const int i = B.particle[e];
+      const Vec3 force(B.fx[e], B.fy[e], B.fz[e]), contact_point(B.px[e], B.py[e], B.pz[e]);
+      P.force.col(i) += force;
+      P.torque.col(i) += Vec3(B.tx[e], B.ty[e], B.tz[e]);
+      w.f_wall -= force;
+      w.t_wall += (contact_point - ws.pose.centre).cross(-force);
+      const size_t to = size_t(B.candidate[e]) * C.slots + B.slot[e];
+      for (int q = 0; q < kStride; ++q) C.history[to * kStride + q] = B.history[q][e];
+      C.normal_force[to] = B.fn[e];
+      C.overlap[to] = B.overlap[e];
+      w.worst = std::max(w.worst, B.overlap[e] / B.r[e]);
+    }
+    B.count = 0;
+  }
+
+  // Candidates [begin, end) of a wall, through the batch; a batch is run before it could overflow
+  // with the next candidate's contacts.
+  void wall_candidates(ParticleStore& P, WallState& ws, int begin, int end, bool is_mesh, const PlaneNow* plane,
+                       double dt, WallScratch& w) const {
+    w.batch.count = 0;
+    const int room = kBatch - std::max(ws.candidates.slots, 1);
+    for (int c = begin; c < end; ++c) {
+      if (w.batch.count > room) flush_wall_batch(P, ws, dt, w);
+      wall_candidate(P, ws, c, is_mesh, plane, w);
+    }
+    if (w.batch.count > 0) flush_wall_batch(P, ws, dt, w);
   }
 
   void compute_wall(System& s, WallState& ws, double& worst_out) {
@@ -579,7 +663,7 @@ class ContactLoop final : public ForceEngine {
       w.f_wall.setZero();
       w.t_wall.setZero();
       w.worst = 0.0;
-      for (int c = 0; c < candidates; ++c) wall_candidate(P, ws, c, is_mesh, plane, dt, w);
+      wall_candidates(P, ws, 0, candidates, is_mesh, plane, dt, w);
       ws.force += w.f_wall;
       ws.torque += w.t_wall;
       worst_out = std::max(worst_out, w.worst);
@@ -591,8 +675,9 @@ class ContactLoop final : public ForceEngine {
     {
       const int t = omp_get_thread_num();
       WallScratch w;
-#pragma omp for schedule(static)
-      for (int c = 0; c < candidates; ++c) wall_candidate(P, ws, c, is_mesh, plane, dt, w);
+      // The static schedule's split, by hand: each thread's candidates go through its own batches.
+      const int begin = int(std::int64_t(candidates) * t / threads), end = int(std::int64_t(candidates) * (t + 1) / threads);
+      wall_candidates(P, ws, begin, end, is_mesh, plane, dt, w);
       force_t[t] = w.f_wall;
       torque_t[t] = w.t_wall;
       worst[t] = w.worst;
