@@ -161,7 +161,7 @@ class ContactLoop final : public ForceEngine {
   }
 
   // Touching pairs go through in batches. gather() copies each touching pair's inputs into the batch's
-  // arrays (one array per quantity), batch_laws() runs the contact laws over the whole batch in one
+  // arrays (one array per quantity), run_laws() runs the contact laws over the whole batch in one
   // loop in which no contact reads another's data, so the compiler runs several contacts per vector
   // instruction (the square roots and divisions dominate the cost), and the caller then adds the
   // results up in pair-list order. Each contact's arithmetic is the one-contact-at-a-time arithmetic,
@@ -257,15 +257,6 @@ class ContactLoop final : public ForceEngine {
     }
   }
 
-  void batch_laws(Batch& B, double dt) const {
-    if constexpr (kVectorLaws) {
-      vector_laws(&B, normal_.data(), tangential_.data(), adhesion_.data(), rolling_.data(), time_, dt);
-    } else {
-      for (int c = 0; c < B.count; ++c)
-        scalar_law(B, c, normal_.data(), tangential_.data(), adhesion_.data(), rolling_.data(), time_, dt);
-    }
-  }
-
   // Whether this combination's laws run vectorised: every sub-model's law, unless it says otherwise
   // (kVectorLaw = false: laws whose branches carry much work, such as a bond's, which in a vector loop
   // would run both sides for every contact: the bonded bed ran at half speed that way).
@@ -308,23 +299,34 @@ class ContactLoop final : public ForceEngine {
     if constexpr (Adhesion::kBond) B.broke[c] = o.broke ? 1 : 0;
   }
 
-  // The contact laws of entries [0, count) of the batch. The pointers are restrict so that the
-  // vectoriser knows the constants are not written by the loop; target_clones compiles the loop for
-  // AVX-512 and AVX2 as well and picks the widest the CPU runs, at load time. The kernel is built with
-  // -ffp-contract=off, so the wider clones give bit for bit the same numbers as the default one.
+  // The contact laws of entries [0, count) of a batch (pairs or walls). The pointers are restrict so
+  // that the vectoriser knows the constants are not written by the loop; target_clones compiles the
+  // loop for AVX-512 and AVX2 as well and picks the widest the CPU runs, at load time. The kernel is
+  // built with -ffp-contract=off, so the wider clones give bit for bit the same numbers as the default.
+  template <class AnyBatch>
   [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] static void vector_laws(
-      Batch* __restrict batch, const typename Normal::Params* __restrict normal,
+      AnyBatch* __restrict batch, const typename Normal::Params* __restrict normal,
       const typename Tangential::Params* __restrict tangential, const typename Adhesion::Params* __restrict adhesion,
       const typename Rolling::Params* __restrict rolling, double time, double dt) {
     const int m = batch->count;
     for (int c = 0; c < m; ++c) entry_law(*batch, c, normal, tangential, adhesion, rolling, time, dt);
   }
   // One entry per call, so that the compiler keeps the laws' branches as branches.
-  [[gnu::noinline]] static void scalar_law(Batch& B, int c, const typename Normal::Params* normal,
+  template <class AnyBatch>
+  [[gnu::noinline]] static void scalar_law(AnyBatch& B, int c, const typename Normal::Params* normal,
                                            const typename Tangential::Params* tangential,
                                            const typename Adhesion::Params* adhesion,
                                            const typename Rolling::Params* rolling, double time, double dt) {
     entry_law(B, c, normal, tangential, adhesion, rolling, time, dt);
+  }
+  template <class AnyBatch>
+  void run_laws(AnyBatch& B, double dt) const {
+    if constexpr (kVectorLaws) {
+      vector_laws(&B, normal_.data(), tangential_.data(), adhesion_.data(), rolling_.data(), time_, dt);
+    } else {
+      for (int c = 0; c < B.count; ++c)
+        scalar_law(B, c, normal_.data(), tangential_.data(), adhesion_.data(), rolling_.data(), time_, dt);
+    }
   }
 
   // The batch's contacts back into the pair list (touching flag, normal force, overlap, history).
@@ -345,7 +347,7 @@ class ContactLoop final : public ForceEngine {
                    Take take) const {
     auto flush = [&] {
       fill_batch(P, L, B);
-      batch_laws(B, dt);
+      run_laws(B, dt);
       store_contacts(L, B);
       take(B);
       B.count = 0;
@@ -471,9 +473,9 @@ class ContactLoop final : public ForceEngine {
 
  private:
   // Wall contacts go through batches as pairs do: wall_candidate() finds a candidate's contact points,
-  // carries their history over and appends the law's inputs to the batch; wall_laws() runs the contact
-  // law over the batch, vectorised like batch_laws(); take_wall_batch() adds the results up in
-  // candidate order (so the sums are those of one contact at a time).
+  // carries their history over and appends the law's inputs to the batch; flush_wall_batch() runs the
+  // contact law over the batch (run_laws(), as for pairs) and adds the results up in candidate order
+  // (so the sums are those of one contact at a time).
   struct WallBatch {
     int count = 0;
     alignas(64) int candidate[kBatch], slot[kBatch], particle[kBatch], pair[kBatch];
@@ -574,10 +576,10 @@ class ContactLoop final : public ForceEngine {
   // The contact law of wall batch entry e. A wall is a body of the particle's radius for the linear
   // series rule, and of infinite radius for Hertz (R* = r_i); see the sub-model headers. Walls are
   // never bonded: they take the contact law directly.
-  DEMCAL_FORCE_INLINE static void wall_entry_law(WallBatch& B, int e, const typename Normal::Params* normal,
-                                                 const typename Tangential::Params* tangential,
-                                                 const typename Adhesion::Params* adhesion,
-                                                 const typename Rolling::Params* rolling, double dt) {
+  DEMCAL_FORCE_INLINE static void entry_law(WallBatch& B, int e, const typename Normal::Params* normal,
+                                            const typename Tangential::Params* tangential,
+                                            const typename Adhesion::Params* adhesion,
+                                            const typename Rolling::Params* rolling, double /*time*/, double dt) {
     const int p = B.pair[e];
     const PairConstants k{normal[p], tangential[p], adhesion[p], rolling[p]};
     const double r = B.r[e], r_c = B.r_c[e], overlap = B.overlap[e];
@@ -591,30 +593,11 @@ class ContactLoop final : public ForceEngine {
     B.tx[e] = o.torque_i.x(), B.ty[e] = o.torque_i.y(), B.tz[e] = o.torque_i.z();
     B.fn[e] = o.normal_force;
   }
-  [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] static void vector_wall_laws(
-      WallBatch* __restrict batch, const typename Normal::Params* __restrict normal,
-      const typename Tangential::Params* __restrict tangential, const typename Adhesion::Params* __restrict adhesion,
-      const typename Rolling::Params* __restrict rolling, double dt) {
-    const int m = batch->count;
-    for (int e = 0; e < m; ++e) wall_entry_law(*batch, e, normal, tangential, adhesion, rolling, dt);
-  }
-  [[gnu::noinline]] static void scalar_wall_law(WallBatch& B, int e, const typename Normal::Params* normal,
-                                                const typename Tangential::Params* tangential,
-                                                const typename Adhesion::Params* adhesion,
-                                                const typename Rolling::Params* rolling, double dt) {
-    wall_entry_law(B, e, normal, tangential, adhesion, rolling, dt);
-  }
-
   // The wall batch's laws, then its results added to the spheres, to the wall's sums (w) and to the
   // candidates' slots, in batch order.
   void flush_wall_batch(ParticleStore& P, WallState& ws, double dt, WallScratch& w) const {
     WallBatch& B = w.batch;
-    if constexpr (kVectorLaws) {
-      vector_wall_laws(&B, normal_.data(), tangential_.data(), adhesion_.data(), rolling_.data(), dt);
-    } else {
-      for (int e = 0; e < B.count; ++e)
-        scalar_wall_law(B, e, normal_.data(), tangential_.data(), adhesion_.data(), rolling_.data(), dt);
-    }
+    run_laws(B, dt);
     WallCandidates& C = ws.candidates;
     for (int e = 0; e < B.count; ++e) {
       const int i = B.particle[e];
