@@ -88,7 +88,6 @@ class ContactLoop final : public ForceEngine {
     const typename Adhesion::Params& adhesion;
     const typename Rolling::Params& rolling;
   };
-  PairConstants constants(int pair) const { return {normal_[pair], tangential_[pair], adhesion_[pair], rolling_[pair]}; }
 
   // r_ci, r_cj: lever arms from the centres to the contact point [m]. `time`: of the step (bond formation).
   DEMCAL_FORCE_INLINE static Outcome contact(const PairConstants& k, double time, double overlap, const PlainVec3& n,
