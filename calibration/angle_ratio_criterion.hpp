@@ -4,7 +4,7 @@
 //   upsilon = atan(Ry / Rx), psi = atan(Rz / Rx), xi = atan(Rz / Ry)   [deg]
 //   m = Rz / Rx, n = Ry / Rx                                             [-]
 // A design point passes when every value lies within the range the study states, all at once.
-// Rx opposes travel, Ry is lateral, Rz vertical [N] (sign conventions: README, draft_force scene).
+// Rx opposes travel, Ry is lateral, Rz vertical [N] (sign conventions: docs/scenes.md, "Axes and signs").
 #include <optional>
 #include <string>
 #include <vector>

@@ -3,7 +3,7 @@
 // the formulas live (the draft_force scene reports them, calibration scores them):
 //   upsilon = atan(Ry / Rx), psi = atan(Rz / Rx), xi = atan(Rz / Ry)   [deg]
 //   m = Rz / Rx, n = Ry / Rx                                             [-]
-// Rx opposes travel, Ry is lateral, Rz vertical [N]; sign conventions: README, "Draft force axes".
+// Rx opposes travel, Ry is lateral, Rz vertical [N]; sign conventions: docs/scenes.md, "Axes and signs".
 // A ratio with a zero denominator comes out as NaN (undefined, and it fails any range it is scored on).
 #include <cmath>
 #include <limits>

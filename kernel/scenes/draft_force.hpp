@@ -3,7 +3,7 @@
 // 0.5-2.5 m/s and seed 001's 0.3-1.0 m/s) at working `depth` (of the tool's reference point below
 // the bed surface, the mean column top of bed.hpp) through a settled bed in a soil bin.
 //
-// Axes (README, "Draft force axes"): x = travel direction, z up, y to the left of travel (the land
+// Axes (docs/scenes.md, "Axes and signs"): x = travel direction, z up, y to the left of travel (the land
 // side of a right-hand plow, which turns its slice to the right, -y). F is the soil's force on the
 // tool; reported: Rx = -F.x (positive when the soil resists travel), Ry = F.y (positive towards the
 // land side: a right-hand plow's moldboard is pushed that way), Rz = F.z (positive up: a tool drawn
