@@ -9,14 +9,29 @@
 namespace demcal::app {
 
 namespace {
+
+nlohmann::json parameter_json(const ModelParameter& p) {
+  return {{"key", p.key}, {"unit", p.unit}, {"default", contact::default_text(p)}, {"description", p.description}};
+}
+
+// "mindlin, mindlin_deresiewicz and jkr"
+std::string hertz_only_models() {
+  std::vector<std::string> names;
+  for (const auto& m : contact::model_registry())
+    if (m.needs_hertz) names.emplace_back(m.name);
+  std::string out;
+  for (size_t k = 0; k < names.size(); ++k) out += (k == 0 ? "" : k + 1 == names.size() ? " and " : ", ") + names[k];
+  return out;
+}
+
 // The valid normal x tangential x adhesion x rolling combinations and the rule that removed the others.
 int print_combinations(bool as_json) {
   const auto valid = contact::valid_combinations();
   auto names = [](const contact::ModelChoice& c) {
-    return nlohmann::json{{"normal", contact::model_name("normal", int(c.normal))},
-                          {"tangential", contact::model_name("tangential", int(c.tangential))},
-                          {"adhesion", contact::model_name("adhesion", int(c.adhesion))},
-                          {"rolling", contact::model_name("rolling", int(c.rolling))}};
+    return nlohmann::json{{"normal", contact::model_name(c.normal)},
+                          {"tangential", contact::model_name(c.tangential)},
+                          {"adhesion", contact::model_name(c.adhesion)},
+                          {"rolling", contact::model_name(c.rolling)}};
   };
   if (as_json) {
     nlohmann::json list = nlohmann::json::array();
@@ -24,13 +39,9 @@ int print_combinations(bool as_json) {
     std::cout << nlohmann::json{{"count", valid.size()}, {"combinations", list}}.dump(2) << '\n';
     return 0;
   }
-  std::cout << valid.size() << " valid combinations (normal tangential adhesion rolling); refused: mindlin, mindlin_deresiewicz and jkr "
-               "with a non-Hertz normal model\n";
-  for (const auto& c : valid) {
-    const auto n = names(c);
-    std::cout << "  " << n["normal"].get<std::string>() << ' ' << n["tangential"].get<std::string>() << ' '
-              << n["adhesion"].get<std::string>() << ' ' << n["rolling"].get<std::string>() << '\n';
-  }
+  std::cout << valid.size() << " valid combinations (normal tangential adhesion rolling); refused: " << hertz_only_models()
+            << " with a non-Hertz normal model\n";
+  for (const auto& c : valid) std::cout << "  " << contact::describe(c) << '\n';
   return 0;
 }
 }  // namespace
@@ -49,30 +60,36 @@ int models(const Args& args) {
     for (const auto& slot : contact::slot_names()) out[slot] = nlohmann::json::array();
     for (const auto& m : rows) {
       nlohmann::json params = nlohmann::json::array();
-      for (const auto& p : m.parameters)
-        params.push_back({{"key", p.key}, {"unit", p.unit}, {"default", p.default_value}, {"description", p.description}});
-      out[m.slot].push_back({{"name", m.name}, {"summary", m.summary}, {"history_doubles", m.history_doubles}, {"parameters", params}});
+      for (const ModelParameter* p : m.parameters) params.push_back(parameter_json(*p));
+      out[std::string(contact::slot_name(m.slot))].push_back({{"name", m.name},
+                                                              {"summary", m.summary},
+                                                              {"history_doubles", m.history_doubles},
+                                                              {"vectorised", m.vector_law},
+                                                              {"needs_hertz", m.needs_hertz},
+                                                              {"valid_in_2d", m.valid_in_2d},
+                                                              {"acts_beyond_contact", m.acts_beyond_contact},
+                                                              {"parameters", params}});
     }
     nlohmann::json mat = nlohmann::json::array();
-    for (const auto& p : contact::material_parameters())
-      mat.push_back({{"key", p.key}, {"unit", p.unit}, {"default", p.default_value}, {"description", p.description}});
+    for (const auto& p : contact::material_parameters()) mat.push_back(parameter_json(p));
     out["material"] = mat;
     std::cout << out.dump(2) << '\n';
     return 0;
   }
   std::cout << "Contact sub-models (JSON \"model\": {slot: name}); parameters live on each interaction.\n";
-  for (const auto& slot : contact::slot_names()) {
-    std::cout << '\n' << slot << ":\n";
+  for (contact::Slot slot : contact::all_slots()) {
+    std::cout << '\n' << contact::slot_name(slot) << ":\n";
     for (const auto& m : rows) {
       if (m.slot != slot) continue;
-      std::cout << "  " << m.name << "\n      " << m.summary << '\n';
-      for (const auto& p : m.parameters)
-        std::cout << "      " << p.key << " [" << p.unit << "] default " << p.default_value << ": " << p.description << '\n';
+      std::cout << "  " << m.name << (m.valid_in_2d ? "" : " (3D only)") << "\n      " << m.summary << '\n';
+      for (const ModelParameter* p : m.parameters)
+        std::cout << "      " << p->key << " [" << p->unit << "] default " << contact::default_text(*p) << ": "
+                  << p->description << '\n';
     }
   }
   std::cout << "\nmaterial keys:\n";
   for (const auto& p : contact::material_parameters())
-    std::cout << "  " << p.key << " [" << p.unit << "] " << p.default_value << ": " << p.description << '\n';
+    std::cout << "  " << p.key << " [" << p.unit << "] " << contact::default_text(p) << ": " << p.description << '\n';
   return 0;
 }
 

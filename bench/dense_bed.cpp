@@ -15,6 +15,7 @@
 #include "kernel/scenes/bed.hpp"
 #include "kernel/sim/simulation.hpp"
 #include "kernel/sim/time_step.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal::bench {
 
@@ -46,12 +47,12 @@ System empty_system(const BedSpec& spec, double side) {
   Material soil{"soil", spec.density, spec.young, spec.poisson};
   const int m = s.materials.add_material(soil);
   Interaction in;
-  in.restitution = spec.restitution;
-  in.friction = spec.friction;
-  in.rolling_friction = spec.rolling_friction;
+  in.set(contact::param::restitution, spec.restitution);
+  in.set(contact::param::friction, spec.friction);
+  in.set(contact::param::rolling_friction, spec.rolling_friction);
   s.materials.set_interaction(m, m, in);
-  s.model = {contact::NormalKind::Hertz, contact::TangentialKind::Mindlin, contact::AdhesionKind::None,
-             contact::RollingKind::ConstantTorque};
+  s.model = {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::None>(),
+             contact::choice_of<contact::rolling::ConstantTorque>()};
   auto plane = [&](const char* name, Vec3 p, Vec3 n) {
     WallState w;
     w.wall.name = name;
@@ -161,9 +162,9 @@ System with_model(const System& bed, const BedSpec& spec, const contact::ModelCh
   System s = bed;
   s.model = model;
   Interaction in = s.materials.interaction(0, 0);
-  in.adhesion_force = 1e-3;
-  in.cohesion_energy_density = 1e3;
-  in.surface_energy = 0.01;
+  in.set(contact::param::adhesion_force, 1e-3);
+  in.set(contact::param::cohesion_energy_density, 1e3);
+  in.set(contact::param::surface_energy, 0.01);
   s.materials.set_interaction(0, 0, in);
   s.settings.time_step = spec.step_factor * critical_time_step(s).seconds;
   return s;

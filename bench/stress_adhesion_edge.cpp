@@ -14,6 +14,7 @@
 
 #include "bench/stress_cases.hpp"
 #include "bench/stress_support.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal::bench {
 
@@ -78,7 +79,7 @@ StressResult run_hanging_pairs(const contact::ModelChoice& model, const Interact
   out.energy_measure = "W / F_edge of the lightest released sphere (theory: 1)";
   out.detail = what + ": heaviest held W/F = " + format_number(held_max, 4) + ", lightest released W/F = " +
                format_number(released_min, 4) + ", fastest held sphere " + format_number(held_speed) + " m/s";
-  if (model.adhesion == contact::AdhesionKind::Bonded)
+  if (model.adhesion == contact::choice_of<contact::adhesion::Bonded>())
     out.detail += ", " + std::to_string(sim.system().broken_bonds) + " bonds broken";
   out.pass = sim.status().stable && finite && ordered;
   return out;
@@ -88,34 +89,34 @@ StressResult run_hanging_pairs(const contact::ModelChoice& model, const Interact
 
 StressResult stress_jkr_pull_off(const StressOptions&) {
   Interaction in;
-  in.restitution = 0.5;
-  in.friction = 0.3;
-  in.surface_energy = 0.05;  // [J/m^2]: pull-off 0.12 mN, about the weight of a 1 mm sphere of soil
+  in.set(contact::param::restitution, 0.5);
+  in.set(contact::param::friction, 0.3);
+  in.set(contact::param::surface_energy, 0.05);  // [J/m^2]: pull-off 0.12 mN, about the weight of a 1 mm sphere of soil
   const double r_eff = 0.5 * kRadius;
   const Material soil{"soil", 2600.0, 30e6, 0.3};
   const double e_star = soil.young / (2.0 * (1.0 - soil.poisson * soil.poisson));
-  const double a_0 = std::cbrt(9.0 * std::numbers::pi * in.surface_energy * r_eff * r_eff / (2.0 * e_star));
+  const double a_0 = std::cbrt(9.0 * std::numbers::pi * in[contact::param::surface_energy] * r_eff * r_eff / (2.0 * e_star));
   const double delta_0 = a_0 * a_0 / (3.0 * r_eff);
-  return run_hanging_pairs({contact::NormalKind::Hertz, contact::TangentialKind::Mindlin, contact::AdhesionKind::Jkr,
-                            contact::RollingKind::None},
-                           in, 1.5 * std::numbers::pi * in.surface_energy * r_eff, -delta_0, "jkr");
+  return run_hanging_pairs({contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::Jkr>(),
+                            contact::choice_of<contact::rolling::None>()},
+                           in, 1.5 * std::numbers::pi * in[contact::param::surface_energy] * r_eff, -delta_0, "jkr");
 }
 
 StressResult stress_bond_breakage(const StressOptions&) {
   Interaction in;
-  in.restitution = 0.5;
-  in.friction = 0.3;
-  in.bond_radius_ratio = 0.5;
-  in.bond_normal_stiffness = 30e6 / (2.0 * kRadius);  // E / (bond length) [N/m^3]
-  in.bond_shear_stiffness = in.bond_normal_stiffness / 2.6;
-  in.bond_normal_strength = 150.0;  // [Pa]: a weak, moist-soil-like bond that a 1 mm sphere's weight can break
-  in.bond_shear_strength = 1e9;     // shear is not what this case tests
-  in.bond_gap = 1e-5;
-  in.bond_time = 0.0;
-  const double r_b = in.bond_radius_ratio * kRadius;
-  return run_hanging_pairs({contact::NormalKind::Hertz, contact::TangentialKind::Mindlin, contact::AdhesionKind::Bonded,
-                            contact::RollingKind::None},
-                           in, in.bond_normal_strength * std::numbers::pi * r_b * r_b, 1e-7, "bonded");
+  in.set(contact::param::restitution, 0.5);
+  in.set(contact::param::friction, 0.3);
+  in.set(contact::param::bond_radius_ratio, 0.5);
+  in.set(contact::param::bond_normal_stiffness, 30e6 / (2.0 * kRadius));  // E / (bond length) [N/m^3]
+  in.set(contact::param::bond_shear_stiffness, in[contact::param::bond_normal_stiffness] / 2.6);
+  in.set(contact::param::bond_normal_strength, 150.0);  // [Pa]: a weak, moist-soil-like bond that a 1 mm sphere's weight can break
+  in.set(contact::param::bond_shear_strength, 1e9);     // shear is not what this case tests
+  in.set(contact::param::bond_gap, 1e-5);
+  in.set(contact::param::bond_time, 0.0);
+  const double r_b = in[contact::param::bond_radius_ratio] * kRadius;
+  return run_hanging_pairs({contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::Bonded>(),
+                            contact::choice_of<contact::rolling::None>()},
+                           in, in[contact::param::bond_normal_strength] * std::numbers::pi * r_b * r_b, 1e-7, "bonded");
 }
 
 }  // namespace demcal::bench

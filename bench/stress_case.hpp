@@ -1,5 +1,5 @@
 #pragma once
-// The bench stress suite (issue 6 item 3): the hard cases a calibration campaign meets, at full size,
+// The bench stress suite: the hard cases a calibration campaign meets, at full size,
 // each with the behaviour it must show. A case either stays stable with bounded energy, or ends
 // `unstable` with a reason; never NaN, never a crash or a hang. Small versions of the same cases are
 // tests (tests/kernel/test_hard_cases.cpp); these are figures a person reads, with PASS/FAIL against

@@ -10,6 +10,7 @@
 #include "bench/stress_cases.hpp"
 #include "bench/stress_support.hpp"
 #include "kernel/sim/time_step.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal::bench {
 
@@ -35,10 +36,10 @@ StressResult run_at(const StressOptions& options, const contact::ModelChoice& mo
   out.pass = must_be_stable ? sim.status().stable && bounded : (sim.status().stable ? bounded : stopped);
   return out;
 }
-const contact::ModelChoice kHertz{contact::NormalKind::Hertz, contact::TangentialKind::Mindlin,
-                                  contact::AdhesionKind::None, contact::RollingKind::ConstantTorque};
-const contact::ModelChoice kLinear{contact::NormalKind::LinearSpringDashpot, contact::TangentialKind::LinearSpringCoulomb,
-                                   contact::AdhesionKind::None, contact::RollingKind::ConstantTorque};
+const contact::ModelChoice kHertz{contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
+                                  contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::ConstantTorque>()};
+const contact::ModelChoice kLinear{contact::choice_of<contact::normal::LinearSpringDashpot>(), contact::choice_of<contact::tangential::LinearSpringCoulomb>(),
+                                   contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::ConstantTorque>()};
 }  // namespace
 
 StressResult stress_step_0_9_hertz(const StressOptions& o) { return run_at(o, kHertz, 0.9, false); }

@@ -20,6 +20,7 @@
 #include "bench/stress_cases.hpp"
 #include "bench/stress_support.hpp"
 #include "kernel/scenes/scene_parts.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal::bench {
 
@@ -37,10 +38,10 @@ DriftRun run_box(double factor, std::int64_t steps) {
   const double r = 0.005, side = 0.1;
   const Material soil{"soil", 2600.0, 30e6, 0.3};
   Interaction in;
-  in.restitution = 1.0;
-  in.friction = 0.0;
-  System s = one_material(soil, in, {contact::NormalKind::Hertz, contact::TangentialKind::Mindlin,
-                                     contact::AdhesionKind::None, contact::RollingKind::None},
+  in.set(contact::param::restitution, 1.0);
+  in.set(contact::param::friction, 0.0);
+  System s = one_material(soil, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
+                                     contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::None>()},
                           Vec3(0, 0, -9.81));
   add_box_walls(s, side, side);
   s.walls.push_back(plane_wall("ceiling", Vec3(0, 0, side), -Vec3::UnitZ(), 0));

@@ -4,6 +4,7 @@
 // rise; 1 % covers the estimate of the elastic energy stored in damped contacts.
 #include "bench/stress_cases.hpp"
 #include "bench/stress_support.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal::bench {
 
@@ -11,12 +12,12 @@ StressResult stress_stiff_particles(const StressOptions&) {
   const double r = 0.002, density = 2700.0;
   const Material rock{"rock", density, 70e9, 0.25};
   Interaction in;
-  in.restitution = 0.5;
-  in.friction = 0.5;
+  in.set(contact::param::restitution, 0.5);
+  in.set(contact::param::friction, 0.5);
   constexpr int kSide = 16;
   const double pitch = 2.2 * r;
-  System s = one_material(rock, in, {contact::NormalKind::Hertz, contact::TangentialKind::Mindlin,
-                                     contact::AdhesionKind::None, contact::RollingKind::None},
+  System s = one_material(rock, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
+                                     contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::None>()},
                           Vec3(0, 0, -9.81));
   add_box_walls(s, kSide * pitch + 0.2 * r, kSide * pitch + 0.2 * r);
   add_lattice(s, kSide, kSide, kSide, pitch, r, Vec3::Constant(1.2 * r), Vec3(0, 0, -1.0), density);

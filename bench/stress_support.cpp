@@ -7,11 +7,12 @@
 
 #include "kernel/scenes/scene_parts.hpp"
 #include "kernel/sim/time_step.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal::bench {
 
 double elastic_energy(const System& s) {
-  const double share = s.model.normal == contact::NormalKind::Hertz ? 0.4 : 0.5;
+  const double share = s.model.normal == contact::choice_of<contact::normal::Hertz>() ? 0.4 : 0.5;
   double e = 0.0;
   const PairList& L = s.pairs;
   for (int k = 0; k < L.pairs(); ++k)
@@ -68,11 +69,11 @@ std::int64_t run_tracking_energy(Simulation& sim, std::int64_t steps, std::int64
 System soil_system() {
   const Material soil{"soil", 2600.0, 30e6, 0.3};
   Interaction in;
-  in.restitution = 0.3;
-  in.friction = 0.5;
-  in.rolling_friction = 0.1;
-  return one_material(soil, in, {contact::NormalKind::Hertz, contact::TangentialKind::Mindlin,
-                                 contact::AdhesionKind::None, contact::RollingKind::ConstantTorque},
+  in.set(contact::param::restitution, 0.3);
+  in.set(contact::param::friction, 0.5);
+  in.set(contact::param::rolling_friction, 0.1);
+  return one_material(soil, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
+                                 contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::ConstantTorque>()},
                       Vec3(0, 0, -9.81));
 }
 

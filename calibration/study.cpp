@@ -39,12 +39,12 @@ std::vector<const Parameter*> Study::range_parameters() const {
 
 namespace {
 
-// Why the combination cannot run, or "": the kernel's rule (contact/model_choice.hpp).
+// Why the combination cannot run, or "": the kernel's rule (kernel/contact/registry.hpp).
 std::string combination_problem(const ModelCombination& c) {
-  const contact::ModelChoice m{contact::NormalKind(contact::find_model("normal", c.normal)->kind),
-                               contact::TangentialKind(contact::find_model("tangential", c.tangential)->kind),
-                               contact::AdhesionKind(contact::find_model("adhesion", c.adhesion)->kind),
-                               contact::RollingKind(contact::find_model("rolling", c.rolling)->kind)};
+  contact::ModelChoice m;
+  const std::string* names[] = {&c.normal, &c.tangential, &c.adhesion, &c.rolling};
+  for (contact::Slot slot : contact::all_slots())
+    contact::set_model(m, slot, contact::find_model(slot, *names[int(slot)])->index);
   return contact::invalid_combination_reason(m);
 }
 
@@ -166,21 +166,23 @@ void read_models(JsonReader& r, const json& root, Study& s) {
     r.error("/models", "missing; expected {\"normal\": [...], \"tangential\": [...], ...} or a list of combinations");
     return;
   }
-  auto check = [&](const std::string& slot, const std::string& name, const std::string& at) {
+  auto check = [&](contact::Slot slot, const std::string& name, const std::string& at) {
     if (contact::find_model(slot, name)) return true;
-    r.error(at, "unknown " + slot + " model '" + name + "'; known: " + contact::known_models(slot));
+    const std::string key(contact::slot_name(slot));
+    r.error(at, "unknown " + key + " model '" + name + "'; known: " + contact::known_models(slot));
     return false;
   };
   if (m->is_object()) {
     r.known_keys(*m, "/models", contact::slot_names());
     std::vector<std::vector<std::string>> slots;
     bool ok = true;
-    for (const std::string& slot : contact::slot_names()) {
+    for (contact::Slot slot_id : contact::all_slots()) {
+      const std::string slot(contact::slot_name(slot_id));
       const std::string at = "/models/" + slot;
       std::vector<std::string> names;
       if (!m->contains(slot)) {
         if (slot == "normal" || slot == "tangential") {
-          r.error(at, "missing; expected a list of " + slot + " models from: " + contact::known_models(slot));
+          r.error(at, "missing; expected a list of " + slot + " models from: " + contact::known_models(slot_id));
           ok = false;
         } else {
           names = {"none"};
@@ -188,7 +190,7 @@ void read_models(JsonReader& r, const json& root, Study& s) {
       } else {
         names = string_list(r, (*m)[slot], at);
         for (std::size_t i = 0; i < names.size(); ++i)
-          ok = check(slot, names[i], (*m)[slot].is_string() ? at : at + "/" + std::to_string(i)) && ok;
+          ok = check(slot_id, names[i], (*m)[slot].is_string() ? at : at + "/" + std::to_string(i)) && ok;
         ok = ok && !names.empty();
       }
       slots.push_back(names);
@@ -217,9 +219,10 @@ void read_models(JsonReader& r, const json& root, Study& s) {
       std::string* fields[] = {&combo.normal, &combo.tangential, &combo.adhesion, &combo.rolling};
       bool ok = true;
       for (std::size_t k = 0; k < 4; ++k) {
-        const std::string& slot = contact::slot_names()[k];
+        const contact::Slot slot_id = contact::all_slots()[k];
+        const std::string slot(contact::slot_name(slot_id));
         const auto v = r.string(c, at, slot, k >= 2 ? std::optional<std::string>("none") : std::nullopt);
-        ok = v && check(slot, *v, at + "/" + slot) && ok;
+        ok = v && check(slot_id, *v, at + "/" + slot) && ok;
         if (v) *fields[k] = *v;
       }
       if (!ok) continue;

@@ -259,13 +259,8 @@ class ContactLoop final : public ForceEngine {
   // Whether this combination's laws run vectorised: every sub-model's law, unless it says otherwise
   // (kVectorLaw = false: laws whose branches carry much work, such as a bond's, which in a vector loop
   // would run both sides for every contact: the bonded bed ran at half speed that way).
-  template <class M>
-  static constexpr bool vector_law() {
-    if constexpr (requires { M::kVectorLaw; }) return M::kVectorLaw;
-    else return true;
-  }
   static constexpr bool kVectorLaws =
-      vector_law<Normal>() && vector_law<Tangential>() && vector_law<Adhesion>() && vector_law<Rolling>();
+      Normal::kVectorLaw && Tangential::kVectorLaw && Adhesion::kVectorLaw && Rolling::kVectorLaw;
 
   // The contact law of batch entry c.
   DEMCAL_FORCE_INLINE static void entry_law(Batch& B, int c, const typename Normal::Params* normal,

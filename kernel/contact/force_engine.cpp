@@ -2,19 +2,27 @@
 
 #include <stdexcept>
 
-#include "kernel/contact/force_engine_dispatch.hpp"
+#include "kernel/contact/force_engine_shards.hpp"
+#include "kernel/contact/models.hpp"
+#include "kernel/contact/registry.hpp"
 
 namespace demcal::contact {
+
+static_assert(kEngineShards == 4, "list one make_engine_in_shard<k> per shard below");
+
+int combination_number(const ModelChoice& m) {
+  return m.normal.index +
+         NormalModels::kSize *
+             (m.tangential.index + TangentialModels::kSize * (m.adhesion.index + AdhesionModels::kSize * m.rolling.index));
+}
 
 std::unique_ptr<ForceEngine> make_force_engine(const System& s) {
   const std::string why = invalid_combination_reason(s.model);
   if (!why.empty()) throw std::invalid_argument(why);
-  std::unique_ptr<ForceEngine> engine;
-  switch (s.model.normal) {
-    case NormalKind::Hertz: engine = make_hertz_engine(s); break;
-    case NormalKind::LinearSpringDashpot: engine = make_linear_spring_dashpot_engine(s); break;
-    case NormalKind::HystereticLinearSpring: engine = make_hysteretic_linear_spring_engine(s); break;
-  }
+  using Make = std::unique_ptr<ForceEngine> (*)(const System&);
+  static constexpr Make shards[kEngineShards] = {&make_engine_in_shard<0>, &make_engine_in_shard<1>,
+                                                 &make_engine_in_shard<2>, &make_engine_in_shard<3>};
+  std::unique_ptr<ForceEngine> engine = shards[combination_number(s.model) % kEngineShards](s);
   if (!engine) throw std::logic_error("no compiled contact loop for a combination the registry accepts");
   return engine;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Contact forces for the whole system. The combination of sub-models is chosen at run time, but each
-// combination has its own compiled loop (ContactLoop<Normal, Tangential, Rolling>), so the per-contact
-// code is monomorphic: one virtual call per step, none per contact.
+// combination has its own compiled loop (ContactLoop<Normal, Tangential, Adhesion, Rolling>), so the
+// per-contact code is monomorphic: one virtual call per step, none per contact.
 #include <memory>
 #include <vector>
 

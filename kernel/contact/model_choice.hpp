@@ -1,24 +1,43 @@
 #pragma once
-// Which sub-model fills each slot of a contact model. The per-contact loop is compiled once per valid
-// combination (see force_engine.hpp); this is the run-time choice that selects the compiled loop.
-#include <string>
+// Which sub-model fills each slot of a contact model: its position in the slot's list
+// (kernel/contact/models.hpp; the first of each list is the default). The per-contact loop is compiled
+// once per valid combination (force_engine_shard.hpp); this is the run-time choice that selects it.
+// Name a choice by its types: combination<normal::Hertz, tangential::Mindlin>() and
+// uses<adhesion::Bonded>(choice) (models.hpp).
+#include "kernel/contact/sub_model.hpp"
 
 namespace demcal::contact {
 
-enum class NormalKind { Hertz, LinearSpringDashpot, HystereticLinearSpring };
-enum class TangentialKind { Mindlin, LinearSpringCoulomb, Coulomb, MindlinDeresiewicz };
-enum class AdhesionKind { None, Constant, LinearCohesion, Jkr, Bonded };
-enum class RollingKind { None, ConstantTorque, Epsd };
-
-struct ModelChoice {
-  NormalKind normal = NormalKind::Hertz;
-  TangentialKind tangential = TangentialKind::Mindlin;
-  AdhesionKind adhesion = AdhesionKind::None;
-  RollingKind rolling = RollingKind::None;
+template <Slot S>
+struct SlotChoice {
+  static constexpr Slot kSlot = S;
+  int index = 0;
+  friend bool operator==(SlotChoice, SlotChoice) = default;
 };
 
-// Why a combination is not meaningful, or "" when it is. The rule lives here, once, and both the
-// scene readers and the compiled-loop table (force_engine_dispatch.hpp) follow it.
-std::string invalid_combination_reason(const ModelChoice& m);
+using NormalChoice = SlotChoice<Slot::Normal>;
+using TangentialChoice = SlotChoice<Slot::Tangential>;
+using AdhesionChoice = SlotChoice<Slot::Adhesion>;
+using RollingChoice = SlotChoice<Slot::Rolling>;
+
+struct ModelChoice {
+  SlotChoice<Slot::Normal> normal = {};
+  SlotChoice<Slot::Tangential> tangential = {};
+  SlotChoice<Slot::Adhesion> adhesion = {};
+  SlotChoice<Slot::Rolling> rolling = {};
+
+  template <Slot S>
+  constexpr const SlotChoice<S>& get() const {
+    if constexpr (S == Slot::Normal) return normal;
+    else if constexpr (S == Slot::Tangential) return tangential;
+    else if constexpr (S == Slot::Adhesion) return adhesion;
+    else return rolling;
+  }
+  template <Slot S>
+  constexpr SlotChoice<S>& get() {
+    return const_cast<SlotChoice<S>&>(static_cast<const ModelChoice&>(*this).get<S>());
+  }
+  friend bool operator==(const ModelChoice&, const ModelChoice&) = default;
+};
 
 }  // namespace demcal::contact

@@ -1,46 +1,60 @@
 #pragma once
-// The checked-in table of contact sub-models: one row per model, named exactly as in study and scene
-// JSON. It drives name parsing ("unknown normal model 'herz'; known: ..."), `demcal models`, and the
-// documentation of each model's parameters (which live on the interaction of a pair of materials).
-#include <optional>
+// The contact sub-models at run time, generated from the slot lists (models.hpp) and what each header
+// declares (sub_model.hpp). It drives name parsing ("unknown normal model 'herz'; known: ..."), the
+// combination and 2D rules, the parsing of interaction blocks and `demcal models`.
+#include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "kernel/contact/model_choice.hpp"
 
 namespace demcal::contact {
 
-struct ParameterDoc {
-  std::string key;          // JSON key on the interaction (or material)
-  std::string unit;         // SI unit, "-" when dimensionless
-  std::string default_value;  // as JSON text; "derived" when computed from other quantities
-  std::string description;
+struct ModelInfo {
+  Slot slot;
+  int index;  // position in the slot's list
+  std::string_view name, summary;
+  int history_doubles;
+  bool vector_law, hertzian, needs_hertz, valid_in_2d, acts_beyond_contact;
+  std::string_view needs_hertz_because;
+  std::vector<const ModelParameter*> parameters;
 };
 
-struct ModelDoc {
-  std::string slot;   // normal | tangential | adhesion | rolling
-  std::string name;   // JSON name
-  int kind;           // the slot enum's value
-  std::string summary;
-  int history_doubles;  // per-contact history the model keeps
-  std::vector<ParameterDoc> parameters;
-};
+// Every sub-model, slot by slot, each slot in list order.
+const std::vector<ModelInfo>& model_registry();
+const std::array<Slot, 4>& all_slots();     // normal, tangential, adhesion, rolling
+std::string_view slot_name(Slot slot);      // the JSON key of the slot in a "model" block
+const std::vector<std::string>& slot_names();
 
-const std::vector<ModelDoc>& model_registry();
-const std::vector<std::string>& slot_names();  // normal, tangential, adhesion, rolling
+const ModelInfo* find_model(Slot slot, std::string_view name);  // nullptr when unknown
+const ModelInfo& model_info(Slot slot, int index);
+template <Slot S>
+const ModelInfo& model_info(SlotChoice<S> c) {
+  return model_info(S, c.index);
+}
+template <Slot S>
+std::string_view model_name(SlotChoice<S> c) {
+  return model_info(c).name;
+}
+void set_model(ModelChoice& choice, Slot slot, int index);
+// "hertz, linear_spring_dashpot, hysteretic_linear_spring"
+std::string known_models(Slot slot);
+// "hertz mindlin none none"
+std::string describe(const ModelChoice& m);
 
-// The registry row of `name` in `slot`, or nullopt.
-std::optional<ModelDoc> find_model(const std::string& slot, const std::string& name);
-// "hertz, linear_spring_dashpot"
-std::string known_models(const std::string& slot);
-// The JSON name of each slot's choice.
-std::string model_name(const std::string& slot, int kind);
-// Why a combination cannot run on 2D discs (Hertzian laws are 3D), or "".
+// Why a combination is not meaningful, or "" when it is (models.hpp has the same rule at compile time).
+std::string invalid_combination_reason(const ModelChoice& m);
+// Why a combination cannot run on 2D discs, or "".
 std::string invalid_in_2d_reason(const ModelChoice& m);
-// Every meaningful combination (normal x tangential x adhesion x rolling), in registry order.
+// Every meaningful combination (normal x tangential x adhesion x rolling), in list order.
 std::vector<ModelChoice> valid_combinations();
 
-// Material keys shared by every model.
-const std::vector<ParameterDoc>& material_parameters();
+// Every key an interaction block takes: each model's parameters, a shared one once, in registry order.
+const std::vector<const ModelParameter*>& interaction_parameters();
+// Material keys shared by every model (all required).
+const std::vector<ModelParameter>& material_parameters();
+// A parameter's default as `demcal models` shows it: "0.5", "derived".
+std::string default_text(const ModelParameter& p);
 
 }  // namespace demcal::contact

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "kernel/materials/interaction.hpp"
+
 namespace demcal {
 
 struct Material {
@@ -15,31 +17,6 @@ struct Material {
   double poisson = 0.0;  // Poisson's ratio nu [-]
 
   double shear_modulus() const { return young / (2.0 * (1.0 + poisson)); }  // G [Pa]
-};
-
-// What a user states about a pair of materials. JSON keys equal the field names.
-struct Interaction {
-  double restitution = 0.5;        // normal coefficient of restitution e, (0, 1]
-  double friction = 0.5;           // static (sliding) friction coefficient mu [-]
-  double rolling_friction = 0.0;   // rolling friction coefficient mu_r [-]: torque = mu_r R* F_n
-  std::optional<double> normal_stiffness;  // k_n [N/m] for linear normal models; derived when absent
-  double tangential_stiffness_ratio = 2.0 / 7.0;  // k_t / k_n for linear_spring_coulomb [-]
-  double adhesion_force = 0.0;           // `constant` adhesion: attraction while in contact [N]
-  double cohesion_energy_density = 0.0;  // `linear_cohesion`: F = k_coh * contact area [J/m^3]
-  double surface_energy = 0.0;           // `jkr`: work of adhesion gamma of the pair (seed 000 convention) [J/m^2]
-  double rolling_stiffness_factor = 50.0;  // `epsd`: beta in k_theta = beta k_s r_i r_j (seed 002) [-]
-  double rolling_damping_ratio = 0.3;      // `epsd`: viscous rolling damping, fraction of critical [-]
-  // Linear normal dashpot as a fraction of critical, alpha_c (seed 002 eq. 4-5); overrides `restitution`.
-  std::optional<double> damping_ratio;
-  // `bonded` (seed 000 eq. 14-18): stiffness per area [N/m^3], strengths [Pa], bond radius / smaller
-  // particle radius, largest surface gap bonded [m], formation time [s].
-  double bond_normal_stiffness = 1e10;
-  double bond_shear_stiffness = 1e10;
-  double bond_normal_strength = 1e5;
-  double bond_shear_strength = 1e5;
-  double bond_radius_ratio = 1.0;
-  double bond_gap = 0.0;
-  double bond_time = 0.0;
 };
 
 // Everything a contact sub-model may derive its constants from, for one ordered pair of materials.

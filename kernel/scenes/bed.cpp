@@ -14,6 +14,8 @@
 #include "kernel/scenes/bed_bodies.hpp"
 #include "kernel/scenes/bed_cache.hpp"
 #include "kernel/scenes/bed_compaction.hpp"
+#include "kernel/contact/models.hpp"
+#include "kernel/contact/registry.hpp"
 
 namespace demcal {
 
@@ -83,7 +85,7 @@ bool settle(Simulation& sim, const BedSpec& spec, int first_mobile, int first_cl
 
 std::string bed_key(const System& base, const BedSpec& spec) {
   json f;
-  f["format"] = 2;
+  f["format"] = 3;
   const MaterialTable& m = base.materials;
   for (int a = 0; a < m.size(); ++a) {
     const Material& mat = m.material(a);
@@ -91,12 +93,16 @@ std::string bed_key(const System& base, const BedSpec& spec) {
     for (int b = a; b < m.size(); ++b) {
       if (!m.has_interaction(a, b)) continue;
       const Interaction& in = m.interaction(a, b);
-      f["interactions"].push_back({a, b, in.restitution, in.friction, in.rolling_friction,
-                                   in.normal_stiffness ? json(*in.normal_stiffness) : json(nullptr),
-                                   in.tangential_stiffness_ratio});
+      // Every parameter any model reads, at its effective value: a bed poured with adhesion depends on it.
+      json values = json::object();
+      for (const ModelParameter* p : contact::interaction_parameters()) {
+        const auto v = p->fallback ? std::optional<double>(in[*p]) : in.given(*p);
+        values[std::string(p->key)] = v ? json(*v) : json(nullptr);
+      }
+      f["interactions"].push_back({a, b, values});
     }
   }
-  f["model"] = {int(base.model.normal), int(base.model.tangential), int(base.model.adhesion), int(base.model.rolling)};
+  f["model"] = contact::describe(base.model);  // names: stable when a slot list grows or is reordered
   f["gravity"] = vec_json(base.settings.gravity);
   f["time_step"] = base.settings.time_step;
   f["skin"] = base.settings.skin;

@@ -15,6 +15,7 @@
 #include "kernel/sim/contact_episodes.hpp"
 #include "kernel/sim/simulation.hpp"
 #include "kernel/sim/time_step.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 
@@ -318,7 +319,7 @@ json run_custom_scene(CustomScene scene) {
   out["critical_time_step"] = crit.seconds;
   out["time_step_rule"] = crit.rule;
   out["time"] = s.time;
-  if (s.model.adhesion == contact::AdhesionKind::Bonded) out["broken_bonds"] = s.broken_bonds;
+  if (contact::uses<contact::adhesion::Bonded>(s.model)) out["broken_bonds"] = s.broken_bonds;
   // Particles in input order.
   const ParticleStore& P = s.particles;
   std::vector<int> by_id(P.size());

@@ -13,6 +13,7 @@
 #include "kernel/scenes/draft_angles.hpp"
 #include "kernel/scenes/draft_prune.hpp"
 #include "kernel/scenes/steady_window.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 
@@ -192,7 +193,7 @@ json run_draft_force(const DraftForceScene& sc) {
 
   std::string no_prune;
   if (sc.prune && sim->system().clumps.size() > 0) no_prune = "clump beds are not pruned";
-  if (sc.prune && sim->system().model.adhesion == contact::AdhesionKind::Bonded)
+  if (sc.prune && contact::uses<contact::adhesion::Bonded>(sim->system().model))
     no_prune = "bonded beds are not pruned (restarting the clock would form the bonds again)";
   const bool prune = sc.prune && no_prune.empty();
 

@@ -19,6 +19,7 @@
 #include "kernel/scenes/disc_fill.hpp"
 #include "kernel/sim/simulation.hpp"
 #include "kernel/sim/time_step.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 
@@ -155,9 +156,9 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
   if (r.ok()) {
     const std::string why = contact::invalid_in_2d_reason(common.model);
     if (!why.empty()) r.error("/model", why);
-    if (common.model.adhesion != contact::AdhesionKind::Bonded)
+    if (!contact::uses<contact::adhesion::Bonded>(common.model))
       r.error("/model/adhesion", "the lining is made of bonded discs: expected 'bonded', got '" +
-                                     contact::model_name("adhesion", int(common.model.adhesion)) + "'");
+                                     std::string(contact::model_name(common.model.adhesion)) + "'");
   }
   if (!(common.gravity.y() < 0.0) || common.gravity.x() != 0.0 || common.gravity.z() != 0.0)
     r.error("/gravity", "the lining scene is 2D in x-y: expected gravity [0, g, 0] with g < 0");
@@ -265,7 +266,7 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
     for (int b = a; b < T.size(); ++b)
       if (T.has_interaction(a, b)) {
         Interaction in = T.interaction(a, b);
-        in.bond_radius_ratio = 0.0;
+        in.set(contact::param::bond_radius_ratio, 0.0);
         T.set_interaction(a, b, in);
       }
   const int L = sc.lining_material;
@@ -276,8 +277,8 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
   sc.preparation_materials = T;
   if (prep_friction || prep_rolling) {
     Interaction gg = T.interaction(sc.soil_material, sc.soil_material);
-    gg.friction = prep_friction.value_or(gg.friction);
-    gg.rolling_friction = prep_rolling.value_or(gg.rolling_friction);
+    gg.set(contact::param::friction, prep_friction.value_or(gg[contact::param::friction]));
+    gg.set(contact::param::rolling_friction, prep_rolling.value_or(gg[contact::param::rolling_friction]));
     sc.preparation_materials.set_interaction(sc.soil_material, sc.soil_material, gg);
   }
   const Interaction& prep_gg = sc.preparation_materials.interaction(sc.soil_material, sc.soil_material);
@@ -296,7 +297,7 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
           if (prep_friction) in.erase("friction");
           if (prep_rolling) in.erase("rolling_friction");
         }
-    key["gravel_gravel"] = {{"friction", prep_gg.friction}, {"rolling_friction", prep_gg.rolling_friction}};
+    key["gravel_gravel"] = {{"friction", prep_gg[contact::param::friction]}, {"rolling_friction", prep_gg[contact::param::rolling_friction]}};
     sc.preparation_key = key.dump();
   }
 
@@ -313,8 +314,8 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
   // of fixed discs are skipped), so only the gravel's contacts and the gravel-lining contact set the
   // step. The probe's lining-lining pair is made soft and bondless for that, and nothing else.
   Interaction idle = T.interaction(L, L);
-  idle.bond_radius_ratio = 0.0;
-  idle.normal_stiffness = 1e-12;
+  idle.set(contact::param::bond_radius_ratio, 0.0);
+  idle.set(contact::param::normal_stiffness, 1e-12);
   probe.materials.set_interaction(L, L, idle);
   sc.pour_time_step = resolve_time_step(file, common.time_step, probe).time_step;
   // Multi-rate (simulation.hpp): the soil's step outside, the lining's own bonds in substeps at the
@@ -380,7 +381,7 @@ PreparedLining prepare_lining(const LiningScene& sc) {
   pour_base.settings.substeps = 1;  // the lining is held: its bonds do not act
   // Nor can any bond form (pairs of two held discs are skipped, and only lining pairs bond), so the
   // pour runs the contact laws without the bond machinery (its 10 history doubles per contact).
-  pour_base.model.adhesion = contact::AdhesionKind::None;
+  pour_base.model.adhesion = contact::choice_of<contact::adhesion::None>();
 
   // 1. The layer under the lining: enough lattice rows for depth_below once settled.
   DiscFill lower = fill;
@@ -515,9 +516,9 @@ json run_lining(const LiningScene& sc) {
   out["preparation"] = {{"soil_discs", prepared->soil_discs}, {"poured_discs", prepared->poured_discs},
                         {"base_layer_settled", prepared->base_settled}, {"pour_settled", prepared->poured},
                         {"cover_settled", prepared->resettled}, {"reused", reused}, {"seed", sc.preparation_seed},
-                        {"friction", sc.preparation_materials.interaction(sc.soil_material, sc.soil_material).friction},
+                        {"friction", sc.preparation_materials.interaction(sc.soil_material, sc.soil_material)[contact::param::friction]},
                         {"rolling_friction",
-                         sc.preparation_materials.interaction(sc.soil_material, sc.soil_material).rolling_friction}};
+                         sc.preparation_materials.interaction(sc.soil_material, sc.soil_material)[contact::param::rolling_friction]}};
   auto unstable = [&](const std::string& why) {
     out["status"] = "unstable";
     out["phases"] = phases;

@@ -1,5 +1,7 @@
 #include "kernel/scenes/lining_ring.hpp"
 
+#include "kernel/contact/models.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -34,17 +36,18 @@ RingLayout ring_layout(const RingSpec& spec) {
 }
 
 Interaction ring_bond_interaction(const RingLayout& layout, Interaction in, double bond_time) {
-  in.bond_normal_stiffness = layout.bond_normal_stiffness;
-  in.bond_shear_stiffness = layout.bond_shear_stiffness;
-  in.bond_normal_strength = layout.bond_strength;
+  using namespace contact::param;
+  in.set(bond_normal_stiffness, layout.bond_normal_stiffness);
+  in.set(bond_shear_stiffness, layout.bond_shear_stiffness);
+  in.set(bond_normal_strength, layout.bond_strength);
   // Shear stress |F_t| / A never governs a thin ring's failure; the same strength keeps the check honest.
-  in.bond_shear_strength = layout.bond_strength;
-  in.bond_radius_ratio = layout.bond_radius_ratio;
-  in.bond_gap = 0.01 * layout.disc_radius;
-  in.bond_time = bond_time;
+  in.set(bond_shear_strength, layout.bond_strength);
+  in.set(bond_radius_ratio, layout.bond_radius_ratio);
+  in.set(bond_gap, 0.01 * layout.disc_radius);
+  in.set(contact::param::bond_time, bond_time);
   // Ring discs that are not neighbours touch only if the ring folds; they then press like the wall
   // itself, E t over a segment, not like two solid discs (seed 002's E A / d would be E / 2 per metre).
-  in.normal_stiffness = layout.axial_stiffness;
+  in.set(normal_stiffness, layout.axial_stiffness);
   return in;
 }
 

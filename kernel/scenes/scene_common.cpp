@@ -10,21 +10,33 @@ namespace demcal {
 
 using nlohmann::json;
 
+namespace {
+// The value of `p` at obj[key], checked against its range; the fallback when absent.
+double read_parameter(JsonReader& r, const json& obj, const std::string& path, const ModelParameter& p) {
+  const std::string key(p.key);
+  if (p.range.positive) return r.positive(obj, path, key, p.fallback);
+  return r.in_range(obj, path, key, p.range.lo, p.range.hi, p.range.lo_open, p.range.hi_open, p.fallback);
+}
+}  // namespace
+
 void read_materials(JsonReader& r, const json& root, MaterialTable& out) {
   const json* mats = r.member(root, "", "materials", json::value_t::object, true);
   if (!mats) return;
+  std::vector<std::string> keys;
+  for (const ModelParameter& p : contact::material_parameters()) keys.emplace_back(p.key);
   for (const auto& [name, m] : mats->items()) {
     const std::string path = "/materials/" + name;
     if (!m.is_object()) {
       r.error(path, "expected an object with density, young, poisson, got " + json_type_name(m));
       continue;
     }
-    r.known_keys(m, path, {"density", "young", "poisson"});
+    r.known_keys(m, path, keys);
+    const auto& params = contact::material_parameters();
     Material mat;
     mat.name = name;
-    mat.density = r.positive(m, path, "density");
-    mat.young = r.positive(m, path, "young");
-    mat.poisson = r.in_range(m, path, "poisson", -1.0, 0.5, true, true);
+    mat.density = read_parameter(r, m, path, params[0]);
+    mat.young = read_parameter(r, m, path, params[1]);
+    mat.poisson = read_parameter(r, m, path, params[2]);
     out.add_material(mat);
   }
 }
@@ -32,14 +44,12 @@ void read_materials(JsonReader& r, const json& root, MaterialTable& out) {
 void read_interactions(JsonReader& r, const json& root, MaterialTable& table) {
   const json* list = r.member(root, "", "interactions", json::value_t::array, true);
   if (!list) return;
+  std::vector<std::string> keys{"between"};
+  for (const ModelParameter* p : contact::interaction_parameters()) keys.emplace_back(p->key);
   for (size_t k = 0; k < list->size(); ++k) {
     const json& e = (*list)[k];
     const std::string path = "/interactions/" + std::to_string(k);
-    r.known_keys(e, path, {"between", "restitution", "friction", "rolling_friction", "normal_stiffness",
-                           "tangential_stiffness_ratio", "adhesion_force", "cohesion_energy_density",
-                           "surface_energy", "rolling_stiffness_factor", "rolling_damping_ratio", "damping_ratio",
-                           "bond_normal_stiffness", "bond_shear_stiffness", "bond_normal_strength",
-                           "bond_shear_strength", "bond_radius_ratio", "bond_gap", "bond_time"});
+    r.known_keys(e, path, keys);
     const json* between = r.member(e, path, "between", json::value_t::array, true);
     int a = -1, b = -1;
     if (between) {
@@ -58,26 +68,11 @@ void read_interactions(JsonReader& r, const json& root, MaterialTable& table) {
         }
       }
     }
+    // Every parameter any model declares: a block may carry keys the chosen models do not read (a
+    // study that varies the rolling model keeps rolling_friction in every scene).
     Interaction in;
-    in.restitution = r.in_range(e, path, "restitution", 0.0, 1.0, true, false, in.restitution);
-    in.friction = r.in_range(e, path, "friction", 0.0, 1e6, false, true, in.friction);
-    in.rolling_friction = r.in_range(e, path, "rolling_friction", 0.0, 1e6, false, true, in.rolling_friction);
-    if (e.contains("normal_stiffness")) in.normal_stiffness = r.positive(e, path, "normal_stiffness");
-    in.tangential_stiffness_ratio = r.positive(e, path, "tangential_stiffness_ratio", in.tangential_stiffness_ratio);
-    in.adhesion_force = r.in_range(e, path, "adhesion_force", 0.0, 1e300, false, true, in.adhesion_force);
-    in.cohesion_energy_density =
-        r.in_range(e, path, "cohesion_energy_density", 0.0, 1e300, false, true, in.cohesion_energy_density);
-    in.surface_energy = r.in_range(e, path, "surface_energy", 0.0, 1e300, false, true, in.surface_energy);
-    in.rolling_stiffness_factor = r.positive(e, path, "rolling_stiffness_factor", in.rolling_stiffness_factor);
-    in.rolling_damping_ratio = r.in_range(e, path, "rolling_damping_ratio", 0.0, 1e6, false, true, in.rolling_damping_ratio);
-    in.bond_normal_stiffness = r.positive(e, path, "bond_normal_stiffness", in.bond_normal_stiffness);
-    in.bond_shear_stiffness = r.positive(e, path, "bond_shear_stiffness", in.bond_shear_stiffness);
-    in.bond_normal_strength = r.positive(e, path, "bond_normal_strength", in.bond_normal_strength);
-    in.bond_shear_strength = r.positive(e, path, "bond_shear_strength", in.bond_shear_strength);
-    in.bond_radius_ratio = r.in_range(e, path, "bond_radius_ratio", 0.0, 1e300, false, true, in.bond_radius_ratio);
-    in.bond_gap = r.in_range(e, path, "bond_gap", 0.0, 1e300, false, true, in.bond_gap);
-    in.bond_time = r.in_range(e, path, "bond_time", 0.0, 1e300, false, true, in.bond_time);
-    if (e.contains("damping_ratio")) in.damping_ratio = r.in_range(e, path, "damping_ratio", 0.0, 1.0, false, true);
+    for (const ModelParameter* p : contact::interaction_parameters())
+      if (e.is_object() && e.contains(p->key)) in.set(*p, read_parameter(r, e, path, *p));
     if (a >= 0 && b >= 0) table.set_interaction(a, b, in);
   }
 }
@@ -88,20 +83,17 @@ contact::ModelChoice read_model(JsonReader& r, const json& root) {
   const json empty = json::object();
   const json& model = m ? *m : empty;
   r.known_keys(model, "/model", contact::slot_names());
-  const char* defaults[] = {"hertz", "mindlin", "none", "none"};
-  for (size_t s = 0; s < contact::slot_names().size(); ++s) {
-    const std::string& slot = contact::slot_names()[s];
-    const auto name = r.string(model, "/model", slot, std::string(defaults[s]));
+  for (contact::Slot slot : contact::all_slots()) {
+    const std::string key(contact::slot_name(slot));
+    // Absent: the slot's default, the first of its list.
+    const auto name = r.string(model, "/model", key, std::string(contact::model_info(slot, 0).name));
     if (!name) continue;
-    const auto row = contact::find_model(slot, *name);
+    const contact::ModelInfo* row = contact::find_model(slot, *name);
     if (!row) {
-      r.error("/model/" + slot, "unknown " + slot + " model '" + *name + "'; known: " + contact::known_models(slot));
+      r.error("/model/" + key, "unknown " + key + " model '" + *name + "'; known: " + contact::known_models(slot));
       continue;
     }
-    if (slot == "normal") choice.normal = contact::NormalKind(row->kind);
-    if (slot == "tangential") choice.tangential = contact::TangentialKind(row->kind);
-    if (slot == "adhesion") choice.adhesion = contact::AdhesionKind(row->kind);
-    if (slot == "rolling") choice.rolling = contact::RollingKind(row->kind);
+    contact::set_model(choice, slot, row->index);
   }
   if (r.ok()) {
     const std::string why = contact::invalid_combination_reason(choice);

@@ -1,11 +1,10 @@
 #pragma once
-// The critical time step of a scene, from the stiffest contact it can have:
-//  - Hertz normal model: the Rayleigh time of the smallest particle of each material,
-//      t_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766)
-//  - linear normal models: sqrt(m* / k) for the lightest pair with the stiffest spring
-//    (k = k_n, or Walton-Braun's unloading k2 = k1 / e^2); for 2D discs seed 002's damped step
-//    (2 / omega) (sqrt(1 + eta^2) - eta).
-// A run uses factor * critical (default factor 0.2, i.e. 20 % of Rayleigh).
+// The critical time step of a scene, from the stiffest contact it can have. Each normal model states
+// its limit for a pair of materials (critical_step() in its header: the Rayleigh time of the smallest
+// sphere for hertz; sqrt(m* / k) of the lightest pair with the stiffest spring for the linear models, or
+// seed 002's damped step (2 / omega) (sqrt(1 + eta^2) - eta) for 2D discs); a model with a spring of its
+// own (bonded) adds its limit. This takes the smallest over every pair of materials that can meet and
+// every wall. A run uses factor * critical (default factor 0.2, i.e. 20 % of Rayleigh).
 #include <string>
 
 #include "kernel/sim/system.hpp"

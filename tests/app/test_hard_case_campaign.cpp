@@ -1,4 +1,4 @@
-// A hard case through a tiny campaign (issue 6: "never NaN in the database"): the time-step factor is
+// A hard case through a tiny campaign ("never NaN in the database"): the time-step factor is
 // a study parameter, and at 3 x the critical step of linear springs (omega dt = 3, past the leapfrog
 // limit 2) the trial must be stored as `unstable` with the watchdog's reason, while the campaign goes
 // on to the stable point; nothing stored for either may be NaN, infinite or a NULL standing for one.

@@ -100,7 +100,7 @@ TEST(TwinExperiment, NloptBobyqaRecoversTheFriction) {
   const CampaignReport r = run_campaign(s, options(db));
   EXPECT_EQ(r.end, CampaignEnd::finished) << r.message;
   const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
-  // 5 %: the bar. The speed is near-linear in mu, so the optimiser lands far closer.
+  // 5 %: a useful calibration's bar. The speed is near-linear in mu, so the optimiser lands far closer.
   EXPECT_NEAR(best_friction(store) / kTrueFriction, 1.0, 0.05);
   const auto top = store.ranking(1);
   ASSERT_EQ(top.size(), 1u);

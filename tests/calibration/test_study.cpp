@@ -46,7 +46,7 @@ TEST(Study, UnknownModelNameListsKnownOnes) {
   auto s = tiny_study();
   s["models"]["tangential"] = {"mindlin", "mindlen"};
   EXPECT_EQ(study_errors(s), "study.json: /models/tangential/1: unknown tangential model 'mindlen'; known: " +
-                                 contact::known_models("tangential"));
+                                 contact::known_models(contact::Slot::Tangential));
 }
 
 TEST(Study, InvalidCombinationsAreSkippedFromTheCrossProductAndRefusedInAList) {

@@ -1,6 +1,6 @@
 #pragma once
 // Small scenes built in code for the kernel's physics tests.
-#include "kernel/contact/model_choice.hpp"
+#include "kernel/contact/models.hpp"
 #include "kernel/sim/simulation.hpp"
 #include "kernel/sim/time_step.hpp"
 

@@ -12,11 +12,12 @@
 
 #include "kernel/scenes/lining_ring.hpp"
 #include "kernel_test_support.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal::testing {
 
-inline const contact::ModelChoice kRingModel{contact::NormalKind::LinearSpringDashpot,
-                                             contact::TangentialKind::LinearSpringCoulomb, contact::AdhesionKind::Bonded};
+inline const contact::ModelChoice kRingModel{contact::choice_of<contact::normal::LinearSpringDashpot>(),
+                                             contact::choice_of<contact::tangential::LinearSpringCoulomb>(), contact::choice_of<contact::adhesion::Bonded>()};
 
 // Seed 002's ring pinched at the crown and invert, as in Bonds2D's ring test, with the loads applied as
 // impulses at the step of the run; returns the loaded and the perpendicular diameter changes [m].
@@ -27,9 +28,9 @@ inline Vec3 pinched_ring(int substeps, double& theory_scale) {
   const RingLayout ring = ring_layout(spec);
   EXPECT_EQ(ring.discs % 12, 0);
   Interaction in;
-  in.damping_ratio = 0.5;
-  in.friction = 0.3;
-  in.tangential_stiffness_ratio = 0.45;
+  in.set(contact::param::damping_ratio, 0.5);
+  in.set(contact::param::friction, 0.3);
+  in.set(contact::param::tangential_stiffness_ratio, 0.45);
   const Material hdpe{"hdpe", ring.disc_density, spec.young, 0.45};
   System s = one_material_system(hdpe, ring_bond_interaction(ring, in, 0.0), kRingModel);
   s.settings.dimension = 2;

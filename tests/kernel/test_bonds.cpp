@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "kernel_test_support.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 namespace {
@@ -15,21 +16,21 @@ const Material kClod{"clod", 2600.0, 3e7, 0.3};
 
 Interaction bond_interaction() {
   Interaction in;
-  in.restitution = 0.5;
-  in.friction = 0.5;
-  in.bond_normal_stiffness = 2e9;
-  in.bond_shear_stiffness = 2e10;
-  in.bond_normal_strength = 2e4;
-  in.bond_shear_strength = 1e9;
-  in.bond_radius_ratio = 0.5;
-  in.bond_gap = 1e-6;
+  in.set(contact::param::restitution, 0.5);
+  in.set(contact::param::friction, 0.5);
+  in.set(contact::param::bond_normal_stiffness, 2e9);
+  in.set(contact::param::bond_shear_stiffness, 2e10);
+  in.set(contact::param::bond_normal_strength, 2e4);
+  in.set(contact::param::bond_shear_strength, 1e9);
+  in.set(contact::param::bond_radius_ratio, 0.5);
+  in.set(contact::param::bond_gap, 1e-6);
   return in;
 }
 
 TEST(Bonds, PairPulledApartBreaksAtTheTensileStrength) {
   const Interaction in = bond_interaction();
-  System s = testing::one_material_system(kClod, in, {contact::NormalKind::Hertz, contact::TangentialKind::Mindlin,
-                                                      contact::AdhesionKind::Bonded});
+  System s = testing::one_material_system(kClod, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
+                                                      contact::choice_of<contact::adhesion::Bonded>()});
   const double r = 0.005, speed = 2e-3;
   // The anchor is free but a million times heavier; the other sphere is fixed, i.e. moves at its
   // prescribed velocity: a quasi-static, displacement-controlled pull.
@@ -50,7 +51,7 @@ TEST(Bonds, PairPulledApartBreaksAtTheTensileStrength) {
   }
   ASSERT_EQ(sys.broken_bonds, 1);
   // The last intact step's stress is within one step's increment (S_n v dt) of the strength.
-  EXPECT_NEAR(peak_tension / in.bond_normal_strength, 1.0, 0.01);
+  EXPECT_NEAR(peak_tension / in[contact::param::bond_normal_strength], 1.0, 0.01);
   for (int k = 0; k < 1000; ++k) sim.step();
   EXPECT_EQ(sys.broken_bonds, 1);  // broken for good, no re-forming
   EXPECT_EQ(sys.pairs.normal_force[0], 0.0);
@@ -62,11 +63,11 @@ TEST(Bonds, CantileverDeflectsLikeEulerBernoulli) {
   // stiffness E I = S_n (J/2) x 2 r. No damping in the bonds: the tip oscillates about the static
   // deflection, so its mean over many periods is compared (10 %).
   Interaction in = bond_interaction();
-  in.bond_normal_strength = 1e12;
-  in.bond_normal_stiffness = 2e11;  // stiff enough that the tip deflects ~4 % of a radius: small loads
-  in.bond_shear_stiffness = 2e11;
-  System s = testing::one_material_system(kClod, in, {contact::NormalKind::Hertz, contact::TangentialKind::Mindlin,
-                                                      contact::AdhesionKind::Bonded},
+  in.set(contact::param::bond_normal_strength, 1e12);
+  in.set(contact::param::bond_normal_stiffness, 2e11);  // stiff enough that the tip deflects ~4 % of a radius: small loads
+  in.set(contact::param::bond_shear_stiffness, 2e11);
+  System s = testing::one_material_system(kClod, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
+                                                      contact::choice_of<contact::adhesion::Bonded>()},
                                           Vec3(0, 0, -9.81));
   const double r = 0.005;
   const int n = 10;
@@ -75,7 +76,7 @@ TEST(Bonds, CantileverDeflectsLikeEulerBernoulli) {
   const double m = s.particles.mass[1];
   Simulation sim(std::move(s));
   const double r_b = 0.5 * r, polar = 0.5 * kPi * std::pow(r_b, 4);
-  const double ei = in.bond_normal_stiffness * 0.5 * polar * 2 * r;
+  const double ei = in[contact::param::bond_normal_stiffness] * 0.5 * polar * 2 * r;
   const double length = 2 * r * (n - 1);
   double expected = 0.0;
   for (int k = 1; k < n; ++k) {

@@ -12,24 +12,25 @@
 #include "kernel/scenes/lining_ring.hpp"
 #include "kernel_test_support.hpp"
 #include "pinched_ring.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 namespace {
 
 const Material kClod{"clod", 2600.0, 3e7, 0.3};
-const contact::ModelChoice kLinearBonded{contact::NormalKind::LinearSpringDashpot,
-                                         contact::TangentialKind::LinearSpringCoulomb, contact::AdhesionKind::Bonded};
+const contact::ModelChoice kLinearBonded{contact::choice_of<contact::normal::LinearSpringDashpot>(),
+                                         contact::choice_of<contact::tangential::LinearSpringCoulomb>(), contact::choice_of<contact::adhesion::Bonded>()};
 
 Interaction bond_interaction() {
   Interaction in;
-  in.damping_ratio = 0.5;
-  in.friction = 0.5;
-  in.bond_normal_stiffness = 2e9;
-  in.bond_shear_stiffness = 2e10;
-  in.bond_normal_strength = 2e4;
-  in.bond_shear_strength = 1e9;
-  in.bond_radius_ratio = 0.5;
-  in.bond_gap = 1e-6;
+  in.set(contact::param::damping_ratio, 0.5);
+  in.set(contact::param::friction, 0.5);
+  in.set(contact::param::bond_normal_stiffness, 2e9);
+  in.set(contact::param::bond_shear_stiffness, 2e10);
+  in.set(contact::param::bond_normal_strength, 2e4);
+  in.set(contact::param::bond_shear_strength, 1e9);
+  in.set(contact::param::bond_radius_ratio, 0.5);
+  in.set(contact::param::bond_gap, 1e-6);
   return in;
 }
 
@@ -57,7 +58,7 @@ TEST(Bonds2D, DiscPairPulledApartBreaksAtTheTensileStrength) {
   }
   ASSERT_EQ(sys.broken_bonds, 1);
   // The last intact step's stress is within one step's increment (S_n v dt, 0.2 % here) of the strength.
-  EXPECT_NEAR(peak_tension / in.bond_normal_strength, 1.0, 0.01);
+  EXPECT_NEAR(peak_tension / in[contact::param::bond_normal_strength], 1.0, 0.01);
   for (int k = 0; k < 1000; ++k) sim.step();
   EXPECT_EQ(sys.broken_bonds, 1);  // broken for good
 }
@@ -69,9 +70,9 @@ TEST(Bonds2D, DiscCantileverDeflectsLikeEulerBernoulliWithThe2DSecondMoment) {
   // static deflection and its mean over many periods is compared (10 %: the mean of a few hundred
   // periods of the undamped modes, and the discrete chain, differ from the continuous beam by a few %).
   Interaction in = bond_interaction();
-  in.bond_normal_strength = 1e12;
-  in.bond_normal_stiffness = 2e11;
-  in.bond_shear_stiffness = 2e11;
+  in.set(contact::param::bond_normal_strength, 1e12);
+  in.set(contact::param::bond_normal_stiffness, 2e11);
+  in.set(contact::param::bond_shear_stiffness, 2e11);
   System s = testing::one_material_system(kClod, in, kLinearBonded, Vec3(0, -9.81, 0));
   s.settings.dimension = 2;
   const double r = 0.005;
@@ -81,7 +82,7 @@ TEST(Bonds2D, DiscCantileverDeflectsLikeEulerBernoulliWithThe2DSecondMoment) {
   const double m = s.particles.mass[1];
   Simulation sim(std::move(s));
   const double r_b = 0.5 * r;
-  const double ei = in.bond_normal_stiffness * std::pow(2 * r_b, 3) / 12.0 * 2 * r;
+  const double ei = in[contact::param::bond_normal_stiffness] * std::pow(2 * r_b, 3) / 12.0 * 2 * r;
   const double length = 2 * r * (n - 1);
   double expected = 0.0;
   for (int k = 1; k < n; ++k) {
@@ -106,7 +107,7 @@ TEST(Bonds2D, DiscCantileverDeflectsLikeEulerBernoulliWithThe2DSecondMoment) {
 TEST(Bonds2D, BondedRingUnderOppositePointLoadsDeflectsAsAThinElasticRing) {
   // Seed 002's HDPE lining as bonded discs of ~6 mm (pinched_ring.hpp). Thin-ring theory (Roark, ring
   // under two opposite point loads): the loaded diameter shortens by 0.1488 F R^3 / EI and the
-  // perpendicular one lengthens by 0.1366 F R^3 / EI. Tolerance 10 % (the issue's): the 48-segment
+  // perpendicular one lengthens by 0.1366 F R^3 / EI. Tolerance 10 % (what a calibration of a lining needs): the 48-segment
   // polygon, the hoop and shear compliance of the bonds and the residual oscillation each account for ~1 %.
   double scale = 0.0;  // F R^3 / EI [m]
   const Vec3 change = testing::pinched_ring(1, scale);

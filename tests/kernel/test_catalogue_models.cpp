@@ -18,25 +18,26 @@
 #include "kernel/contact/registry.hpp"
 #include "kernel/contact/tangential/mindlin_deresiewicz.hpp"
 #include "kernel_test_support.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 namespace {
 
-using contact::AdhesionKind;
-using contact::NormalKind;
-using contact::RollingKind;
-using contact::TangentialKind;
+using contact::AdhesionChoice;
+using contact::NormalChoice;
+using contact::RollingChoice;
+using contact::TangentialChoice;
 
 constexpr double kPi = std::numbers::pi;
 
 TEST(WaltonBraun, RestitutionIsSqrtOfStiffnessRatioAndLeavesResidualOverlap) {
   for (double e : {0.2, 0.5, 0.8}) {
     Interaction in;
-    in.restitution = e;
-    in.friction = 0.3;
-    in.normal_stiffness = 1e5;
+    in.set(contact::param::restitution, e);
+    in.set(contact::param::friction, 0.3);
+    in.set(contact::param::normal_stiffness, 1e5);
     System s = testing::one_material_system(testing::kGlass, in,
-                                            {NormalKind::HystereticLinearSpring, TangentialKind::LinearSpringCoulomb});
+                                            {contact::choice_of<contact::normal::HystereticLinearSpring>(), contact::choice_of<contact::tangential::LinearSpringCoulomb>()});
     const double r = 0.005, v = 0.5;
     s.particles.add_sphere(Vec3(-r - 1e-6, 0, 0), Vec3(v / 2, 0, 0), Vec3::Zero(), r, 2500.0, 0, false);
     s.particles.add_sphere(Vec3(r + 1e-6, 0, 0), Vec3(-v / 2, 0, 0), Vec3::Zero(), r, 2500.0, 0, false);
@@ -93,15 +94,15 @@ TEST(Jkr, ForceLawPullOffSeparationAndEquilibrium) {
 TEST(Jkr, PairPulledApartSlowlyPullsOffAndSeparatesAtDeltaC) {
   const Material soft{"soft", 2500.0, 1e7, 0.3};
   Interaction in;
-  in.restitution = 1.0;  // no dashpot: a quasi-static pull measures the JKR law alone
-  in.friction = 0.3;
-  in.surface_energy = 0.05;
-  System s = testing::one_material_system(soft, in, {NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::Jkr});
+  in.set(contact::param::restitution, 1.0);  // no dashpot: a quasi-static pull measures the JKR law alone
+  in.set(contact::param::friction, 0.3);
+  in.set(contact::param::surface_energy, 0.05);
+  System s = testing::one_material_system(soft, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::Jkr>()});
   const double r = 0.005, speed = 1e-4;  // slow: inertia negligible against the pull-off
   // Start at the zero-load equilibrium overlap, then pull: one sphere fixed, the other moved at `speed`.
   const double r_eff = r / 2;
   const double e_star = soft.young / (2 * (1 - soft.poisson * soft.poisson));
-  const contact::adhesion::Jkr::Params p{e_star, in.surface_energy};
+  const contact::adhesion::Jkr::Params p{e_star, in[contact::param::surface_energy]};
   const double a0 = std::cbrt(9 * kPi * p.gamma * r_eff * r_eff / (2 * e_star));
   const double d0 = contact::adhesion::Jkr::overlap_of(p, r_eff, a0);
   s.particles.add_sphere(Vec3(0, 0, 0), Vec3::Zero(), Vec3::Zero(), r, 2500.0, 0, true);
@@ -154,9 +155,9 @@ Simulation sphere_on_plane(const Interaction& in, contact::ModelChoice model, co
 
 TEST(CoulombFriction, SlidingSphereDeceleratesAtMuGAndRollsAtFiveSevenths) {
   Interaction in;
-  in.restitution = 0.3;
-  in.friction = 0.3;
-  Simulation sim = sphere_on_plane(in, {NormalKind::Hertz, TangentialKind::Coulomb}, Vec3(1, 0, 0), Vec3(0, 0, -9.81));
+  in.set(contact::param::restitution, 0.3);
+  in.set(contact::param::friction, 0.3);
+  Simulation sim = sphere_on_plane(in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Coulomb>()}, Vec3(1, 0, 0), Vec3(0, 0, -9.81));
   const double t_roll = 2.0 / (7.0 * 0.3 * 9.81);
   while (sim.system().time < 0.5 * t_roll) sim.step();
   EXPECT_NEAR((1.0 - sim.system().particles.velocity(0, 0)) / sim.system().time / (0.3 * 9.81), 1.0, 0.01);
@@ -168,11 +169,11 @@ TEST(Epsd, RollingSphereStopsAtTheDistanceOfItsRollingLimit) {
   // Rolling (no slip) from v1 at the plastic limit M = epsilon r |F_n| (wall: r_mean = r) decelerates at
   // 5/7 epsilon g, as constant_torque does at 5/7 mu_r g; the sphere starts already rolling.
   Interaction in;
-  in.restitution = 0.3;
-  in.friction = 0.5;
-  in.rolling_friction = 0.05;
+  in.set(contact::param::restitution, 0.3);
+  in.set(contact::param::friction, 0.5);
+  in.set(contact::param::rolling_friction, 0.05);
   const double v1 = 0.5, r = 0.01;
-  System s = testing::one_material_system(kSoft, in, {NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::None, RollingKind::Epsd},
+  System s = testing::one_material_system(kSoft, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::Epsd>()},
                                           Vec3(0, 0, -9.81));
   testing::add_plane(s, Vec3::Zero(), Vec3::UnitZ());
   const double m = 2500.0 * 4.0 / 3.0 * kPi * r * r * r;
@@ -200,12 +201,12 @@ TEST(Epsd, SphereOnSlopeBelowRollingResistanceAngleStays) {
   // (torque balance about the contact). epsilon = 0.1 holds at 4 deg (tan = 0.07), not at 8 deg.
   auto drift = [](double theta_deg) {
     Interaction in;
-    in.restitution = 0.3;
-    in.friction = 0.8;
-    in.rolling_friction = 0.1;
+    in.set(contact::param::restitution, 0.3);
+    in.set(contact::param::friction, 0.8);
+    in.set(contact::param::rolling_friction, 0.1);
     const double th = theta_deg * kPi / 180.0;
     const Vec3 g(9.81 * std::sin(th), 0, -9.81 * std::cos(th));  // tilt gravity instead of the plane
-    Simulation sim = sphere_on_plane(in, {NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::None, RollingKind::Epsd},
+    Simulation sim = sphere_on_plane(in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::Epsd>()},
                                      Vec3::Zero(), g);
     while (sim.system().time < 1.0) EXPECT_TRUE(sim.step());
     return sim.system().particles.position(0, 0);
@@ -215,9 +216,9 @@ TEST(Epsd, SphereOnSlopeBelowRollingResistanceAngleStays) {
 }
 
 TEST(Combinations, MindlinAndJkrNeedHertzAndTheRestAreValid) {
-  EXPECT_EQ(contact::invalid_combination_reason({NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::Jkr}), "");
-  EXPECT_NE(contact::invalid_combination_reason({NormalKind::LinearSpringDashpot, TangentialKind::Mindlin}), "");
-  EXPECT_NE(contact::invalid_combination_reason({NormalKind::HystereticLinearSpring, TangentialKind::Coulomb, AdhesionKind::Jkr}), "");
+  EXPECT_EQ(contact::invalid_combination_reason({contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::Jkr>()}), "");
+  EXPECT_NE(contact::invalid_combination_reason({contact::choice_of<contact::normal::LinearSpringDashpot>(), contact::choice_of<contact::tangential::Mindlin>()}), "");
+  EXPECT_NE(contact::invalid_combination_reason({contact::choice_of<contact::normal::HystereticLinearSpring>(), contact::choice_of<contact::tangential::Coulomb>(), contact::choice_of<contact::adhesion::Jkr>()}), "");
   // hertz: 4 tangential x 5 adhesion; each linear normal: 2 tangential x 4 adhesion; all x 3 rolling.
   EXPECT_EQ(contact::valid_combinations().size(), size_t((20 + 8 + 8) * 3));
 }
@@ -226,12 +227,12 @@ TEST(Combinations, MindlinAndJkrNeedHertzAndTheRestAreValid) {
 TEST(Combinations, EveryValidCombinationRunsADrop) {
   for (const auto& c : contact::valid_combinations()) {
     Interaction in;
-    in.restitution = 0.5;
-    in.friction = 0.4;
-    in.rolling_friction = 0.05;
-    in.adhesion_force = 1e-4;
-    in.cohesion_energy_density = 1e3;
-    in.surface_energy = 0.01;
+    in.set(contact::param::restitution, 0.5);
+    in.set(contact::param::friction, 0.4);
+    in.set(contact::param::rolling_friction, 0.05);
+    in.set(contact::param::adhesion_force, 1e-4);
+    in.set(contact::param::cohesion_energy_density, 1e3);
+    in.set(contact::param::surface_energy, 0.01);
     System s = testing::one_material_system(kSoft, in, c, Vec3(0, 0, -9.81));
     testing::add_plane(s, Vec3::Zero(), Vec3::UnitZ());
     for (int k = 0; k < 4; ++k)
@@ -239,10 +240,7 @@ TEST(Combinations, EveryValidCombinationRunsADrop) {
     testing::set_step(s, 0.2);
     Simulation sim(std::move(s));
     sim.run(3000);
-    EXPECT_TRUE(sim.status().stable) << contact::model_name("normal", int(c.normal)) << ' '
-                                     << contact::model_name("tangential", int(c.tangential)) << ' '
-                                     << contact::model_name("adhesion", int(c.adhesion)) << ' '
-                                     << contact::model_name("rolling", int(c.rolling)) << ": " << sim.status().reason;
+    EXPECT_TRUE(sim.status().stable) << contact::describe(c) << ": " << sim.status().reason;
   }
 }
 

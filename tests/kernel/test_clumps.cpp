@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "kernel_test_support.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 namespace {
@@ -79,11 +80,11 @@ TEST(ClumpMotion, FreeRotationConservesAngularMomentumAndEnergy) {
 TEST(ClumpMotion, DroppedClumpComesToRestWithoutDrift) {
   const Material soft{"soft", 2500.0, 1e7, 0.3};
   Interaction in;
-  in.restitution = 0.3;
-  in.friction = 0.5;
-  in.rolling_friction = 0.1;
-  System s = testing::one_material_system(soft, in, {contact::NormalKind::Hertz, contact::TangentialKind::Mindlin,
-                                                     contact::AdhesionKind::None, contact::RollingKind::ConstantTorque},
+  in.set(contact::param::restitution, 0.3);
+  in.set(contact::param::friction, 0.5);
+  in.set(contact::param::rolling_friction, 0.1);
+  System s = testing::one_material_system(soft, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
+                                                     contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::ConstantTorque>()},
                                           Vec3(0, 0, -9.81));
   testing::add_plane(s, Vec3::Zero(), Vec3::UnitZ());
   add_clump(s.clumps, s.particles, clump_template("chain4", 0.005), Vec3(0, 0, 0.03),

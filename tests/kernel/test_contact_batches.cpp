@@ -14,6 +14,7 @@
 #include <random>
 
 #include "kernel_test_support.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 namespace {
@@ -24,10 +25,10 @@ constexpr double kRadius = 0.005, kDensity = 2600.0;
 // random velocities and spins, stepped a few times so that the friction and rolling histories are live.
 System sheared_cluster(const contact::ModelChoice& model) {
   Interaction in;
-  in.restitution = 0.5;
-  in.friction = 0.4;
-  in.rolling_friction = 0.1;
-  in.rolling_stiffness_factor = 0.5;
+  in.set(contact::param::restitution, 0.5);
+  in.set(contact::param::friction, 0.4);
+  in.set(contact::param::rolling_friction, 0.1);
+  in.set(contact::param::rolling_stiffness_factor, 0.5);
   System s = testing::one_material_system({"grain", kDensity, 5e7, 0.3}, in, model);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> jitter(-0.002 * kRadius, 0.002 * kRadius), speed(-0.05, 0.05);
@@ -102,11 +103,11 @@ void expect_batches_match_lone_pairs(const contact::ModelChoice& model, int thre
   EXPECT_LE((all.particles.torque - torque).cwiseAbs().maxCoeff(), 1e-12 * t_scale);
 }
 
-const contact::ModelChoice kHertzMindlinRolling{contact::NormalKind::Hertz, contact::TangentialKind::Mindlin,
-                                                contact::AdhesionKind::None, contact::RollingKind::ConstantTorque};
-const contact::ModelChoice kLinearEpsd{contact::NormalKind::LinearSpringDashpot,
-                                       contact::TangentialKind::LinearSpringCoulomb, contact::AdhesionKind::None,
-                                       contact::RollingKind::Epsd};
+const contact::ModelChoice kHertzMindlinRolling{contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
+                                                contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::ConstantTorque>()};
+const contact::ModelChoice kLinearEpsd{contact::choice_of<contact::normal::LinearSpringDashpot>(),
+                                       contact::choice_of<contact::tangential::LinearSpringCoulomb>(), contact::choice_of<contact::adhesion::None>(),
+                                       contact::choice_of<contact::rolling::Epsd>()};
 
 TEST(ContactBatches, HertzMindlinRollingMatchesLonePairsOnOneThread) {
   expect_batches_match_lone_pairs(kHertzMindlinRolling, 1);

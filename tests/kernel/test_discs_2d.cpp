@@ -9,6 +9,7 @@
 #include "kernel/common/input_error.hpp"
 #include "kernel/scenes/custom_scene.hpp"
 #include "kernel_test_support.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 namespace {
@@ -17,11 +18,11 @@ const Material kGravel{"gravel", 2550.0, 9e6, 0.15};
 
 System disc_pair(double restitution, std::optional<double> damping_ratio, double r, double v) {
   Interaction in;
-  in.restitution = restitution;
-  in.damping_ratio = damping_ratio;
-  in.friction = 0.3;
-  in.tangential_stiffness_ratio = 0.15;  // seed 002: k_s = k_n nu_c
-  System s = testing::one_material_system(kGravel, in, {contact::NormalKind::LinearSpringDashpot, contact::TangentialKind::LinearSpringCoulomb});
+  in.set(contact::param::restitution, restitution);
+  if (damping_ratio) in.set(contact::param::damping_ratio, *damping_ratio);
+  in.set(contact::param::friction, 0.3);
+  in.set(contact::param::tangential_stiffness_ratio, 0.15);  // seed 002: k_s = k_n nu_c
+  System s = testing::one_material_system(kGravel, in, {contact::choice_of<contact::normal::LinearSpringDashpot>(), contact::choice_of<contact::tangential::LinearSpringCoulomb>()});
   s.settings.dimension = 2;
   s.particles.add_disc(Vec3(-r - 1e-7, 0, 0), Vec3(v / 2, 0, 0), Vec3::Zero(), r, kGravel.density, 0, false);
   s.particles.add_disc(Vec3(r + 1e-7, 0, 0), Vec3(-v / 2, 0, 0), Vec3::Zero(), r, kGravel.density, 0, false);

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "kernel_test_support.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 namespace {
@@ -15,12 +16,12 @@ namespace {
 const Material kSoft{"soft", 2500.0, 1e8, 0.3};
 constexpr double kG = 9.81, kR = 0.01, kV0 = 1.0, kMu = 0.3;
 
-Simulation launched_sphere(double rolling_friction, contact::RollingKind rolling, contact::TangentialKind tangential) {
+Simulation launched_sphere(double rolling_friction, contact::RollingChoice rolling, contact::TangentialChoice tangential) {
   Interaction in;
-  in.restitution = 0.3;
-  in.friction = kMu;
-  in.rolling_friction = rolling_friction;
-  System s = testing::one_material_system(kSoft, in, {contact::NormalKind::Hertz, tangential, contact::AdhesionKind::None, rolling},
+  in.set(contact::param::restitution, 0.3);
+  in.set(contact::param::friction, kMu);
+  in.set(contact::param::rolling_friction, rolling_friction);
+  System s = testing::one_material_system(kSoft, in, {contact::choice_of<contact::normal::Hertz>(), tangential, contact::choice_of<contact::adhesion::None>(), rolling},
                                           Vec3(0, 0, -kG));
   testing::add_plane(s, Vec3::Zero(), Vec3::UnitZ());
   const double m = 2500.0 * 4.0 / 3.0 * M_PI * kR * kR * kR;
@@ -32,10 +33,10 @@ Simulation launched_sphere(double rolling_friction, contact::RollingKind rolling
   return Simulation(std::move(s));
 }
 
-class SlidingSphere : public ::testing::TestWithParam<contact::TangentialKind> {};
+class SlidingSphere : public ::testing::TestWithParam<contact::TangentialChoice> {};
 
 TEST_P(SlidingSphere, DeceleratesAtMuGThenRollsAtFiveSevenths) {
-  Simulation sim = launched_sphere(0.0, contact::RollingKind::None, GetParam());
+  Simulation sim = launched_sphere(0.0, contact::choice_of<contact::rolling::None>(), GetParam());
   const double t_roll = 2.0 * kV0 / (7.0 * kMu * kG);  // end of sliding
   while (sim.system().time < 0.5 * t_roll) sim.step();
   const double v_half = sim.system().particles.velocity(0, 0);
@@ -47,11 +48,11 @@ TEST_P(SlidingSphere, DeceleratesAtMuGThenRollsAtFiveSevenths) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothTangentialModels, SlidingSphere,
-                         ::testing::Values(contact::TangentialKind::Mindlin, contact::TangentialKind::LinearSpringCoulomb));
+                         ::testing::Values(contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::tangential::LinearSpringCoulomb>()));
 
 TEST(ConstantTorque, SphereStopsAtPredictedDistance) {
   const double mu_r = 0.05;
-  Simulation sim = launched_sphere(mu_r, contact::RollingKind::ConstantTorque, contact::TangentialKind::Mindlin);
+  Simulation sim = launched_sphere(mu_r, contact::choice_of<contact::rolling::ConstantTorque>(), contact::choice_of<contact::tangential::Mindlin>());
   // Sliding: v = v0 - mu g t, w R = 5/2 (mu - mu_r) g t (rolling torque acts as soon as it spins),
   // until v = w R. Then rolling with deceleration 5/7 mu_r g.
   const double t1 = kV0 / (kG * (kMu + 2.5 * (kMu - mu_r)));

@@ -1,4 +1,4 @@
-// Hard cases a calibration campaign will meet (issue 6): each must either stay stable with bounded
+// Hard cases a calibration campaign will meet: each must either stay stable with bounded
 // energy, or end `unstable` with a reason; never NaN and never a crash. Small versions of the bench
 // stress suite: stiff particles with the automatic step, a tool at seed 000's top speed through 1 mm
 // particles, a 1:5 polydisperse bed, a heavy surcharge, steps below and above the critical one, JKR and
@@ -16,15 +16,16 @@
 #include "kernel/scenes/bed.hpp"
 #include "kernel/scenes/scene_parts.hpp"
 #include "kernel_test_support.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 namespace {
 
-using contact::AdhesionKind;
+using contact::AdhesionChoice;
 using contact::ModelChoice;
-using contact::NormalKind;
-using contact::RollingKind;
-using contact::TangentialKind;
+using contact::NormalChoice;
+using contact::RollingChoice;
+using contact::TangentialChoice;
 
 constexpr double kG = 9.81;
 
@@ -88,10 +89,10 @@ TEST(HardCases, StiffSpheresWithTheAutomaticStepStayBounded) {
   // E = 70 GPa (aluminium, quartz): a 3 us step. 64 spheres thrown at the floor at 1 m/s.
   const Material rock{"rock", 2700.0, 70e9, 0.25};
   Interaction in;
-  in.restitution = 0.5;
-  in.friction = 0.5;
+  in.set(contact::param::restitution, 0.5);
+  in.set(contact::param::friction, 0.5);
   const double r = 0.002;
-  System s = box(rock, in, {NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::None, RollingKind::None}, 10.0 * r);
+  System s = box(rock, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::None>()}, 10.0 * r);
   add_lattice(s, 4, r, Vec3(0, 0, -1.0));
   testing::set_step(s, 0.2);
   const EnergyRun e = run_watching_energy(std::move(s), 6000);
@@ -104,10 +105,10 @@ TEST(HardCases, StiffSpheresWithTheAutomaticStepStayBounded) {
 
 TEST(HardCases, LinearStepBelowCriticalIsStableAndWellAboveIsStoppedWithAReason) {
   Interaction in;
-  in.restitution = 0.5;
-  in.friction = 0.5;
-  const ModelChoice linear{NormalKind::LinearSpringDashpot, TangentialKind::LinearSpringCoulomb, AdhesionKind::None,
-                           RollingKind::None};
+  in.set(contact::param::restitution, 0.5);
+  in.set(contact::param::friction, 0.5);
+  const ModelChoice linear{contact::choice_of<contact::normal::LinearSpringDashpot>(), contact::choice_of<contact::tangential::LinearSpringCoulomb>(), contact::choice_of<contact::adhesion::None>(),
+                           contact::choice_of<contact::rolling::None>()};
   const double r = 0.002;
   auto pile = [&](double factor) {
     System s = box(testing::kGlass, in, linear, 10.0 * r);
@@ -139,11 +140,11 @@ Bed soil_bed(const std::vector<SizeFraction>& sizes, int count, double side_x, d
              const std::vector<WallState>& extra_walls = {}) {
   const Material soil{"soil", 2600.0, 30e6, 0.3};
   Interaction in;
-  in.restitution = 0.3;
-  in.friction = 0.5;
-  in.rolling_friction = 0.1;
+  in.set(contact::param::restitution, 0.3);
+  in.set(contact::param::friction, 0.5);
+  in.set(contact::param::rolling_friction, 0.1);
   System s = testing::one_material_system(
-      soil, in, {NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::None, RollingKind::ConstantTorque},
+      soil, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::ConstantTorque>()},
       Vec3(0, 0, -kG));
   s.walls.push_back(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ(), 0));
   s.walls.push_back(plane_wall("x_low", Vec3::Zero(), Vec3::UnitX(), 0));
@@ -213,9 +214,9 @@ TEST(HardCases, HeavySurchargeOfSeed002IsCarriedStably) {
   const double p = 1250.0 / (0.45 * 0.143);
   const Material soil{"soil", 2600.0, 30e6, 0.3};
   Interaction in;
-  in.restitution = 0.3;
-  in.friction = 0.5;
-  System s = box(soil, in, {NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::None, RollingKind::None}, 0.04);
+  in.set(contact::param::restitution, 0.3);
+  in.set(contact::param::friction, 0.5);
+  System s = box(soil, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::None>()}, 0.04);
   BedSpec spec;
   spec.particles.r_lo = spec.particles.r_hi = 0.002;
   spec.particles.count = 300;
@@ -259,10 +260,10 @@ TEST(HardCases, ElasticBoxKeepsItsTotalEnergyOverFiftyThousandSteps) {
   // walls or at list rebuilds all grow the error linearly in time, well past it within 5e4 steps.
   const Material soil{"soil", 2600.0, 30e6, 0.3};
   Interaction in;
-  in.restitution = 1.0;
-  in.friction = 0.0;
+  in.set(contact::param::restitution, 1.0);
+  in.set(contact::param::friction, 0.0);
   const double r = 0.005, side = 0.06;
-  System s = box(soil, in, {NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::None, RollingKind::None}, side);
+  System s = box(soil, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::None>()}, side);
   s.walls.push_back(plane_wall("ceiling", Vec3(0, 0, side), -Vec3::UnitZ(), 0));
   std::mt19937_64 rng(3);
   std::normal_distribution<double> gauss;
@@ -324,32 +325,32 @@ TEST(HardCases, JkrSphereHoldsJustBelowPullOffAndFallsJustAbove) {
   // Pull-off under force control is 1.5 pi gamma R* (R* = r/2). The spheres start at the unloaded JKR
   // equilibrium delta_0 = a_0^2 / (3 R*), a_0^3 = 9 pi gamma R*^2 / (2 E*).
   Interaction in;
-  in.restitution = 0.5;
-  in.friction = 0.3;
-  in.surface_energy = 0.05;
+  in.set(contact::param::restitution, 0.5);
+  in.set(contact::param::friction, 0.3);
+  in.set(contact::param::surface_energy, 0.05);
   const double r_eff = 0.0005, e_star = 30e6 / (2.0 * (1.0 - 0.09));
-  const double a_0 = std::cbrt(9.0 * std::numbers::pi * in.surface_energy * r_eff * r_eff / (2.0 * e_star));
+  const double a_0 = std::cbrt(9.0 * std::numbers::pi * in[contact::param::surface_energy] * r_eff * r_eff / (2.0 * e_star));
   const auto released = hanging_pairs_released(
-      {NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::Jkr, RollingKind::None}, in,
-      1.5 * std::numbers::pi * in.surface_energy * r_eff, -a_0 * a_0 / (3.0 * r_eff), {0.9, 0.97, 1.03, 1.1});
+      {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::Jkr>(), contact::choice_of<contact::rolling::None>()}, in,
+      1.5 * std::numbers::pi * in[contact::param::surface_energy] * r_eff, -a_0 * a_0 / (3.0 * r_eff), {0.9, 0.97, 1.03, 1.1});
   EXPECT_EQ(released, (std::vector<bool>{false, false, true, true}));
 }
 
 TEST(HardCases, BondHoldsJustBelowItsStrengthAndBreaksJustAbove) {
   // Pure tension: the bond breaks when W / A exceeds sigma_max, A = pi R_B^2.
   Interaction in;
-  in.restitution = 0.5;
-  in.friction = 0.3;
-  in.bond_radius_ratio = 0.5;
-  in.bond_normal_stiffness = 1.5e10;
-  in.bond_shear_stiffness = 5e9;
-  in.bond_normal_strength = 150.0;
-  in.bond_shear_strength = 1e9;
-  in.bond_gap = 1e-5;
+  in.set(contact::param::restitution, 0.5);
+  in.set(contact::param::friction, 0.3);
+  in.set(contact::param::bond_radius_ratio, 0.5);
+  in.set(contact::param::bond_normal_stiffness, 1.5e10);
+  in.set(contact::param::bond_shear_stiffness, 5e9);
+  in.set(contact::param::bond_normal_strength, 150.0);
+  in.set(contact::param::bond_shear_strength, 1e9);
+  in.set(contact::param::bond_gap, 1e-5);
   const double r_b = 0.0005;
   const auto released = hanging_pairs_released(
-      {NormalKind::Hertz, TangentialKind::Mindlin, AdhesionKind::Bonded, RollingKind::None}, in,
-      in.bond_normal_strength * std::numbers::pi * r_b * r_b, 1e-7, {0.9, 0.97, 1.03, 1.1});
+      {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::Bonded>(), contact::choice_of<contact::rolling::None>()}, in,
+      in[contact::param::bond_normal_strength] * std::numbers::pi * r_b * r_b, 1e-7, {0.9, 0.97, 1.03, 1.1});
   EXPECT_EQ(released, (std::vector<bool>{false, false, true, true}));
 }
 

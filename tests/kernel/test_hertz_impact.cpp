@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "kernel_test_support.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 namespace {
@@ -55,8 +56,8 @@ ImpactRecord run_impact(Simulation& sim, double e_star, double r_eff, const std:
 
 Interaction elastic() {
   Interaction in;
-  in.restitution = 1.0;
-  in.friction = 0.3;
+  in.set(contact::param::restitution, 1.0);
+  in.set(contact::param::friction, 0.3);
   return in;
 }
 

@@ -13,12 +13,13 @@
 #include "kernel/scenes/lining_ring.hpp"
 #include "kernel_test_support.hpp"
 #include "pinched_ring.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 namespace {
 
-const contact::ModelChoice kLinearBonded{contact::NormalKind::LinearSpringDashpot,
-                                         contact::TangentialKind::LinearSpringCoulomb, contact::AdhesionKind::Bonded};
+const contact::ModelChoice kLinearBonded{contact::choice_of<contact::normal::LinearSpringDashpot>(),
+                                         contact::choice_of<contact::tangential::LinearSpringCoulomb>(), contact::choice_of<contact::adhesion::Bonded>()};
 
 struct Rebound {
   double soft, dimer;  // final x velocities [m/s]
@@ -39,17 +40,17 @@ Rebound dimer_collision(int substeps) {
   const int soft = s.materials.add_material({"soft", rho, 1e6, 0.3});
   const int stiff = s.materials.add_material({"stiff", rho, 1e10, 0.3});
   Interaction contact;
-  contact.restitution = 1.0;
-  contact.friction = 0.0;
+  contact.set(contact::param::restitution, 1.0);
+  contact.set(contact::param::friction, 0.0);
   s.materials.set_interaction(soft, soft, contact);
   s.materials.set_interaction(soft, stiff, contact);
   Interaction bond = contact;
-  bond.bond_radius_ratio = 0.5;
-  bond.bond_normal_stiffness = 1.6e10;
-  bond.bond_shear_stiffness = 1.6e10;
-  bond.bond_normal_strength = 1e15;
-  bond.bond_shear_strength = 1e15;
-  bond.bond_gap = 1e-6;
+  bond.set(contact::param::bond_radius_ratio, 0.5);
+  bond.set(contact::param::bond_normal_stiffness, 1.6e10);
+  bond.set(contact::param::bond_shear_stiffness, 1.6e10);
+  bond.set(contact::param::bond_normal_strength, 1e15);
+  bond.set(contact::param::bond_shear_strength, 1e15);
+  bond.set(contact::param::bond_gap, 1e-6);
   s.materials.set_interaction(stiff, stiff, bond);
   s.particles.add_disc(Vec3(0.0, 0, 0), Vec3::Zero(), Vec3::Zero(), r, rho, stiff, false);
   s.particles.add_disc(Vec3(2 * r, 0, 0), Vec3::Zero(), Vec3::Zero(), r, rho, stiff, false);
@@ -100,7 +101,7 @@ TEST(MultiRate, SoftDiscReboundsFromAStiffBondedDimerAsFromARigidBody) {
 }
 
 TEST(MultiRate, RingPinchedAtTheOuterStepDeflectsAsAThinElasticRing) {
-  // Thin-ring theory (Roark): -0.1488 and +0.1366 F R^3 / EI, within the 10 %; and within 2 % of
+  // Thin-ring theory (Roark): -0.1488 and +0.1366 F R^3 / EI, within 10 %; and within 2 % of
   // the single-rate ring (the loads enter 20 times less often, an O(dt) lag on a ramp of 5 periods).
   double scale = 0.0;
   const Vec3 single = testing::pinched_ring(1, scale);

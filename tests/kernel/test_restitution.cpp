@@ -7,15 +7,16 @@
 
 #include "kernel/contact/normal/hertz_damping.hpp"
 #include "kernel_test_support.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 namespace {
 
-double measured_restitution(contact::NormalKind normal, double e, double impact_speed) {
+double measured_restitution(contact::NormalChoice normal, double e, double impact_speed) {
   Interaction in;
-  in.restitution = e;
-  in.friction = 0.3;
-  System s = testing::one_material_system(testing::kGlass, in, {normal, normal == contact::NormalKind::Hertz ? contact::TangentialKind::Mindlin : contact::TangentialKind::LinearSpringCoulomb});
+  in.set(contact::param::restitution, e);
+  in.set(contact::param::friction, 0.3);
+  System s = testing::one_material_system(testing::kGlass, in, {normal, normal == contact::choice_of<contact::normal::Hertz>() ? contact::choice_of<contact::tangential::Mindlin>() : contact::choice_of<contact::tangential::LinearSpringCoulomb>()});
   const double r = 0.005;
   s.particles.add_sphere(Vec3(-r - 1e-6, 0, 0), Vec3(impact_speed / 2, 0, 0), Vec3::Zero(), r, 2500.0, 0, false);
   s.particles.add_sphere(Vec3(r + 1e-6, 0, 0), Vec3(-impact_speed / 2, 0, 0), Vec3::Zero(), r, 2500.0, 0, false);
@@ -34,7 +35,7 @@ double measured_restitution(contact::NormalKind normal, double e, double impact_
   return (P.velocity(0, b) - P.velocity(0, a)) / impact_speed;
 }
 
-class Restitution : public ::testing::TestWithParam<std::tuple<contact::NormalKind, double>> {};
+class Restitution : public ::testing::TestWithParam<std::tuple<contact::NormalChoice, double>> {};
 
 TEST_P(Restitution, MeasuredMatchesRequested) {
   const auto [normal, e] = GetParam();
@@ -42,8 +43,8 @@ TEST_P(Restitution, MeasuredMatchesRequested) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothNormalModels, Restitution,
-                         ::testing::Combine(::testing::Values(contact::NormalKind::Hertz,
-                                                              contact::NormalKind::LinearSpringDashpot),
+                         ::testing::Combine(::testing::Values(contact::choice_of<contact::normal::Hertz>(),
+                                                              contact::choice_of<contact::normal::LinearSpringDashpot>()),
                                             ::testing::Values(0.1, 0.5, 0.9)));
 
 TEST(HertzDamping, RoundTripsRestitution) {

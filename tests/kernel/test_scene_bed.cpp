@@ -12,6 +12,7 @@
 #include "kernel/scenes/bed_bodies.hpp"
 #include "kernel/scenes/scene_parts.hpp"
 #include "kernel_test_support.hpp"
+#include "kernel/contact/models.hpp"
 
 namespace demcal {
 namespace {
@@ -22,8 +23,8 @@ const Material kSoil{"soil", 2600.0, 5e6, 0.3};
 
 System box_base(double friction) {
   Interaction in;
-  in.restitution = 0.3;
-  in.friction = friction;
+  in.set(contact::param::restitution, 0.3);
+  in.set(contact::param::friction, friction);
   System s = testing::one_material_system(kSoil, in, {}, Vec3(0, 0, -9.81));
   s.walls.push_back(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ(), 0));
   s.walls.push_back(plane_wall("x_low", Vec3::Zero(), Vec3::UnitX(), 0));

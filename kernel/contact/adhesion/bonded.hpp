@@ -24,12 +24,36 @@
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
-#include "kernel/materials/material.hpp"
+#include "kernel/contact/sub_model.hpp"
 
-namespace demcal::contact::adhesion {
+namespace demcal::contact {
+namespace param {
+inline constexpr ModelParameter bond_normal_stiffness{"bond_normal_stiffness", "N/m^3", 1e10, "", positive(), "S_n"};
+inline constexpr ModelParameter bond_shear_stiffness{"bond_shear_stiffness", "N/m^3", 1e10, "", positive(), "S_t"};
+inline constexpr ModelParameter bond_normal_strength{"bond_normal_strength", "Pa", 1e5, "", positive(),
+                                                "tensile strength sigma_max"};
+inline constexpr ModelParameter bond_shear_strength{"bond_shear_strength", "Pa", 1e5, "", positive(),
+                                               "shear strength tau_max"};
+inline constexpr ModelParameter bond_radius_ratio{
+    "bond_radius_ratio", "-", 1.0, "", at_least_zero(),
+    "bond radius R_B / smaller particle radius (2D: half-width); 0: this pair never bonds"};
+inline constexpr ModelParameter bond_gap{"bond_gap", "m", 0.0, "", at_least_zero(), "largest surface gap bonded at formation"};
+inline constexpr ModelParameter bond_time{"bond_time", "s", 0.0, "", at_least_zero(), "when bonds form"};
+}  // namespace param
 
-struct Bonded {
+namespace adhesion {
+
+struct Bonded : SubModel<Slot::Adhesion> {
   static constexpr std::string_view kName = "bonded";
+  static constexpr std::string_view kSummary =
+      "parallel bonds (seed 000 eq. 14-18): formed at bond_time between pairs within bond_gap, incremental "
+      "normal/shear force and twist/bending torque, broken by tensile or shear stress; replaces the contact law "
+      "while intact. 2D discs: a unit-thickness beam section, A = 2 R_B, I = (2 R_B)^3 / 12, in-plane bending, "
+      "no twist";
+  static constexpr std::array kParameters{&param::bond_normal_stiffness, &param::bond_shear_stiffness,
+                                          &param::bond_normal_strength,  &param::bond_shear_strength,
+                                          &param::bond_radius_ratio,     &param::bond_gap,
+                                          &param::bond_time};
   static constexpr int kHistory = 10;
   static constexpr bool kActive = false;            // no extra normal force on unbonded contacts
   static constexpr bool kActsBeyondContact = true;  // a bond holds across a gap
@@ -48,8 +72,23 @@ struct Bonded {
   };
   static Params resolve(const PairProperties& p) {
     const Interaction& i = p.interaction;
-    return {i.bond_normal_stiffness, i.bond_shear_stiffness, i.bond_normal_strength, i.bond_shear_strength,
-            i.bond_radius_ratio, i.bond_gap, i.bond_time, p.dimension == 2};
+    return {i[param::bond_normal_stiffness], i[param::bond_shear_stiffness], i[param::bond_normal_strength],
+            i[param::bond_shear_strength],   i[param::bond_radius_ratio],    i[param::bond_gap],
+            i[param::bond_time],             p.dimension == 2};
+  }
+  // A bond adds a spring S A; its rotational mode (shear spring on a lever r against I = 0.4 m r^2 per
+  // sphere) is sqrt(5/2) faster than the translational one of the pair, so dt_c = sqrt(m_min / (5 S A)),
+  // S = max(S_n, S_t). 2D discs (I = m r^2 / 2, A = 2 R_B per unit thickness): the same mode has
+  // omega^2 = 4 S A / m, dt_c = sqrt(m_min / (4 S A)). Walls and pairs that never bond add nothing.
+  static StepLimit critical_step(const StepPair& p) {
+    if (p.wall || !p.interaction) return {};
+    const Interaction& in = *p.interaction;
+    if (in[param::bond_radius_ratio] <= 0.0) return {};
+    const bool discs = p.dimension == 2;
+    const double r_b = in[param::bond_radius_ratio] * std::min(p.r_max_a, p.r_max_b);
+    const double area = discs ? 2.0 * r_b : std::numbers::pi * r_b * r_b;
+    const double k = std::max(in[param::bond_normal_stiffness], in[param::bond_shear_stiffness]) * area;
+    return {std::sqrt(std::min(p.m_min_a, p.m_min_b) / ((discs ? 4.0 : 5.0) * k)), "bond_spring"};
   }
   static bool can_bond(const Params& p) { return p.radius_ratio > 0.0; }
   // Pairs stay listed up to this separation. An intact bond's stretch from its formation gap is at most
@@ -119,4 +158,5 @@ struct Bonded {
   }
 };
 
-}  // namespace demcal::contact::adhesion
+}  // namespace adhesion
+}  // namespace demcal::contact

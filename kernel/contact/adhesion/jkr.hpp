@@ -6,7 +6,7 @@
 //   separation (displacement control) where d delta / da = 0:
 //     a_c = (pi gamma R*^2 / (8 E*))^(1/3),  delta_c = -3 a_c^2 / R*
 // (Seed 000 prints eq. 19 with sqrt(4 pi gamma a / E*) and eq. 20-21 for a_c, which hold for gamma as the
-// energy of ONE surface; with that reading eq. 22 would be 3 pi gamma R*. The issue fixes the convention
+// energy of ONE surface; with that reading eq. 22 would be 3 pi gamma R*. demcal fixes the convention
 // to the work of adhesion, and this header follows it throughout.)
 // Contact forms at delta = 0 and is kept to delta_c < 0. The model replaces the Hertz spring of the
 // `hertz` normal model by F_JKR (it returns F_JKR - F_Hertz); the Hertz dashpot stays. Friction is capped
@@ -17,21 +17,32 @@
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
-#include "kernel/materials/material.hpp"
+#include "kernel/contact/sub_model.hpp"
 
-namespace demcal::contact::adhesion {
+namespace demcal::contact {
+namespace param {
+inline constexpr ModelParameter surface_energy{
+    "surface_energy", "J/m^2", 0.0, "", at_least_zero(),
+    "gamma in seed 000's convention: the work of adhesion of the pair (twice one surface's energy)"};
+}  // namespace param
 
-struct Jkr {
+namespace adhesion {
+
+struct Jkr : SubModel<Slot::Adhesion> {
   static constexpr std::string_view kName = "jkr";
-  static constexpr int kHistory = 0;
-  static constexpr bool kActive = true;
-  static constexpr bool kBond = false;
+  static constexpr std::string_view kSummary =
+      "Johnson-Kendall-Roberts (seed 000 eq. 19-22): force from the contact radius, contact made at d = 0 and "
+      "kept to d_c < 0, pull-off 1.5 pi gamma R*; friction capped by the repulsive part; hertz normal only";
+  static constexpr std::array kParameters{&param::surface_energy};
+  static constexpr bool kNeedsHertz = true;
+  static constexpr std::string_view kNeedsHertzBecause = "replaces the Hertz spring";
+  static constexpr bool kValidIn2d = false;
   static constexpr bool kActsBeyondContact = true;
   struct Params {
     double e_star;  // [Pa]
     double gamma;   // work of adhesion [J/m^2]
   };
-  static Params resolve(const PairProperties& p) { return {p.e_star, p.interaction.surface_energy}; }
+  static Params resolve(const PairProperties& p) { return {p.e_star, p.interaction[param::surface_energy]}; }
 
   static double separation_radius(const Params& p, double r_eff) {  // a_c [m]
     return std::cbrt(std::numbers::pi * p.gamma * r_eff * r_eff / (8.0 * p.e_star));
@@ -71,4 +82,5 @@ struct Jkr {
   }
 };
 
-}  // namespace demcal::contact::adhesion
+}  // namespace adhesion
+}  // namespace demcal::contact

@@ -6,20 +6,24 @@
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
-#include "kernel/materials/material.hpp"
+#include "kernel/contact/sub_model.hpp"
 
-namespace demcal::contact::adhesion {
+namespace demcal::contact {
+namespace param {
+inline constexpr ModelParameter cohesion_energy_density{"cohesion_energy_density", "J/m^3", 0.0, "", at_least_zero(), "k_coh"};
+}  // namespace param
 
-struct LinearCohesion {
+namespace adhesion {
+
+struct LinearCohesion : SubModel<Slot::Adhesion> {
   static constexpr std::string_view kName = "linear_cohesion";
-  static constexpr int kHistory = 0;
-  static constexpr bool kActive = true;
-  static constexpr bool kBond = false;
-  static constexpr bool kActsBeyondContact = false;
+  static constexpr std::string_view kSummary = "EDEM-style cohesion: attraction k_coh * contact area (pi R* d)";
+  static constexpr std::array kParameters{&param::cohesion_energy_density};
+  static constexpr bool kValidIn2d = false;  // the contact area of spheres
   struct Params {
     double energy_density;  // [J/m^3]
   };
-  static Params resolve(const PairProperties& p) { return {p.interaction.cohesion_energy_density}; }
+  static Params resolve(const PairProperties& p) { return {p.interaction[param::cohesion_energy_density]}; }
   static double reach(const Params&, double) { return 0.0; }
   DEMCAL_FORCE_INLINE static AdhesionResult force(const Params& p, const AdhesionInput& in, double*) {
     const double area = std::numbers::pi * in.r_eff * (in.overlap > 0.0 ? in.overlap : 0.0);
@@ -27,4 +31,5 @@ struct LinearCohesion {
   }
 };
 
-}  // namespace demcal::contact::adhesion
+}  // namespace adhesion
+}  // namespace demcal::contact

@@ -3,16 +3,14 @@
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
-#include "kernel/materials/material.hpp"
+#include "kernel/contact/sub_model.hpp"
 
 namespace demcal::contact::adhesion {
 
-struct None {
+struct None : SubModel<Slot::Adhesion> {
   static constexpr std::string_view kName = "none";
-  static constexpr int kHistory = 0;
+  static constexpr std::string_view kSummary = "no adhesion";
   static constexpr bool kActive = false;
-  static constexpr bool kBond = false;
-  static constexpr bool kActsBeyondContact = false;
   struct Params {};
   static Params resolve(const PairProperties&) { return {}; }
   static double reach(const Params&, double) { return 0.0; }

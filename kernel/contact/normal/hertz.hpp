@@ -5,24 +5,44 @@
 // speed. Its coefficient c_e is found from e by solving the dimensionless damped Hertz oscillator
 // (hertz_damping.hpp) instead of the linear-oscillator formula 2 sqrt(5/6) ln e / sqrt(ln^2 e + pi^2),
 // which misses the requested e by several percent.
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
 #include "kernel/contact/normal/hertz_damping.hpp"
-#include "kernel/materials/material.hpp"
+#include "kernel/contact/parameters.hpp"
+#include "kernel/contact/sub_model.hpp"
 
 namespace demcal::contact::normal {
 
-struct Hertz {
+// Rayleigh time of a sphere, t_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766) [s].
+inline double rayleigh_time(double radius, double density, double shear_modulus, double poisson) {
+  return std::numbers::pi * radius * std::sqrt(density / shear_modulus) / (0.1631 * poisson + 0.8766);
+}
+
+struct Hertz : SubModel<Slot::Normal> {
   static constexpr std::string_view kName = "hertz";
-  static constexpr int kHistory = 0;
+  static constexpr std::string_view kSummary =
+      "Hertz spring-dashpot: F = 4/3 E* sqrt(R*) d^1.5 - c_e sqrt(m* S_n) v_n, S_n = 2 E* sqrt(R* d); "
+      "c_e solved from e exactly for this dashpot form";
+  static constexpr std::array kParameters{&param::restitution};
+  static constexpr bool kHertzian = true;
+  static constexpr bool kValidIn2d = false;  // Hertzian contact of spheres
   struct Params {
     double e_star;               // [Pa]
     double damping_coefficient;  // c_e [-], from the restitution
   };
   static Params resolve(const PairProperties& p) {
-    return {p.e_star, hertz_damping_coefficient(p.interaction.restitution)};
+    return {p.e_star, hertz_damping_coefficient(p.interaction[param::restitution])};
+  }
+  // The Rayleigh time of the smallest sphere of either material: the Hertz contact is stiffest for the
+  // smallest, and the Rayleigh wave bounds the step whatever the pair (walls included).
+  static StepLimit critical_step(const StepPair& p) {
+    auto rayleigh = [](const Material& m, double r) { return rayleigh_time(r, m.density, m.shear_modulus(), m.poisson); };
+    const double t_a = rayleigh(p.a, p.r_min_a);
+    return {p.wall ? t_a : std::min(t_a, rayleigh(p.b, p.r_min_b)), "rayleigh"};
   }
   DEMCAL_FORCE_INLINE static NormalResult force(const Params& p, const NormalInput& in, double*) {
     const double a = std::sqrt(in.r_eff * in.overlap);  // contact radius [m]

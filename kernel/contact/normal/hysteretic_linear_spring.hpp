@@ -11,12 +11,15 @@
 
 #include "kernel/contact/contact_geometry.hpp"
 #include "kernel/contact/normal/linear_spring_dashpot.hpp"
-#include "kernel/materials/material.hpp"
 
 namespace demcal::contact::normal {
 
-struct HystereticLinearSpring {
+struct HystereticLinearSpring : SubModel<Slot::Normal> {
   static constexpr std::string_view kName = "hysteretic_linear_spring";
+  static constexpr std::string_view kSummary =
+      "Walton-Braun: loading k1 d, unloading k2 (d - d0) with k2 = k1 / e^2, residual (plastic) overlap "
+      "d0 = d_max (1 - e^2), never attractive";
+  static constexpr std::array kParameters{&param::normal_stiffness, &param::restitution};
   static constexpr int kHistory = 1;
   struct Params {
     double normal_stiffness;  // k1 [N/m]; <= 0: derived per contact
@@ -25,8 +28,14 @@ struct HystereticLinearSpring {
     bool plane_strain;        // 2D discs: k_i = E_i
   };
   static Params resolve(const PairProperties& p) {
-    const double e = p.interaction.restitution;
-    return {p.interaction.normal_stiffness.value_or(0.0), p.a.young, p.b.young, 1.0 / (e * e), p.dimension == 2};
+    const double e = p.interaction[param::restitution];
+    return {p.interaction.given(param::normal_stiffness).value_or(0.0), p.a.young, p.b.young, 1.0 / (e * e), p.dimension == 2};
+  }
+  // The unloading spring k2 = k1 / e^2 is the stiffest.
+  static StepLimit critical_step(const StepPair& p) {
+    if (!p.interaction) return {};
+    const double e = (*p.interaction)[param::restitution];
+    return LinearSpringDashpot::spring_step(p, 1.0 / (e * e));
   }
   // Plastic overlap left after unloading from delta_max.
   static double residual_overlap(double delta_max, double unloading_ratio) {

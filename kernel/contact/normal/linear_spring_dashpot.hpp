@@ -11,7 +11,8 @@
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
-#include "kernel/materials/material.hpp"
+#include "kernel/contact/parameters.hpp"
+#include "kernel/contact/sub_model.hpp"
 
 namespace demcal::contact::normal {
 
@@ -28,9 +29,11 @@ inline double series_stiffness(double young_i, double r_i, double young_j, doubl
   return k_i * k_j / (k_i + k_j);
 }
 
-struct LinearSpringDashpot {
+struct LinearSpringDashpot : SubModel<Slot::Normal> {
   static constexpr std::string_view kName = "linear_spring_dashpot";
-  static constexpr int kHistory = 0;
+  static constexpr std::string_view kSummary =
+      "linear spring-dashpot: F = k_n d - 2 zeta sqrt(m* k_n) v_n, zeta = -ln e / sqrt(pi^2 + ln^2 e)";
+  static constexpr std::array kParameters{&param::normal_stiffness, &param::restitution, &param::damping_ratio};
   struct Params {
     // [N/m]: the given normal stiffness, or for 2D discs (plane strain, k_i = E_i) the series
     // stiffness of the moduli; <= 0: derived per contact from the moduli and radii.
@@ -39,16 +42,31 @@ struct LinearSpringDashpot {
     double damping_ratio;     // zeta [-]
   };
   static Params resolve(const PairProperties& p) {
-    const double given = p.interaction.normal_stiffness.value_or(0.0);
+    const double given = p.interaction.given(param::normal_stiffness).value_or(0.0);
     const double plane = p.a.young * p.b.young / (p.a.young + p.b.young);
     return {given > 0.0 ? given : p.dimension == 2 ? plane : 0.0, p.a.young, p.b.young,
-            p.interaction.damping_ratio.value_or(linear_damping_ratio(p.interaction.restitution))};
+            p.interaction.given(param::damping_ratio).value_or(linear_damping_ratio(p.interaction[param::restitution]))};
   }
   // A select, not a branch: the contact loop runs this law vectorised.
   DEMCAL_FORCE_INLINE static double stiffness(const Params& p, double r_i, double r_j) {
     const double derived = series_stiffness(p.young_i, r_i, p.young_j, r_j);
     return p.fixed_stiffness > 0.0 ? p.fixed_stiffness : derived;
   }
+  // The stiffest spring of the pair times `stiffening` (a model that unloads stiffer), on the lightest
+  // pair: 3D sqrt(m* / k); 2D discs seed 002's damped step (eq. 16), (2 / omega) (sqrt(1 + eta^2) - eta),
+  // omega = sqrt(k / m*), eta the damping ratio.
+  static StepLimit spring_step(const StepPair& p, double stiffening) {
+    if (!p.interaction) return {};
+    const Params params = resolve(make_pair_properties(p.a, p.b, *p.interaction, p.dimension));
+    const double k = stiffness(params, p.r_max_a, p.r_max_b) * stiffening;
+    const double m_eff = p.m_eff();
+    if (p.dimension == 2) {
+      const double eta = params.damping_ratio, omega = std::sqrt(k / m_eff);
+      return {2.0 / omega * (std::sqrt(1.0 + eta * eta) - eta), "seed002_damped_linear"};
+    }
+    return {std::sqrt(m_eff / k), "linear_spring"};
+  }
+  static StepLimit critical_step(const StepPair& p) { return spring_step(p, 1.0); }
   DEMCAL_FORCE_INLINE static NormalResult force(const Params& p, const NormalInput& in, double*) {
     const double k = stiffness(p, in.r_i, in.r_j);
     const double elastic = k * in.overlap;

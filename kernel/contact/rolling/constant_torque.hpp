@@ -8,19 +8,21 @@
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
-#include "kernel/materials/material.hpp"
+#include "kernel/contact/parameters.hpp"
+#include "kernel/contact/sub_model.hpp"
 
 namespace demcal::contact::rolling {
 
-struct ConstantTorque {
+struct ConstantTorque : SubModel<Slot::Rolling> {
   static constexpr std::string_view kName = "constant_torque";
-  static constexpr int kHistory = 0;
-  static constexpr bool kActive = true;
-  static constexpr bool kNeedsTangentialStiffness = false;
+  static constexpr std::string_view kSummary =
+      "constant directional torque M = -mu_r R* F_n w_r/|w_r| (EDEM type A, LIGGGHTS cdt), "
+      "limited so one step cannot reverse the rolling";
+  static constexpr std::array kParameters{&param::rolling_friction};
   struct Params {
     double rolling_friction;  // mu_r [-]
   };
-  static Params resolve(const PairProperties& p) { return {p.interaction.rolling_friction}; }
+  static Params resolve(const PairProperties& p) { return {p.interaction[param::rolling_friction]}; }
   DEMCAL_FORCE_INLINE static PlainVec3 torque(const Params& p, const RollingInput& in, double*) {
     const PlainVec3 w_r = in.w_rel - in.w_rel.dot(in.n) * in.n;
     const double w = w_r.norm();

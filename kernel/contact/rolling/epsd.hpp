@@ -12,14 +12,26 @@
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
-#include "kernel/materials/material.hpp"
+#include "kernel/contact/parameters.hpp"
+#include "kernel/contact/sub_model.hpp"
 
-namespace demcal::contact::rolling {
+namespace demcal::contact {
+namespace param {
+inline constexpr ModelParameter rolling_stiffness_factor{"rolling_stiffness_factor", "-", 50.0, "", positive(), "beta"};
+inline constexpr ModelParameter rolling_damping_ratio{"rolling_damping_ratio", "-", 0.3, "", at_least_zero(1e6),
+                                                 "rolling dashpot as a fraction of critical"};
+}  // namespace param
 
-struct Epsd {
+namespace rolling {
+
+struct Epsd : SubModel<Slot::Rolling> {
   static constexpr std::string_view kName = "epsd";
+  static constexpr std::string_view kSummary =
+      "elastic-plastic spring-dashpot (seed 002): k_theta = beta k_s r_i r_j, limit epsilon r_mean |F_n|, "
+      "viscous damping below the limit";
+  static constexpr std::array kParameters{&param::rolling_friction, &param::rolling_stiffness_factor,
+                                          &param::rolling_damping_ratio};
   static constexpr int kHistory = 3;
-  static constexpr bool kActive = true;
   static constexpr bool kNeedsTangentialStiffness = true;
   struct Params {
     double epsilon;           // rolling coefficient [-]: lever arm f = epsilon * r_mean
@@ -27,7 +39,8 @@ struct Epsd {
     double damping_ratio;     // eta_r [-]
   };
   static Params resolve(const PairProperties& p) {
-    return {p.interaction.rolling_friction, p.interaction.rolling_stiffness_factor, p.interaction.rolling_damping_ratio};
+    return {p.interaction[param::rolling_friction], p.interaction[param::rolling_stiffness_factor],
+            p.interaction[param::rolling_damping_ratio]};
   }
   DEMCAL_FORCE_INLINE static PlainVec3 torque(const Params& p, const RollingInput& in, double* history) {
     const PlainVec3 w_r = in.w_rel - in.w_rel.dot(in.n) * in.n;
@@ -45,4 +58,5 @@ struct Epsd {
   }
 };
 
-}  // namespace demcal::contact::rolling
+}  // namespace rolling
+}  // namespace demcal::contact

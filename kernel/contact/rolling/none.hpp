@@ -3,15 +3,14 @@
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
-#include "kernel/materials/material.hpp"
+#include "kernel/contact/sub_model.hpp"
 
 namespace demcal::contact::rolling {
 
-struct None {
+struct None : SubModel<Slot::Rolling> {
   static constexpr std::string_view kName = "none";
-  static constexpr int kHistory = 0;
+  static constexpr std::string_view kSummary = "no rolling resistance";
   static constexpr bool kActive = false;
-  static constexpr bool kNeedsTangentialStiffness = false;
   struct Params {};
   static Params resolve(const PairProperties&) { return {}; }
   DEMCAL_FORCE_INLINE static PlainVec3 torque(const Params&, const RollingInput&, double*) { return PlainVec3::Zero(); }

@@ -8,19 +8,22 @@
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
-#include "kernel/materials/material.hpp"
+#include "kernel/contact/parameters.hpp"
+#include "kernel/contact/sub_model.hpp"
 
 namespace demcal::contact::tangential {
 
-struct Coulomb {
+struct Coulomb : SubModel<Slot::Tangential> {
   static constexpr std::string_view kName = "coulomb";
-  static constexpr int kHistory = 0;
+  static constexpr std::string_view kSummary =
+      "sliding friction only, F_t = -mu F_n v_t/|v_t|, regularised so one step cannot reverse the slip";
+  static constexpr std::array kParameters{&param::friction, &param::tangential_stiffness_ratio};
   struct Params {
     double friction;         // mu [-]
     double stiffness_ratio;  // k_t / k_n, only for rolling models that need a tangential stiffness [-]
   };
   static Params resolve(const PairProperties& p) {
-    return {p.interaction.friction, p.interaction.tangential_stiffness_ratio};
+    return {p.interaction[param::friction], p.interaction[param::tangential_stiffness_ratio]};
   }
   DEMCAL_FORCE_INLINE static double stiffness(const Params& p, const TangentialInput& in) {
     return p.stiffness_ratio * in.normal_stiffness;

@@ -8,19 +8,23 @@
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
-#include "kernel/materials/material.hpp"
+#include "kernel/contact/parameters.hpp"
+#include "kernel/contact/sub_model.hpp"
 
 namespace demcal::contact::tangential {
 
-struct LinearSpringCoulomb {
+struct LinearSpringCoulomb : SubModel<Slot::Tangential> {
   static constexpr std::string_view kName = "linear_spring_coulomb";
+  static constexpr std::string_view kSummary =
+      "incremental linear spring k_t = ratio k_n with Coulomb cap (seed 002, eq. 6-12)";
+  static constexpr std::array kParameters{&param::friction, &param::tangential_stiffness_ratio};
   static constexpr int kHistory = 3;
   struct Params {
     double friction;         // mu [-]
     double stiffness_ratio;  // k_s / k_n [-]
   };
   static Params resolve(const PairProperties& p) {
-    return {p.interaction.friction, p.interaction.tangential_stiffness_ratio};
+    return {p.interaction[param::friction], p.interaction[param::tangential_stiffness_ratio]};
   }
   DEMCAL_FORCE_INLINE static double stiffness(const Params& p, const TangentialInput& in) {
     return p.stiffness_ratio * in.normal_stiffness;

@@ -10,21 +10,28 @@
 
 #include "kernel/contact/contact_geometry.hpp"
 #include "kernel/contact/normal/hertz_damping.hpp"
-#include "kernel/materials/material.hpp"
+#include "kernel/contact/parameters.hpp"
+#include "kernel/contact/sub_model.hpp"
 
 namespace demcal::contact::tangential {
 
-struct Mindlin {
+struct Mindlin : SubModel<Slot::Tangential> {
   static constexpr std::string_view kName = "mindlin";
+  static constexpr std::string_view kSummary =
+      "Mindlin no-slip spring k_t = 8 G* sqrt(R* d) with dashpot and Coulomb cap";
+  static constexpr std::array kParameters{&param::friction, &param::restitution};
   static constexpr int kHistory = 3;
+  static constexpr bool kNeedsHertz = true;
+  static constexpr std::string_view kNeedsHertzBecause = "needs the Hertz contact radius";
+  static constexpr bool kValidIn2d = false;
   struct Params {
     double g_star;               // [Pa]
     double friction;             // mu [-]
     double damping_coefficient;  // c_e [-]
   };
   static Params resolve(const PairProperties& p) {
-    return {p.g_star, p.interaction.friction,
-            normal::hertz_damping_coefficient(p.interaction.restitution)};
+    return {p.g_star, p.interaction[param::friction],
+            normal::hertz_damping_coefficient(p.interaction[param::restitution])};
   }
   DEMCAL_FORCE_INLINE static double stiffness(const Params& p, const TangentialInput& in) {
     return 8.0 * p.g_star * in.contact_radius;

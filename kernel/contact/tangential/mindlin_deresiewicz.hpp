@@ -17,13 +17,21 @@
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
-#include "kernel/materials/material.hpp"
+#include "kernel/contact/parameters.hpp"
+#include "kernel/contact/sub_model.hpp"
 
 namespace demcal::contact::tangential {
 
-struct MindlinDeresiewicz {
+struct MindlinDeresiewicz : SubModel<Slot::Tangential> {
   static constexpr std::string_view kName = "mindlin_deresiewicz";
+  static constexpr std::string_view kSummary =
+      "Mindlin-Deresiewicz micro-slip (Thornton & Yin 1991, constant-N form): k_t = 8 G* a theta, theta from "
+      "the loading, unloading or reloading branch, |F_t| <= mu F_n; hertz normal only";
+  static constexpr std::array kParameters{&param::friction};
   static constexpr int kHistory = 9;
+  static constexpr bool kNeedsHertz = true;
+  static constexpr std::string_view kNeedsHertzBecause = "needs the Hertz contact radius";
+  static constexpr bool kValidIn2d = false;
   // Loading / unloading / reloading states with a cube root each: kept as branches (ContactLoop).
   static constexpr bool kVectorLaw = false;
   enum State { kLoading = 0, kUnloading = 1, kReloading = 2 };
@@ -31,7 +39,7 @@ struct MindlinDeresiewicz {
     double g_star;    // [Pa]
     double friction;  // mu [-]
   };
-  static Params resolve(const PairProperties& p) { return {p.g_star, p.interaction.friction}; }
+  static Params resolve(const PairProperties& p) { return {p.g_star, p.interaction[param::friction]}; }
 
   // theta^3 of the state at force t (signed along u), clamped to [0, 1].
   static double theta3(int state, double t, double turn, double mu_n) {
@@ -54,8 +62,10 @@ struct MindlinDeresiewicz {
     const PlainVec3 d = in.v_t * in.dt;  // relative tangential displacement of i against j this step
     const double mu_n = p.friction * in.normal_force;
     if (u.squaredNorm() == 0.0) {
+      // The loading direction is fixed by the first real tangential step: one of the size of rounding
+      // (a normal approach seen in a rotated frame) would fix it in an arbitrary direction.
       const double dn = d.norm();
-      if (dn == 0.0) return f;
+      if (!(dn > 1e-10 * in.contact_radius)) return f;
       u = -d / dn;  // the force opposes the displacement: +u is the direction it grows in
     }
     int state = int(state_d);
