@@ -3,7 +3,7 @@
 #include "app/commands.hpp"
 #include "kernel/common/input_error.hpp"
 #include "kernel/json/json_reader.hpp"
-#include "kernel/scenes/scene_dispatch.hpp"
+#include "kernel/scenes/scene_table.hpp"
 
 namespace demcal::app {
 

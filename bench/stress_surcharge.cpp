@@ -9,7 +9,7 @@
 
 #include "bench/stress_cases.hpp"
 #include "bench/stress_support.hpp"
-#include "kernel/scenes/scene_dispatch.hpp"
+#include "kernel/scenes/scene_table.hpp"
 
 namespace demcal::bench {
 

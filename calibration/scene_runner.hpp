@@ -1,7 +1,6 @@
 #pragma once
-// The one place calibration knows which virtual tests exist: it dispatches a scene object on its
-// "test" key (custom, angle_of_repose, penetration; the draft-force scene joins here).
-#include <optional>
+// Calibration's view of the scene table (kernel/scenes/scene_table.hpp): a scene object dispatched on
+// its "test" key, with the messages a study reports when that key is missing or unknown.
 #include <string>
 #include <vector>
 
@@ -9,6 +8,7 @@
 
 namespace demcal::calibration {
 
+// The scene table's names, in its order.
 const std::vector<std::string>& known_tests();
 bool is_known_test(const std::string& test);
 
@@ -19,8 +19,8 @@ void check_scene(const nlohmann::json& scene, const std::string& file);
 // scene's own file, against which relative paths inside it resolve. Throws InputError for bad input.
 nlohmann::json run_scene(const nlohmann::json& scene, const std::string& file);
 
-// The names scene_measurements(run_scene(scene)) will hold, where they are known before a run
-// (the custom scene's depend only on its walls); nullopt where the scene decides.
-std::optional<std::vector<std::string>> measurement_names(const nlohmann::json& scene);
+// The names scene_measurements(run_scene(scene)) holds for a complete run, known before it runs;
+// empty for a scene without a known "test".
+std::vector<std::string> measurement_names(const nlohmann::json& scene);
 
 }  // namespace demcal::calibration

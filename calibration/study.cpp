@@ -412,7 +412,10 @@ void read_csv_targets(JsonReader& r, const json& t, const std::string& at, Study
   if (csv.empty()) return;
   const fs::path path = fs::path(csv).is_absolute() ? fs::path(csv) : fs::path(s.file).parent_path() / csv;
   try {
-    for (Target& target : marker_targets(read_marker_csv(path.string()), prefix, tolerance)) s.targets.push_back(target);
+    for (Target& target : marker_targets(read_marker_csv(path.string()), prefix, tolerance)) {
+      target.json_path = at + "/csv";
+      s.targets.push_back(target);
+    }
   } catch (const InputError& e) {
     r.error(at + "/csv", e.what());
   }
@@ -445,6 +448,7 @@ void read_targets(JsonReader& r, const json& root, Study& s) {
     }
     r.known_keys(t, at, {"name", "measurement", "value", "tolerance", "range"});
     Target target;
+    target.json_path = at + "/measurement";
     target.measurement = r.string(t, at, "measurement").value_or("");
     target.name = r.string(t, at, "name", target.measurement).value_or(target.measurement);
     const bool has_value = t.contains("value"), has_range = t.contains("range");
@@ -525,27 +529,21 @@ void read_budget(JsonReader& r, const json& root, Study& s) {
   }
 }
 
-// Every measurement a target or the criterion names must be one the tests report.
+// Every measurement a target or the criterion names must be one the tests report (the scene table
+// declares each scene's names, so a misspelt one is refused here, not left without a value by every trial).
 void check_measurements(JsonReader& r, Study& s) {
   // A test that did not read would make every name of it look unknown.
   if (!s.json["tests"].is_array() || s.tests.size() != s.json["tests"].size()) return;
   std::set<std::string> known;
-  std::vector<std::string> open_prefixes;  // tests whose names are only known after a run
-  for (const TestSpec& t : s.tests) {
-    const auto names = measurement_names(t.scene);
-    if (!names) open_prefixes.push_back(t.name.empty() ? "" : t.name + ".");
-    for (const std::string& m : names.value_or(std::vector<std::string>{}))
-      known.insert(t.name.empty() ? m : t.name + "." + m);
-  }
+  for (const TestSpec& t : s.tests)
+    for (const std::string& m : measurement_names(t.scene)) known.insert(t.name.empty() ? m : t.name + "." + m);
   auto check = [&](const std::string& m, const std::string& at) {
     if (m.empty() || known.count(m)) return;
-    for (const auto& p : open_prefixes)
-      if (m.starts_with(p)) return;
     std::string list;
     for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
     r.error(at, "unknown measurement '" + m + "'; known: " + list);
   };
-  for (std::size_t i = 0; i < s.targets.size(); ++i) check(s.targets[i].measurement, "/targets/" + std::to_string(i) + "/measurement");
+  for (const Target& t : s.targets) check(t.measurement, t.json_path);
   if (s.criterion)
     for (int k = 0; k < 3; ++k) check(s.criterion->forces[k], "/criterion/forces/" + std::to_string(k));
 }

@@ -64,6 +64,8 @@ struct Target {
   std::string measurement;
   std::optional<double> value, tolerance;
   std::optional<double> low, high;
+  std::string json_path;  // where the study names the measurement, for messages: "/targets/2/measurement",
+                          // or a marker file's "/targets/0/csv"
 };
 
 // Seed 001's angles and ratios of three force measurements (see angle_ratio_criterion.hpp).

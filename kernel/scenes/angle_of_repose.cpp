@@ -1,9 +1,6 @@
 #include "kernel/scenes/angle_of_repose.hpp"
 
-#include <chrono>
 #include <cmath>
-
-#include <omp.h>
 
 #include "kernel/io/vtk_writer.hpp"
 
@@ -52,15 +49,11 @@ AngleOfReposeScene read_angle_of_repose(const json& root, const std::string& fil
   JsonReader r(file);
   AngleOfReposeScene sc;
   sc.file = file;
-  r.known_keys(root, "", {"test", "gravity", "time_step", "materials", "interactions", "model", "watchdog",
-                          "neighbor_skin", "threads", "particles", "seed", "settle", "cache", "cylinder", "base", "rest",
-                          "fit", "output"});
-  const SceneCommon common = read_common(r, root);
+  BedSceneInput in = read_bed_scene(r, root, false, {"cylinder", "base", "rest", "fit", "output"});
+  const SceneCommon& common = in.common;
   sc.threads = common.threads;
-  sc.base = base_system(common);
-  r.throw_if_errors();
-  sc.bed = read_bed_spec(r, root, sc.base.materials);
-  r.throw_if_errors();
+  sc.base = std::move(in.base);
+  sc.bed = std::move(in.bed);
   const int mat = sc.bed.particles.material;
   const double d = sc.bed.particles.mean_diameter();
   const double r_mean = 0.5 * d;
@@ -125,13 +118,15 @@ AngleOfReposeScene read_angle_of_repose(const json& root, const std::string& fil
   return sc;
 }
 
+std::vector<std::string> angle_of_repose_measurement_names() {
+  return {"repose_angle_deg", "repose_angle_std_deg", "heap_height", "heap_radius", "sectors_fitted",
+          "lift_time",        "bulk_density",         "porosity"};
+}
+
 json run_angle_of_repose(const AngleOfReposeScene& sc) {
-  if (sc.threads > 0) omp_set_num_threads(sc.threads);
-  const auto start = std::chrono::steady_clock::now();
-  const Bed bed = prepare_bed(sc.base, sc.bed);
-  json out = bed_scene_result("angle_of_repose", sc.base, sc.critical_time_step, bed);
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  if (finish_if_bed_unstable(out, bed, elapsed())) return out;
+  const WallClock clock = start_scene_run(sc.threads);
+  auto [bed, out, bed_unstable] = start_bed_scene("angle_of_repose", sc.base, sc.critical_time_step, sc.bed, clock);
+  if (bed_unstable) return out;
   System s = bed.system;
   s.walls[sc.cylinder_wall].wall.motion.velocity = Vec3(0.0, 0.0, sc.lift_speed);
   Simulation sim(std::move(s));
@@ -191,7 +186,7 @@ json run_angle_of_repose(const AngleOfReposeScene& sc) {
     out["status"] = "complete";
   }
   if (vtk) out["vtk"] = {{"dir", vtk->directory()}, {"frames", vtk->frames()}};
-  out["cost"] = cost_json(elapsed(), bed.settle_steps + fin.step, fin.particles.size());
+  out["cost"] = cost_json(clock.seconds(), bed.settle_steps + fin.step, fin.particles.size());
   return out;
 }
 

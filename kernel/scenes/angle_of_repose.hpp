@@ -18,6 +18,7 @@
 // above the base). Reports repose_angle_deg (mean), repose_angle_std_deg (over sectors), heap_height,
 // heap_radius, and the bed's bulk density and porosity before the lift.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -45,5 +46,7 @@ struct AngleOfReposeScene {
 
 AngleOfReposeScene read_angle_of_repose(const nlohmann::json& root, const std::string& file);
 nlohmann::json run_angle_of_repose(const AngleOfReposeScene& scene);
+// The numbers a complete run reports under "measurements" (scene_table.hpp).
+std::vector<std::string> angle_of_repose_measurement_names();
 
 }  // namespace demcal

@@ -1,7 +1,6 @@
 #include "kernel/scenes/bed.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <memory>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +13,7 @@
 #include "kernel/scenes/bed_bodies.hpp"
 #include "kernel/scenes/bed_cache.hpp"
 #include "kernel/scenes/bed_compaction.hpp"
+#include "kernel/scenes/scene_parts.hpp"
 
 namespace demcal {
 
@@ -202,7 +202,7 @@ BedMetrics measure_bed(const System& s, int first_mobile, const BedRegion& regio
 }
 
 Bed prepare_bed(const System& base, const BedSpec& spec) {
-  const auto start = std::chrono::steady_clock::now();
+  const WallClock clock;
   Bed bed;
   bed.first_mobile = base.particles.size();
   const int first_clump = base.clumps.size();
@@ -211,7 +211,7 @@ Bed prepare_bed(const System& base, const BedSpec& spec) {
   const std::vector<BodyTemplate> templates = body_templates(spec.particles);
   std::vector<BedBody> bodies;
   const auto finish = [&] {
-    bed.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    bed.wall_seconds = clock.seconds();
     return bed;
   };
   if (!bed.cache_file.empty() && load_bed_cache(bed.cache_file, bed.key, bodies, bed.compaction)) {
@@ -312,76 +312,120 @@ std::string read_shape(JsonReader& rd, const json& obj, const std::string& path)
   return name;
 }
 
+// "fractions": [{"radius" | "radius_range", "mass_fraction"}, ...], or one size given at `p` itself.
+void read_sizes(JsonReader& rd, const json& p, BedParticles& out) {
+  const int size_keys = int(p.contains("radius")) + int(p.contains("radius_range")) + int(p.contains("fractions"));
+  if (size_keys != 1) {
+    rd.error("/particles", "give one of 'radius' [m], 'radius_range' [lo, hi] [m] or 'fractions' [{\"radius\" | "
+                           "\"radius_range\", \"mass_fraction\"}, ...]");
+  } else if (p.contains("fractions")) {
+    const json& list = p["fractions"];
+    if (!list.is_array() || list.empty())
+      rd.error("/particles/fractions", "expected a non-empty array of size fractions, got " + list.dump());
+    else
+      for (size_t k = 0; k < list.size(); ++k) {
+        const std::string path = "/particles/fractions/" + std::to_string(k);
+        if (!list[k].is_object()) {
+          rd.error(path, "expected {\"radius\" | \"radius_range\", \"mass_fraction\"}, got " + list[k].dump());
+          continue;
+        }
+        rd.known_keys(list[k], path, {"radius", "radius_range", "mass_fraction"});
+        SizeFraction f = read_size(rd, list[k], path);
+        f.mass_fraction = rd.positive(list[k], path, "mass_fraction", 1.0);
+        out.sizes.push_back(f);
+      }
+  } else {
+    out.sizes.push_back(read_size(rd, p, "/particles"));
+  }
+}
+
+// "shapes": [{"shape", "fraction"}, ...], or "shape" (spheres without either).
+void read_shapes(JsonReader& rd, const json& p, BedParticles& out) {
+  if (p.contains("shape") && p.contains("shapes")) rd.error("/particles", "give either 'shape' or 'shapes', not both");
+  if (p.contains("shapes")) {
+    const json& list = p["shapes"];
+    if (!list.is_array() || list.empty())
+      rd.error("/particles/shapes", "expected a non-empty array of {\"shape\", \"fraction\"}, got " + list.dump());
+    else
+      for (size_t k = 0; k < list.size(); ++k) {
+        const std::string path = "/particles/shapes/" + std::to_string(k);
+        if (!list[k].is_object()) {
+          rd.error(path, "expected {\"shape\", \"fraction\"}, got " + list[k].dump());
+          continue;
+        }
+        rd.known_keys(list[k], path, {"shape", "fraction"});
+        ShapeFraction f;
+        f.shape = read_shape(rd, list[k], path);
+        f.fraction = rd.positive(list[k], path, "fraction", 1.0);
+        out.shapes.push_back(f);
+      }
+  } else {
+    out.shapes.push_back({p.contains("shape") ? read_shape(rd, p, "/particles") : "sphere", 1.0});
+  }
+}
+
+// "particles": material, sizes, shapes, and count or fill height.
+void read_bed_particles(JsonReader& rd, const json& p, const MaterialTable& materials, BedParticles& out) {
+  rd.known_keys(p, "/particles", {"material", "radius", "radius_range", "fractions", "shape", "shapes", "count", "fill_height"});
+  if (!p.contains("material") && materials.size() == 1) {
+    out.material = 0;
+  } else if (const auto name = rd.string(p, "/particles", "material")) {
+    out.material = materials.find(*name);
+    if (out.material < 0) rd.error("/particles/material", "unknown material '" + *name + "'");
+  }
+  read_sizes(rd, p, out);
+  read_shapes(rd, p, out);
+  if (!out.sizes.empty()) {
+    out.r_lo = out.sizes[0].r_lo;
+    out.r_hi = out.sizes[0].r_hi;
+    for (const SizeFraction& f : out.sizes) {
+      out.r_lo = std::min(out.r_lo, f.r_lo);
+      out.r_hi = std::max(out.r_hi, f.r_hi);
+    }
+  }
+  if (p.contains("count") && p.contains("fill_height")) rd.error("/particles", "give either 'count' or 'fill_height' [m], not both");
+  if (p.contains("count")) out.count = int(rd.positive(p, "/particles", "count", 1));
+  if (p.contains("fill_height")) out.fill_height = rd.positive(p, "/particles", "fill_height", 0.01);
+}
+
+// "compact": {"bulk_density", "speed", "max_pressure", "lid_material"}; `bed_material` is the
+// particles' (< 0 when unknown).
+void read_compaction(JsonReader& rd, const json& c, const MaterialTable& materials, int bed_material, CompactionSpec& k) {
+  rd.known_keys(c, "/compact", {"bulk_density", "speed", "max_pressure", "lid_material"});
+  k.bulk_density = rd.positive(c, "/compact", "bulk_density", 0.0);
+  k.speed = rd.positive(c, "/compact", "speed", k.speed);
+  k.max_pressure = rd.positive(c, "/compact", "max_pressure", k.max_pressure);
+  if (const auto name = rd.string(c, "/compact", "lid_material", "")) {
+    if (!name->empty()) {
+      k.lid_material = materials.find(*name);
+      if (k.lid_material < 0) rd.error("/compact/lid_material", "unknown material '" + *name + "'");
+    }
+  }
+  if (!c.contains("bulk_density")) rd.error("/compact", "expected 'bulk_density' [kg/m^3], the target of the lid");
+  const int lid = k.lid_material >= 0 ? k.lid_material : bed_material;
+  if (k.lid_material >= 0 && bed_material >= 0 && !materials.has_interaction(bed_material, lid))
+    rd.error("/compact/lid_material", "no interaction between '" + materials.material(bed_material).name + "' and '" +
+                                         materials.material(lid).name + "'; add one to /interactions");
+}
+
+// "cache": false, or {"dir": path}.
+void read_cache(JsonReader& rd, const json& c, std::string& cache_dir) {
+  if (c.is_boolean()) {
+    if (!c.get<bool>()) cache_dir.clear();
+  } else if (c.is_object()) {
+    rd.known_keys(c, "/cache", {"dir"});
+    cache_dir = rd.string(c, "/cache", "dir", cache_dir).value_or(cache_dir);
+  } else {
+    rd.error("/cache", "expected false or {\"dir\": path}, got " + c.dump());
+  }
+}
+
 }  // namespace
 
 BedSpec read_bed_spec(JsonReader& rd, const json& root, const MaterialTable& materials) {
   BedSpec spec;
-  if (const json* p = rd.member(root, "", "particles", json::value_t::object, true)) {
-    rd.known_keys(*p, "/particles",
-                  {"material", "radius", "radius_range", "fractions", "shape", "shapes", "count", "fill_height"});
-    if (!p->contains("material") && materials.size() == 1) {
-      spec.particles.material = 0;
-    } else if (const auto name = rd.string(*p, "/particles", "material")) {
-      spec.particles.material = materials.find(*name);
-      if (spec.particles.material < 0) rd.error("/particles/material", "unknown material '" + *name + "'");
-    }
-    const int size_keys = int(p->contains("radius")) + int(p->contains("radius_range")) + int(p->contains("fractions"));
-    if (size_keys != 1) {
-      rd.error("/particles", "give one of 'radius' [m], 'radius_range' [lo, hi] [m] or 'fractions' [{\"radius\" | "
-                             "\"radius_range\", \"mass_fraction\"}, ...]");
-    } else if (p->contains("fractions")) {
-      const json& list = (*p)["fractions"];
-      if (!list.is_array() || list.empty())
-        rd.error("/particles/fractions", "expected a non-empty array of size fractions, got " + list.dump());
-      else
-        for (size_t k = 0; k < list.size(); ++k) {
-          const std::string path = "/particles/fractions/" + std::to_string(k);
-          if (!list[k].is_object()) {
-            rd.error(path, "expected {\"radius\" | \"radius_range\", \"mass_fraction\"}, got " + list[k].dump());
-            continue;
-          }
-          rd.known_keys(list[k], path, {"radius", "radius_range", "mass_fraction"});
-          SizeFraction f = read_size(rd, list[k], path);
-          f.mass_fraction = rd.positive(list[k], path, "mass_fraction", 1.0);
-          spec.particles.sizes.push_back(f);
-        }
-    } else {
-      spec.particles.sizes.push_back(read_size(rd, *p, "/particles"));
-    }
-    if (p->contains("shape") && p->contains("shapes")) rd.error("/particles", "give either 'shape' or 'shapes', not both");
-    if (p->contains("shapes")) {
-      const json& list = (*p)["shapes"];
-      if (!list.is_array() || list.empty())
-        rd.error("/particles/shapes", "expected a non-empty array of {\"shape\", \"fraction\"}, got " + list.dump());
-      else
-        for (size_t k = 0; k < list.size(); ++k) {
-          const std::string path = "/particles/shapes/" + std::to_string(k);
-          if (!list[k].is_object()) {
-            rd.error(path, "expected {\"shape\", \"fraction\"}, got " + list[k].dump());
-            continue;
-          }
-          rd.known_keys(list[k], path, {"shape", "fraction"});
-          ShapeFraction f;
-          f.shape = read_shape(rd, list[k], path);
-          f.fraction = rd.positive(list[k], path, "fraction", 1.0);
-          spec.particles.shapes.push_back(f);
-        }
-    } else {
-      spec.particles.shapes.push_back({p->contains("shape") ? read_shape(rd, *p, "/particles") : "sphere", 1.0});
-    }
-    if (!spec.particles.sizes.empty()) {
-      spec.particles.r_lo = spec.particles.sizes[0].r_lo;
-      spec.particles.r_hi = spec.particles.sizes[0].r_hi;
-      for (const SizeFraction& f : spec.particles.sizes) {
-        spec.particles.r_lo = std::min(spec.particles.r_lo, f.r_lo);
-        spec.particles.r_hi = std::max(spec.particles.r_hi, f.r_hi);
-      }
-    }
-    if (p->contains("count") && p->contains("fill_height"))
-      rd.error("/particles", "give either 'count' or 'fill_height' [m], not both");
-    if (p->contains("count")) spec.particles.count = int(rd.positive(*p, "/particles", "count", 1));
-    if (p->contains("fill_height")) spec.particles.fill_height = rd.positive(*p, "/particles", "fill_height", 0.01);
-  }
+  if (const json* p = rd.member(root, "", "particles", json::value_t::object, true))
+    read_bed_particles(rd, *p, materials, spec.particles);
   spec.seed = std::uint64_t(rd.in_range(root, "", "seed", 0.0, 9.0e15, false, false, 1.0));
   if (const json* s = rd.member(root, "", "settle", json::value_t::object, false)) {
     rd.known_keys(*s, "/settle", {"ke_fraction", "max_time", "check_every"});
@@ -389,35 +433,9 @@ BedSpec read_bed_spec(JsonReader& rd, const json& root, const MaterialTable& mat
     spec.settle.max_time = rd.positive(*s, "/settle", "max_time", spec.settle.max_time);
     spec.settle.check_every = rd.positive(*s, "/settle", "check_every", spec.settle.check_every);
   }
-  if (const json* c = rd.member(root, "", "compact", json::value_t::object, false)) {
-    rd.known_keys(*c, "/compact", {"bulk_density", "speed", "max_pressure", "lid_material"});
-    CompactionSpec& k = spec.compaction;
-    k.bulk_density = rd.positive(*c, "/compact", "bulk_density", 0.0);
-    k.speed = rd.positive(*c, "/compact", "speed", k.speed);
-    k.max_pressure = rd.positive(*c, "/compact", "max_pressure", k.max_pressure);
-    if (const auto name = rd.string(*c, "/compact", "lid_material", "")) {
-      if (!name->empty()) {
-        k.lid_material = materials.find(*name);
-        if (k.lid_material < 0) rd.error("/compact/lid_material", "unknown material '" + *name + "'");
-      }
-    }
-    if (!c->contains("bulk_density")) rd.error("/compact", "expected 'bulk_density' [kg/m^3], the target of the lid");
-    const int lid = k.lid_material >= 0 ? k.lid_material : spec.particles.material;
-    if (k.lid_material >= 0 && spec.particles.material >= 0 && !materials.has_interaction(spec.particles.material, lid))
-      rd.error("/compact/lid_material", "no interaction between '" + materials.material(spec.particles.material).name +
-                                           "' and '" + materials.material(lid).name + "'; add one to /interactions");
-  }
-  if (root.contains("cache")) {
-    const json& c = root["cache"];
-    if (c.is_boolean()) {
-      if (!c.get<bool>()) spec.cache_dir.clear();
-    } else if (c.is_object()) {
-      rd.known_keys(c, "/cache", {"dir"});
-      spec.cache_dir = rd.string(c, "/cache", "dir", spec.cache_dir).value_or(spec.cache_dir);
-    } else {
-      rd.error("/cache", "expected false or {\"dir\": path}, got " + c.dump());
-    }
-  }
+  if (const json* c = rd.member(root, "", "compact", json::value_t::object, false))
+    read_compaction(rd, *c, materials, spec.particles.material, spec.compaction);
+  if (root.contains("cache")) read_cache(rd, root["cache"], spec.cache_dir);
   return spec;
 }
 

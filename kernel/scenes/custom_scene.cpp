@@ -1,6 +1,5 @@
 #include "kernel/scenes/custom_scene.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +11,7 @@
 #include "kernel/contact/registry.hpp"
 #include "kernel/geometry/stl_reader.hpp"
 #include "kernel/io/vtk_writer.hpp"
+#include "kernel/scenes/scene_parts.hpp"
 #include "kernel/sim/contact_episodes.hpp"
 #include "kernel/sim/simulation.hpp"
 #include "kernel/sim/time_step.hpp"
@@ -280,9 +280,8 @@ CustomScene read_custom_scene(const json& root, const std::string& file) {
 }
 
 json run_custom_scene(CustomScene scene) {
-  if (scene.threads > 0) omp_set_num_threads(scene.threads);
+  const WallClock clock = start_scene_run(scene.threads);
   const CriticalStep crit = critical_time_step(scene.system);
-  const auto start = std::chrono::steady_clock::now();
   Simulation sim(std::move(scene.system));
   const System& s = sim.system();
   const std::int64_t steps = std::max<std::int64_t>(1, std::llround(scene.duration / s.settings.time_step));
@@ -308,7 +307,7 @@ json run_custom_scene(CustomScene scene) {
     ++done;
     observe(done);
   }
-  const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall_seconds = clock.seconds();
 
   json out;
   out["test"] = "custom";

@@ -1,12 +1,9 @@
 #include "kernel/scenes/draft_force.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
-
-#include <omp.h>
 
 #include "kernel/common/input_error.hpp"
 #include "kernel/io/vtk_writer.hpp"
@@ -21,6 +18,11 @@ using nlohmann::json;
 namespace {
 
 constexpr int kBatch = 5;  // MSER-5
+// The six components of the tool's load, in the order the series hold them, and their statistics.
+const char* const kComponents[6] = {"Rx", "Ry", "Rz", "Mx", "My", "Mz"};
+const char* const kStatistics[4] = {"mean", "std", "cv", "standard_error"};
+// Of the mean components (draft_angles.hpp); null where undefined (a zero denominator).
+const char* const kAngles[5] = {"upsilon_deg", "psi_deg", "xi_deg", "m", "n"};
 
 struct Stats {
   double mean = 0.0, std = 0.0, cv = 0.0, standard_error = 0.0;
@@ -54,7 +56,10 @@ Stats window_stats(const std::vector<double>& x, int first) {
 }
 
 json stats_json(const Stats& s) {
-  return {{"mean", s.mean}, {"std", s.std}, {"cv", s.cv}, {"standard_error", s.standard_error}};
+  const double values[4] = {s.mean, s.std, s.cv, s.standard_error};
+  json j;
+  for (int k = 0; k < 4; ++k) j[kStatistics[k]] = values[k];
+  return j;
 }
 
 geometry::TriangleMesh translated(const geometry::TriangleMesh& m, const Vec3& shift) {
@@ -69,16 +74,12 @@ DraftForceScene read_draft_force(const json& root, const std::string& file) {
   JsonReader r(file);
   DraftForceScene sc;
   sc.file = file;
-  r.known_keys(root, "", {"test", "gravity", "time_step", "materials", "interactions", "model", "watchdog",
-                          "neighbor_skin", "threads", "particles", "seed", "settle", "compact", "cache", "tool", "depth", "speed",
-                          "bin", "precision", "min_travel", "max_travel", "sample_travel", "check_every", "prune",
-                          "output"});
-  const SceneCommon common = read_common(r, root);
+  BedSceneInput in = read_bed_scene(r, root, true, {"tool", "depth", "speed", "bin", "precision", "min_travel", "max_travel",
+                                                    "sample_travel", "check_every", "prune", "output"});
+  const SceneCommon& common = in.common;
   sc.threads = common.threads;
-  sc.base = base_system(common);
-  r.throw_if_errors();
-  sc.bed = read_bed_spec(r, root, sc.base.materials);
-  r.throw_if_errors();
+  sc.base = std::move(in.base);
+  sc.bed = std::move(in.bed);
   const int mat = sc.bed.particles.material;
   const double d = sc.bed.particles.mean_diameter();
   const json empty = json::object();
@@ -165,161 +166,217 @@ DraftForceScene read_draft_force(const json& root, const std::string& file) {
   return sc;
 }
 
-json run_draft_force(const DraftForceScene& sc) {
-  if (sc.threads > 0) omp_set_num_threads(sc.threads);
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  const Bed bed = prepare_bed(sc.base, sc.bed);
-  json out = bed_scene_result("draft_force", sc.base, sc.critical_time_step, bed);
-  out["tool"] = {{"type", sc.tool.type}, {"parameters", sc.tool.parameters},
-                 {"extent_lo", {sc.tool_lo.x(), sc.tool_lo.y(), sc.tool_lo.z()}},
-                 {"extent_hi", {sc.tool_hi.x(), sc.tool_hi.y(), sc.tool_hi.z()}}};
-  out["bin"] = {{"width", sc.bin.width}, {"length", sc.bin.length}, {"bed_depth", sc.bin.bed_depth}, {"y_lo", sc.bin.y_lo}};
-  if (finish_if_bed_unstable(out, bed, elapsed())) return out;
-  const double d = sc.bed.particles.mean_diameter();
-  const double surface = bed.metrics.surface_height;
-  // Reference point at t = 0: the front of the tool one diameter behind the start wall, `depth` down.
-  const Vec3 ref0(-d - sc.tool_hi.x(), 0.0, surface - sc.depth);
+std::vector<std::string> draft_force_measurement_names() {
+  std::vector<std::string> names;
+  for (const char* c : kComponents)
+    for (const char* s : kStatistics) names.push_back(std::string(c) + "." + s);
+  for (const char* a : kAngles) names.emplace_back(a);
+  for (const char* k : {"travel", "steady_start_travel", "steady_samples", "stopped_on_precision",
+                        "relative_standard_error_Rx", "bulk_density", "porosity", "surface_height", "particles_removed"})
+    names.emplace_back(k);
+  return names;
+}
+
+namespace {
+
+// The tool's load over its travel, one sample per sample_travel, and what the travel did.
+struct DraftTrace {
+  std::vector<double> travel_of;  // mid-sample travel [m]
+  std::vector<double> series[6];  // Rx Ry Rz Mx My Mz per sample (kComponents)
+  std::int64_t steps = 0;
+  double time_offset = 0.0;       // simulated time before the last prune's clock rebase [s]
+  double particle_steps = 0.0;
+  int removed = 0, prunes = 0;
+  bool converged = false;         // stopped on precision
+  SteadyWindow window;            // of Rx, at the last check
+};
+
+// The settled bed with the tool added as its last wall, reference point at `ref0`, moving at the speed.
+System with_tool(const DraftForceScene& sc, const Bed& bed, const Vec3& ref0) {
   System s = bed.system;
-  const int tool = int(s.walls.size());
   s.walls.push_back(mesh_wall("tool", std::make_shared<geometry::TriangleMesh>(translated(sc.tool.mesh, ref0)), sc.tool_material));
-  s.walls[tool].wall.motion.velocity = Vec3(sc.speed, 0.0, 0.0);
-  s.walls[tool].wall.motion.pivot = ref0;  // torque is reported about the moving reference point
-  auto sim = std::make_unique<Simulation>(std::move(s));
-  std::unique_ptr<VtkSeries> vtk;
-  if (!sc.output.vtk_dir.empty()) vtk = std::make_unique<VtkSeries>(sc.output.vtk_dir);
-  if (vtk) vtk->write_frame(sim->system());
+  s.walls.back().wall.motion.velocity = Vec3(sc.speed, 0.0, 0.0);
+  s.walls.back().wall.motion.pivot = ref0;  // torque is reported about the moving reference point
+  return s;
+}
 
-  std::string no_prune;
-  if (sc.prune && sim->system().clumps.size() > 0) no_prune = "clump beds are not pruned";
-  if (sc.prune && sim->system().model.adhesion == contact::AdhesionKind::Bonded)
-    no_prune = "bonded beds are not pruned (restarting the clock would form the bonds again)";
-  const bool prune = sc.prune && no_prune.empty();
+// Why a bed asked to be pruned cannot be, or "".
+std::string no_prune_reason(const DraftForceScene& sc, const System& s) {
+  std::string why;
+  if (sc.prune && s.clumps.size() > 0) why = "clump beds are not pruned";
+  if (sc.prune && s.model.adhesion == contact::AdhesionKind::Bonded)
+    why = "bonded beds are not pruned (restarting the clock would form the bonds again)";
+  return why;
+}
 
+// Removes the spheres more than prune_behind behind the tool's rear; restarts the simulation on the
+// rest with its clock rebased (draft_prune.hpp). Returns how many went.
+int prune_behind_tool(std::unique_ptr<Simulation>& sim, const DraftForceScene& sc, int tool, double& time_offset) {
+  const System& cur = sim->system();
+  const double cut = cur.walls[tool].pose.centre.x() + sc.tool_lo.x() - sc.prune_behind;
+  std::vector<std::uint8_t> keep(cur.particles.size(), 1);
+  int gone = 0;
+  for (int i = 0; i < cur.particles.size(); ++i)
+    if (cur.particles.position(0, i) < cut) {
+      keep[i] = 0;
+      ++gone;
+    }
+  if (gone > 0) {
+    System next = subset_with_history(cur, keep);
+    time_offset += rebase_clock(next, tool);
+    sim = std::make_unique<Simulation>(std::move(next));
+  }
+  return gone;
+}
+
+// Pulls the tool (wall `tool`) up to max_travel, sampling its load; stops early once the standard error
+// of Rx over its steady window is within the precision, and prunes behind the tool if `prune`.
+DraftTrace pull_tool(std::unique_ptr<Simulation>& sim, const DraftForceScene& sc, int tool, bool prune, VtkSeries* vtk) {
+  DraftTrace tr;
   const double dt = sim->system().settings.time_step;
   const std::int64_t per_sample = std::max<std::int64_t>(1, std::llround(sc.sample_travel / (sc.speed * dt)));
   const std::int64_t per_check = std::max<std::int64_t>(1, std::llround(sc.check_every / sc.sample_travel));
   const std::int64_t total = std::llround(std::ceil(sc.max_travel / (sc.speed * dt)));
-  std::vector<double> travel_of, series[6];  // Rx Ry Rz Mx My Mz per sample
   Vec3 f_sum = Vec3::Zero(), t_sum = Vec3::Zero();
-  std::int64_t in_sample = 0, steps = 0;
-  double time_offset = 0.0, particle_steps = 0.0, next_prune = sc.prune_every;
-  int removed = 0, prunes = 0;
-  bool converged = false;
-  SteadyWindow window;
-  while (steps < total && sim->step()) {
-    ++steps;
+  std::int64_t in_sample = 0;
+  double next_prune = sc.prune_every;
+  while (tr.steps < total && sim->step()) {
+    ++tr.steps;
     const WallState& w = sim->system().walls[tool];
     f_sum += w.force;
     t_sum += w.torque;
-    particle_steps += sim->system().particles.size();
+    tr.particle_steps += sim->system().particles.size();
     if (vtk && sim->system().step % sc.output.vtk_every == 0) vtk->write_frame(sim->system());
-    if (++in_sample < per_sample && steps < total) continue;
-    const double travel = sc.speed * (time_offset + sim->system().time);
-    travel_of.push_back(travel - 0.5 * sc.speed * in_sample * dt);
+    if (++in_sample < per_sample && tr.steps < total) continue;
+    const double travel = sc.speed * (tr.time_offset + sim->system().time);
+    tr.travel_of.push_back(travel - 0.5 * sc.speed * in_sample * dt);
     const Vec3 f = f_sum / double(in_sample), t = t_sum / double(in_sample);
     const double values[6] = {-f.x(), f.y(), f.z(), t.x(), t.y(), t.z()};
-    for (int c = 0; c < 6; ++c) series[c].push_back(values[c]);
+    for (int c = 0; c < 6; ++c) tr.series[c].push_back(values[c]);
     f_sum.setZero();
     t_sum.setZero();
     in_sample = 0;
-    if (travel >= sc.min_travel && std::int64_t(travel_of.size()) % per_check == 0) {
-      window = steady_window(series[0], kBatch);
-      if (window.found && window.standard_error < sc.precision * std::abs(window.mean)) {
-        converged = true;
+    if (travel >= sc.min_travel && std::int64_t(tr.travel_of.size()) % per_check == 0) {
+      tr.window = steady_window(tr.series[0], kBatch);
+      if (tr.window.found && tr.window.standard_error < sc.precision * std::abs(tr.window.mean)) {
+        tr.converged = true;
         break;
       }
     }
     if (prune && travel >= next_prune) {
       next_prune += sc.prune_every;
-      const System& cur = sim->system();
-      const double cut = cur.walls[tool].pose.centre.x() + sc.tool_lo.x() - sc.prune_behind;
-      std::vector<std::uint8_t> keep(cur.particles.size(), 1);
-      int gone = 0;
-      for (int i = 0; i < cur.particles.size(); ++i)
-        if (cur.particles.position(0, i) < cut) {
-          keep[i] = 0;
-          ++gone;
-        }
-      if (gone > 0) {
-        System next = subset_with_history(cur, keep);
-        time_offset += rebase_clock(next, tool);
-        sim = std::make_unique<Simulation>(std::move(next));
-        removed += gone;
-        ++prunes;
+      if (const int gone = prune_behind_tool(sim, sc, tool, tr.time_offset); gone > 0) {
+        tr.removed += gone;
+        ++tr.prunes;
       }
     }
   }
-  if (!converged) window = steady_window(series[0], kBatch);
-  // No steady window detected: the statistics are then over the travel past min_travel (the tool
-  // in and its failure wedge formed), and the status says the trace never settled.
-  int first = window.first;
-  if (!window.found) {
-    first = 0;
-    while (first < int(travel_of.size()) && travel_of[first] < sc.min_travel) ++first;
-    if (first >= int(travel_of.size())) first = 0;
-  }
+  if (!tr.converged) tr.window = steady_window(tr.series[0], kBatch);
+  return tr;
+}
+
+// The first sample the statistics are over: the steady window's, or when none was detected the first
+// past min_travel (the tool in and its failure wedge formed).
+int first_steady_sample(const DraftTrace& tr, double min_travel) {
+  if (tr.window.found) return tr.window.first;
+  int first = 0;
+  while (first < int(tr.travel_of.size()) && tr.travel_of[first] < min_travel) ++first;
+  return first >= int(tr.travel_of.size()) ? 0 : first;
+}
+
+// The "measurements" object (draft_force_measurement_names); `travel` the travel at the end [m].
+json draft_measurements(const DraftTrace& tr, int first, double travel, const Bed& bed) {
   Stats st[6];
-  for (int c = 0; c < 6; ++c) st[c] = window_stats(series[c], first);
+  for (int c = 0; c < 6; ++c) st[c] = window_stats(tr.series[c], first);
   const DraftAngles a = draft_angles(st[0].mean, st[1].mean, st[2].mean);
   json m;
-  const char* names[6] = {"Rx", "Ry", "Rz", "Mx", "My", "Mz"};
-  for (int c = 0; c < 6; ++c) m[names[c]] = stats_json(st[c]);
-  auto finite_or_null = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-  m["upsilon_deg"] = finite_or_null(a.upsilon_deg);
-  m["psi_deg"] = finite_or_null(a.psi_deg);
-  m["xi_deg"] = finite_or_null(a.xi_deg);
-  m["m"] = finite_or_null(a.m);
-  m["n"] = finite_or_null(a.n);
-  const double travel = travel_of.empty() ? 0.0 : sc.speed * (time_offset + sim->system().time);
+  for (int c = 0; c < 6; ++c) m[kComponents[c]] = stats_json(st[c]);
+  const double angles[5] = {a.upsilon_deg, a.psi_deg, a.xi_deg, a.m, a.n};
+  for (int k = 0; k < 5; ++k) m[kAngles[k]] = std::isfinite(angles[k]) ? json(angles[k]) : json(nullptr);
   m["travel"] = travel;
-  m["steady_start_travel"] = travel_of.empty() ? 0.0 : travel_of[first];
-  m["steady_samples"] = int(series[0].size()) - first;
-  m["stopped_on_precision"] = converged ? 1 : 0;
+  m["steady_start_travel"] = tr.travel_of.empty() ? 0.0 : tr.travel_of[first];
+  m["steady_samples"] = int(tr.series[0].size()) - first;
+  m["stopped_on_precision"] = tr.converged ? 1 : 0;
   m["relative_standard_error_Rx"] = st[0].mean != 0.0 ? st[0].standard_error / std::abs(st[0].mean) : 0.0;
   m["bulk_density"] = bed.metrics.bulk_density;
   m["porosity"] = bed.metrics.porosity;
-  m["surface_height"] = surface;
-  m["particles_removed"] = removed;
-  out["measurements"] = m;
-  out["sample_travel"] = sc.sample_travel;
-  out["reference_point"] = "the tool's reference point (tillage_tools.hpp), moving with it; moments about it";
-  out["prune"] = {{"enabled", prune}, {"behind", sc.prune_behind}, {"every", sc.prune_every}, {"prunes", prunes},
-                  {"removed", removed}};
-  if (!no_prune.empty()) out["prune"]["why_not"] = no_prune;
-  // The force trace, for campaigns to store with the trial (calibration/trial_runner.hpp: "series").
-  out["series"]["force_trace"] = {{"travel", travel_of}, {"Rx", series[0]}, {"Ry", series[1]}, {"Rz", series[2]}};
-  if (!sc.output.csv.empty()) {
-    std::ofstream csv(sc.output.csv);
-    if (!csv) throw InputError(sc.output.csv + ": cannot write the draft force trace");
-    csv.precision(10);
-    csv << "travel_m,Rx_N,Ry_N,Rz_N,Mx_Nm,My_Nm,Mz_Nm\n";
-    for (size_t k = 0; k < travel_of.size(); ++k) {
-      csv << travel_of[k];
-      for (int c = 0; c < 6; ++c) csv << ',' << series[c][k];
-      csv << '\n';
-    }
+  m["surface_height"] = bed.metrics.surface_height;
+  m["particles_removed"] = tr.removed;
+  return m;
+}
+
+void write_trace_csv(const std::string& path, const DraftTrace& tr) {
+  std::ofstream csv(path);
+  if (!csv) throw InputError(path + ": cannot write the draft force trace");
+  csv.precision(10);
+  csv << "travel_m,Rx_N,Ry_N,Rz_N,Mx_Nm,My_Nm,Mz_Nm\n";
+  for (size_t k = 0; k < tr.travel_of.size(); ++k) {
+    csv << tr.travel_of[k];
+    for (int c = 0; c < 6; ++c) csv << ',' << tr.series[c][k];
+    csv << '\n';
   }
-  if (!sim->status().stable) {
+}
+
+// "status" and, where it is not complete, "reason".
+void set_draft_status(json& out, const DraftForceScene& sc, const Simulation& sim, const DraftTrace& tr, double travel) {
+  if (!sim.status().stable) {
     out["status"] = "unstable";
-    out["reason"] = sim->status().reason;
-  } else if (!window.found) {
+    out["reason"] = sim.status().reason;
+  } else if (!tr.window.found) {
     out["status"] = "no_steady_window";
     out["reason"] = "the Rx trace never became steady over the travel of " + std::to_string(travel) +
                     " m (MSER-5 minimum in the second half); raise max_travel or the bin length";
-  } else if (!converged) {
+  } else if (!tr.converged) {
     out["status"] = "not_converged";
     out["reason"] = "max_travel " + std::to_string(sc.max_travel) + " m reached with the standard error of Rx at " +
-                    std::to_string(100.0 * m["relative_standard_error_Rx"].get<double>()) + " % of its mean, above the precision " +
-                    std::to_string(100.0 * sc.precision) + " %";
+                    std::to_string(100.0 * out["measurements"]["relative_standard_error_Rx"].get<double>()) +
+                    " % of its mean, above the precision " + std::to_string(100.0 * sc.precision) + " %";
   } else {
     out["status"] = "complete";
   }
+}
+
+}  // namespace
+
+json run_draft_force(const DraftForceScene& sc) {
+  const WallClock clock = start_scene_run(sc.threads);
+  auto [bed, out, bed_unstable] = start_bed_scene("draft_force", sc.base, sc.critical_time_step, sc.bed, clock);
+  out["tool"] = {{"type", sc.tool.type}, {"parameters", sc.tool.parameters},
+                 {"extent_lo", {sc.tool_lo.x(), sc.tool_lo.y(), sc.tool_lo.z()}},
+                 {"extent_hi", {sc.tool_hi.x(), sc.tool_hi.y(), sc.tool_hi.z()}}};
+  out["bin"] = {{"width", sc.bin.width}, {"length", sc.bin.length}, {"bed_depth", sc.bin.bed_depth}, {"y_lo", sc.bin.y_lo}};
+  if (bed_unstable) return out;
+  const double d = sc.bed.particles.mean_diameter();
+  // Reference point at t = 0: the front of the tool one diameter behind the start wall, `depth` down.
+  const Vec3 ref0(-d - sc.tool_hi.x(), 0.0, bed.metrics.surface_height - sc.depth);
+  System s = with_tool(sc, bed, ref0);
+  const int tool = int(s.walls.size()) - 1;
+  auto sim = std::make_unique<Simulation>(std::move(s));
+  std::unique_ptr<VtkSeries> vtk;
+  if (!sc.output.vtk_dir.empty()) vtk = std::make_unique<VtkSeries>(sc.output.vtk_dir);
+  if (vtk) vtk->write_frame(sim->system());
+  const std::string no_prune = no_prune_reason(sc, sim->system());
+  const bool prune = sc.prune && no_prune.empty();
+
+  const DraftTrace tr = pull_tool(sim, sc, tool, prune, vtk.get());
+  const int first = first_steady_sample(tr, sc.min_travel);
+  const double travel = tr.travel_of.empty() ? 0.0 : sc.speed * (tr.time_offset + sim->system().time);
+  out["measurements"] = draft_measurements(tr, first, travel, bed);
+  out["sample_travel"] = sc.sample_travel;
+  out["reference_point"] = "the tool's reference point (tillage_tools.hpp), moving with it; moments about it";
+  out["prune"] = {{"enabled", prune}, {"behind", sc.prune_behind}, {"every", sc.prune_every}, {"prunes", tr.prunes},
+                  {"removed", tr.removed}};
+  if (!no_prune.empty()) out["prune"]["why_not"] = no_prune;
+  // The force trace, for campaigns to store with the trial (calibration/trial_runner.hpp: "series").
+  out["series"]["force_trace"] = {{"travel", tr.travel_of}, {"Rx", tr.series[0]}, {"Ry", tr.series[1]}, {"Rz", tr.series[2]}};
+  if (!sc.output.csv.empty()) write_trace_csv(sc.output.csv, tr);
+  set_draft_status(out, sc, *sim, tr, travel);
   if (vtk) out["vtk"] = {{"dir", vtk->directory()}, {"frames", vtk->frames()}};
-  const int mean_particles = steps > 0 ? int(std::lround(particle_steps / double(steps))) : sim->system().particles.size();
-  out["cost"] = cost_json(elapsed(), bed.settle_steps + steps, mean_particles);
-  out["cost"]["travel_steps"] = steps;
-  out["cost"]["travel_particle_steps"] = particle_steps;
+  const int mean_particles =
+      tr.steps > 0 ? int(std::lround(tr.particle_steps / double(tr.steps))) : sim->system().particles.size();
+  out["cost"] = cost_json(clock.seconds(), bed.settle_steps + tr.steps, mean_particles);
+  out["cost"]["travel_steps"] = tr.steps;
+  out["cost"]["travel_particle_steps"] = tr.particle_steps;
   out["cost"]["bed_particles"] = bed.metrics.particles;
   return out;
 }

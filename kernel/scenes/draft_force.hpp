@@ -43,6 +43,7 @@
 // "cost": wall seconds and steps of bed preparation plus travel; "particles" is the mean sphere count
 // over the travel steps (pruning lowers it), "travel_particle_steps" the exact sum.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -80,5 +81,8 @@ struct DraftForceScene {
 
 DraftForceScene read_draft_force(const nlohmann::json& root, const std::string& file);
 nlohmann::json run_draft_force(const DraftForceScene& scene);
+// The names a run reports under "measurements" (scene_table.hpp): the six components' statistics
+// (Rx.mean, ..., Mz.standard_error), the angles and ratios (null where undefined) and the rest.
+std::vector<std::string> draft_force_measurement_names();
 
 }  // namespace demcal

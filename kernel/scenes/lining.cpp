@@ -1,17 +1,15 @@
 #include "kernel/scenes/lining.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
-
-#include <omp.h>
 
 #include "kernel/common/input_error.hpp"
 #include "kernel/contact/registry.hpp"
@@ -137,17 +135,15 @@ std::string lining_failure(const Simulation& sim, const LiningScene& sc, const s
   return "";
 }
 
-}  // namespace
+// root[key] when it is an object; an empty object when it is missing (or, recorded, of another type).
+const json& object_or_empty(JsonReader& r, const json& root, const std::string& key) {
+  static const json empty = json::object();
+  const json* j = r.member(root, "", key, json::value_t::object, false);
+  return j ? *j : empty;
+}
 
-LiningScene read_lining(const json& root_in, const std::string& file) {
-  JsonReader r(file);
-  LiningScene sc;
-  sc.file = file;
-  r.known_keys(root_in, "", {"test", "gravity", "time_step", "materials", "interactions", "model", "watchdog",
-                             "neighbor_skin", "threads", "seed", "soil", "box", "lining", "surcharge", "settle",
-                             "output", "preparation"});
-  json root = root_in;
-  if (!root.contains("gravity")) root["gravity"] = {0.0, -9.81, 0.0};  // 2D: discs in x-y, gravity along -y
+// The common block, made into the base system: 2D, and bonded discs in an x-y gravity field.
+SceneCommon read_lining_common(JsonReader& r, const json& root, LiningScene& sc) {
   const SceneCommon common = read_common(r, root);
   sc.threads = common.threads;
   sc.base = base_system(common);
@@ -161,13 +157,10 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
   }
   if (!(common.gravity.y() < 0.0) || common.gravity.x() != 0.0 || common.gravity.z() != 0.0)
     r.error("/gravity", "the lining scene is 2D in x-y: expected gravity [0, g, 0] with g < 0");
-  const json empty = json::object();
-  auto object = [&](const std::string& key) -> const json& {
-    const json* j = r.member(root, "", key, json::value_t::object, false);
-    return j ? *j : empty;
-  };
+  return common;
+}
 
-  const json& soil = object("soil");
+void read_soil(JsonReader& r, const json& soil, LiningScene& sc) {
   r.known_keys(soil, "/soil", {"material", "diameter_range", "diameter_scale", "depth_below", "cover"});
   sc.soil_material = material_named(r, soil, "/soil", "material", sc.base.materials, -1);
   if (!soil.contains("material")) r.error("/soil/material", "missing; expected the name of the gravel's material");
@@ -187,14 +180,17 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
   sc.r_hi = 0.5 * d_hi * sc.diameter_scale;
   sc.depth_below = r.positive(soil, "/soil", "depth_below", 0.09);
   sc.cover = r.positive(soil, "/soil", "cover", 0.09);
+}
 
-  const json& box = object("box");
+// Returns the box's material.
+int read_box(JsonReader& r, const json& box, LiningScene& sc) {
   r.known_keys(box, "/box", {"width", "height", "material"});
   sc.box_width = r.positive(box, "/box", "width", 0.9);
   sc.box_height = r.positive(box, "/box", "height", 0.58);
-  const int box_material = material_named(r, box, "/box", "material", sc.base.materials, sc.soil_material);
+  return material_named(r, box, "/box", "material", sc.base.materials, sc.soil_material);
+}
 
-  const json& lining = object("lining");
+void read_lining_wall(JsonReader& r, const json& lining, LiningScene& sc) {
   r.known_keys(lining, "/lining", {"material", "outer_diameter", "wall_thickness", "density_scale", "disc_diameter",
                                    "tensile_strength", "max_ovalisation", "substeps"});
   sc.lining_material = material_named(r, lining, "/lining", "material", sc.base.materials, -1);
@@ -213,32 +209,43 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
     else
       sc.substeps = int(m.get<long long>());
   }
+}
 
-  const json& load = object("surcharge");
+void read_surcharge(JsonReader& r, const json& load, LiningScene& sc) {
   r.known_keys(load, "/surcharge", {"force", "width", "length", "ramp_time", "hold_time"});
   sc.surcharge_force = r.in_range(load, "/surcharge", "force", 0.0, 1e300, false, true, 1250.0);
   sc.load_width = r.positive(load, "/surcharge", "width", 0.45);
   sc.lining_length = r.positive(load, "/surcharge", "length", 0.143);
   sc.ramp_time = r.positive(load, "/surcharge", "ramp_time", 0.4);
   sc.hold_time = r.positive(load, "/surcharge", "hold_time", 0.1);
+}
 
-  const json& st = object("settle");
+void read_settle(JsonReader& r, const json& st, LiningScene& sc) {
   r.known_keys(st, "/settle", {"ke_fraction", "max_time", "check_every"});
   sc.ke_fraction = r.positive(st, "/settle", "ke_fraction", 1e-4);
   sc.settle_max_time = r.positive(st, "/settle", "max_time", 2.0);
   sc.check_every = r.positive(st, "/settle", "check_every", 0.01);
-  sc.seed = std::uint64_t(r.number(root, "", "seed", 1.0).value_or(1.0));
-  const json& prep = object("preparation");
-  r.known_keys(prep, "/preparation", {"friction", "rolling_friction", "seed"});
-  std::optional<double> prep_friction, prep_rolling;
-  if (prep.contains("friction")) prep_friction = r.in_range(prep, "/preparation", "friction", 0.0, 1e300, true, false, 0.5);
-  if (prep.contains("rolling_friction"))
-    prep_rolling = r.in_range(prep, "/preparation", "rolling_friction", 0.0, 1e300, true, false, 0.0);
-  sc.preparation_seed = prep.contains("seed") ? std::uint64_t(r.positive(prep, "/preparation", "seed", 1.0)) : sc.seed;
-  sc.output = read_scene_output(r, root, true);
-  r.throw_if_errors();
+}
 
-  // Checks that need the values above.
+// The "preparation" block's gravel-gravel values, where it gives them.
+struct PreparationValues {
+  std::optional<double> friction, rolling_friction;
+};
+
+// Reads the block and the preparation's seed (the scene's own `seed` without one).
+PreparationValues read_preparation(JsonReader& r, const json& prep, LiningScene& sc) {
+  r.known_keys(prep, "/preparation", {"friction", "rolling_friction", "seed"});
+  PreparationValues v;
+  if (prep.contains("friction")) v.friction = r.in_range(prep, "/preparation", "friction", 0.0, 1e300, true, false, 0.5);
+  if (prep.contains("rolling_friction"))
+    v.rolling_friction = r.in_range(prep, "/preparation", "rolling_friction", 0.0, 1e300, true, false, 0.0);
+  sc.preparation_seed = prep.contains("seed") ? std::uint64_t(r.positive(prep, "/preparation", "seed", 1.0)) : sc.seed;
+  return v;
+}
+
+// Checks that need every value read: the lining, the cover and the load fit the box; the ring's layout
+// (from the lining material) and the interactions the scene needs.
+void check_lining_fits(JsonReader& r, LiningScene& sc, int box_material) {
   const double D = sc.ring.outer_diameter;
   if (sc.load_width > sc.box_width) r.error("/surcharge/width", "wider than the box (" + fmt(sc.box_width) + " m)");
   if (D + 8.0 * sc.r_hi > sc.box_width) r.error("/lining/outer_diameter", "the lining and 4 gravel diameters must fit across the box");
@@ -255,11 +262,12 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
     r.error("/lining", e.what());
   }
   require_interactions(r, sc.base.materials, sc.soil_material, {box_material, sc.lining_material});
-  r.throw_if_errors();
+}
 
-  // Bonds: the lining's own pairs only. Every other interaction never bonds (bond_radius_ratio 0); the
-  // lining-lining one takes its bond constants from the wall (lining_ring.hpp), its friction and damping
-  // from the user's lining-lining interaction if given, else from the soil-lining one.
+// Bonds: the lining's own pairs only. Every other interaction never bonds (bond_radius_ratio 0); the
+// lining-lining one takes its bond constants from the wall (lining_ring.hpp), its friction and damping
+// from the user's lining-lining interaction if given, else from the soil-lining one.
+void set_lining_bonds(LiningScene& sc) {
   MaterialTable& T = sc.base.materials;
   for (int a = 0; a < T.size(); ++a)
     for (int b = a; b < T.size(); ++b)
@@ -271,52 +279,59 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
   const int L = sc.lining_material;
   const Interaction own = T.has_interaction(L, L) ? T.interaction(L, L) : T.interaction(sc.soil_material, L);
   T.set_interaction(L, L, ring_bond_interaction(sc.layout, own, 0.0));
+}
 
-  // The preparation's materials: the gravel-gravel pair with the "preparation" block's values.
+// The preparation's materials (the gravel-gravel pair with the "preparation" block's values) and its
+// key: everything the prepared bed depends on.
+void set_preparation(LiningScene& sc, const json& root, const json& soil, const json& prep, const PreparationValues& v) {
+  const MaterialTable& T = sc.base.materials;
   sc.preparation_materials = T;
-  if (prep_friction || prep_rolling) {
+  if (v.friction || v.rolling_friction) {
     Interaction gg = T.interaction(sc.soil_material, sc.soil_material);
-    gg.friction = prep_friction.value_or(gg.friction);
-    gg.rolling_friction = prep_rolling.value_or(gg.rolling_friction);
+    gg.friction = v.friction.value_or(gg.friction);
+    gg.rolling_friction = v.rolling_friction.value_or(gg.rolling_friction);
     sc.preparation_materials.set_interaction(sc.soil_material, sc.soil_material, gg);
   }
   const Interaction& prep_gg = sc.preparation_materials.interaction(sc.soil_material, sc.soil_material);
   // With a "preparation" block every trial re-settles under its own values before loading, also where
   // they equal the preparation's: the same path at every point of a campaign, no jump at one of them.
   sc.preparation_fixed = !prep.empty();
-  {
-    // Everything but the loading and the outputs, with the preparation's values in place.
-    json key = root;
-    for (const char* k : {"surcharge", "output", "preparation", "comment"}) key.erase(k);
-    key["seed"] = sc.preparation_seed;
-    const json soil_pair = {soil.value("material", ""), soil.value("material", "")};
-    if (key.contains("interactions") && key["interactions"].is_array())
-      for (json& in : key["interactions"])
-        if (in.is_object() && in.value("between", json()) == soil_pair) {
-          if (prep_friction) in.erase("friction");
-          if (prep_rolling) in.erase("rolling_friction");
-        }
-    key["gravel_gravel"] = {{"friction", prep_gg.friction}, {"rolling_friction", prep_gg.rolling_friction}};
-    sc.preparation_key = key.dump();
-  }
+  // Everything but the loading and the outputs, with the preparation's values in place.
+  json key = root;
+  for (const char* k : {"surcharge", "output", "preparation", "comment"}) key.erase(k);
+  key["seed"] = sc.preparation_seed;
+  const json soil_pair = {soil.value("material", ""), soil.value("material", "")};
+  if (key.contains("interactions") && key["interactions"].is_array())
+    for (json& in : key["interactions"])
+      if (in.is_object() && in.value("between", json()) == soil_pair) {
+        if (v.friction) in.erase("friction");
+        if (v.rolling_friction) in.erase("rolling_friction");
+      }
+  key["gravel_gravel"] = {{"friction", prep_gg.friction}, {"rolling_friction", prep_gg.rolling_friction}};
+  sc.preparation_key = key.dump();
+}
 
+// The box's walls, then the time steps: the loading's, the pour's (lining held) and the lining's
+// substeps.
+void set_box_and_steps(LiningScene& sc, const std::string& file, const TimeStepSpec& spec, int box_material) {
   const double W = sc.box_width;
   sc.base.walls.push_back(plane_wall("floor", Vec3::Zero(), Vec3::UnitY(), box_material));
   sc.base.walls.push_back(plane_wall("left", Vec3(-0.5 * W, 0, 0), Vec3::UnitX(), box_material));
   sc.base.walls.push_back(plane_wall("right", Vec3(0.5 * W, 0, 0), -Vec3::UnitX(), box_material));
   System probe = probe_system(sc);
-  const ResolvedStep step = resolve_time_step(file, common.time_step, probe);
+  const ResolvedStep step = resolve_time_step(file, spec, probe);
   sc.base.settings.time_step = step.time_step;
   sc.critical_time_step = step.critical;
   sc.step_rule = step.rule;
   // While the gravel is poured the lining is held in place: its own bonds and springs do not act (pairs
   // of fixed discs are skipped), so only the gravel's contacts and the gravel-lining contact set the
   // step. The probe's lining-lining pair is made soft and bondless for that, and nothing else.
-  Interaction idle = T.interaction(L, L);
+  const int L = sc.lining_material;
+  Interaction idle = sc.base.materials.interaction(L, L);
   idle.bond_radius_ratio = 0.0;
   idle.normal_stiffness = 1e-12;
   probe.materials.set_interaction(L, L, idle);
-  sc.pour_time_step = resolve_time_step(file, common.time_step, probe).time_step;
+  sc.pour_time_step = resolve_time_step(file, spec, probe).time_step;
   // Multi-rate (simulation.hpp): the soil's step outside, the lining's own bonds in substeps at the
   // bonds' step, so the ~10^4 gravel discs do not pay for the stiff wall. The automatic choice is the
   // fewest substeps that keep the inner step at or below the single-rate one; substeps 1 is one step for
@@ -326,6 +341,34 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
   sc.base.settings.time_step = std::min(sc.pour_time_step, sc.substeps * bond_step);
   sc.base.settings.substeps = sc.substeps;
   sc.base.settings.substep_material = sc.substeps > 1 ? L : -1;
+}
+
+}  // namespace
+
+LiningScene read_lining(const json& root_in, const std::string& file) {
+  JsonReader r(file);
+  LiningScene sc;
+  sc.file = file;
+  r.known_keys(root_in, "", scene_keys({"seed", "soil", "box", "lining", "surcharge", "settle", "output", "preparation"}));
+  json root = root_in;
+  if (!root.contains("gravity")) root["gravity"] = {0.0, -9.81, 0.0};  // 2D: discs in x-y, gravity along -y
+  const SceneCommon common = read_lining_common(r, root, sc);
+  const json& soil = object_or_empty(r, root, "soil");
+  read_soil(r, soil, sc);
+  const int box_material = read_box(r, object_or_empty(r, root, "box"), sc);
+  read_lining_wall(r, object_or_empty(r, root, "lining"), sc);
+  read_surcharge(r, object_or_empty(r, root, "surcharge"), sc);
+  read_settle(r, object_or_empty(r, root, "settle"), sc);
+  sc.seed = std::uint64_t(r.number(root, "", "seed", 1.0).value_or(1.0));
+  const json& prep = object_or_empty(r, root, "preparation");
+  const PreparationValues prep_values = read_preparation(r, prep, sc);
+  sc.output = read_scene_output(r, root, true);
+  r.throw_if_errors();
+  check_lining_fits(r, sc, box_material);
+  r.throw_if_errors();
+  set_lining_bonds(sc);
+  set_preparation(sc, root, soil, prep, prep_values);
+  set_box_and_steps(sc, file, common.time_step, box_material);
   return sc;
 }
 
@@ -342,37 +385,76 @@ struct PreparedLining {
   std::string failure;        // why the preparation went unstable ("" if it did not)
 };
 
-PreparedLining prepare_lining(const LiningScene& sc) {
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  const double W = sc.box_width, D = sc.ring.outer_diameter, t = sc.ring.wall_thickness;
-  const RingLayout& ring = sc.layout;
-  const int n_ring = ring.discs;
-  PreparedLining out;
+// The "phases" record: each phase's wall seconds, steps and simulated time, from the end of the one
+// before (or from `start`, `start_steps`).
+struct PhaseLog {
+  const WallClock& clock;
+  const std::int64_t& steps;
+  json& phases;
+  double start = 0.0;
+  std::int64_t start_steps = 0;
+  void end(const std::string& name, double simulated) {
+    phases[name] = {{"wall_seconds", clock.seconds() - start}, {"steps", steps - start_steps}, {"simulated_time", simulated}};
+    start = clock.seconds();
+    start_steps = steps;
+  }
+};
+
+// The gravel's lattice fill across the box from the floor up (count and seed the phase's to set).
+DiscFill gravel_fill(const LiningScene& sc) {
   DiscFill fill;
-  fill.x_lo = -0.5 * W;
-  fill.x_hi = 0.5 * W;
+  fill.x_lo = -0.5 * sc.box_width;
+  fill.x_hi = 0.5 * sc.box_width;
   fill.y_lo = 0.0;
   fill.r_lo = sc.r_lo;
   fill.r_hi = sc.r_hi;
   fill.seed = sc.preparation_seed;
-  const double cell = disc_fill_cell(fill), area = mean_disc_area(sc.r_lo, sc.r_hi);
-  const double ring_out = ring.mean_radius + ring.disc_radius;  // the lining discs' outer contact radius
+  return fill;
+}
+
+// Adds the gravel discs of `fill` (but those `blocked`) to `s`; returns the top of their column [m].
+double add_gravel(System& s, const LiningScene& sc, const DiscFill& fill,
+                  const std::function<bool(const Vec3&, double)>& blocked) {
   const double rho = sc.base.materials.material(sc.soil_material).density;
-  std::int64_t& steps = out.steps;
-  double phase_start = 0.0;
-  std::int64_t phase_steps = 0;
-  auto phase = [&](const std::string& name, double simulated) {
-    out.phases[name] = {{"wall_seconds", elapsed() - phase_start}, {"steps", steps - phase_steps}, {"simulated_time", simulated}};
-    phase_start = elapsed();
-    phase_steps = steps;
-  };
-  auto soil_discs = [&](const Simulation& sim, double y_max, System& into) {
-    const ParticleStore& P = sim.system().particles;
-    for (int i = 0; i < P.size(); ++i)
-      if (P.material[i] == sc.soil_material && P.position(1, i) <= y_max)
-        into.particles.add_disc(P.position.col(i), Vec3::Zero(), Vec3::Zero(), P.radius[i], rho, sc.soil_material, false);
-  };
+  double column = 0.0;
+  for (const auto& d : fill_discs(fill, blocked)) {
+    s.particles.add_disc(d.centre, Vec3::Zero(), Vec3::Zero(), d.radius, rho, sc.soil_material, false);
+    column = std::max(column, d.centre.y() + d.radius);
+  }
+  return column;
+}
+
+// Copies the gravel discs of `sim` with centres at or below y_max into `into`, at rest.
+void copy_gravel(const Simulation& sim, const LiningScene& sc, double y_max, System& into) {
+  const double rho = sc.base.materials.material(sc.soil_material).density;
+  const ParticleStore& P = sim.system().particles;
+  for (int i = 0; i < P.size(); ++i)
+    if (P.material[i] == sc.soil_material && P.position(1, i) <= y_max)
+      into.particles.add_disc(P.position.col(i), Vec3::Zero(), Vec3::Zero(), P.radius[i], rho, sc.soil_material, false);
+}
+
+// Where the lining is laid on the base layer: its centre, resting on the highest disc under it.
+// `base_top` is the layer's highest disc top [m].
+Vec3 lining_centre(const Simulation& base_layer, const LiningScene& sc, double& base_top) {
+  const double ring_out = sc.layout.mean_radius + sc.layout.disc_radius;  // the lining discs' outer contact radius
+  const ParticleStore& B = base_layer.system().particles;
+  double under = 0.0;
+  base_top = 0.0;
+  for (int i = 0; i < B.size(); ++i) {
+    base_top = std::max(base_top, B.position(1, i) + B.radius[i]);
+    if (std::abs(B.position(0, i)) < ring_out + B.radius[i]) under = std::max(under, B.position(1, i) + B.radius[i]);
+  }
+  return Vec3(0.0, under + ring_out, 0.0);
+}
+
+PreparedLining prepare_lining(const LiningScene& sc) {
+  const WallClock clock;
+  const double W = sc.box_width, D = sc.ring.outer_diameter, t = sc.ring.wall_thickness;
+  const RingLayout& ring = sc.layout;
+  PreparedLining out;
+  PhaseLog log{clock, out.steps, out.phases};
+  const DiscFill fill = gravel_fill(sc);
+  const double cell = disc_fill_cell(fill), area = mean_disc_area(sc.r_lo, sc.r_hi);
   System prepared_base = sc.base;
   prepared_base.materials = sc.preparation_materials;
   System pour_base = prepared_base;
@@ -386,30 +468,21 @@ PreparedLining prepare_lining(const LiningScene& sc) {
   DiscFill lower = fill;
   lower.count = int(std::ceil(kSettledPacking * W * sc.depth_below / area));
   System s1 = pour_base;
-  double column = 0.0;
-  for (const auto& d : fill_discs(lower, nullptr)) {
-    s1.particles.add_disc(d.centre, Vec3::Zero(), Vec3::Zero(), d.radius, rho, sc.soil_material, false);
-    column = std::max(column, d.centre.y() + d.radius);
-  }
+  const double lower_column = add_gravel(s1, sc, lower, nullptr);
   out.particles = s1.particles.size();
   Simulation base_layer(std::move(s1));
-  out.base_settled = settle(base_layer, sc, column, steps);
-  phase("base_layer", base_layer.system().time);
+  out.base_settled = settle(base_layer, sc, lower_column, out.steps);
+  log.end("base_layer", base_layer.system().time);
   out.failure = lining_failure(base_layer, sc, "pouring the base layer");
   if (!out.failure.empty()) return out;
 
   // 2. The lining laid on it (held in place, as in the lab while the gravel is poured round it), the
   // rest poured on a lattice around and over it: 25 % more than the struck-off cover needs.
-  const ParticleStore& B = base_layer.system().particles;
-  double under = 0.0, base_top = 0.0;
-  for (int i = 0; i < B.size(); ++i) {
-    base_top = std::max(base_top, B.position(1, i) + B.radius[i]);
-    if (std::abs(B.position(0, i)) < ring_out + B.radius[i]) under = std::max(under, B.position(1, i) + B.radius[i]);
-  }
+  double base_top = 0.0;
   RingSpec spec = sc.ring;
-  spec.centre = Vec3(0.0, under + ring_out, 0.0);
+  spec.centre = lining_centre(base_layer, sc, base_top);
   System s2 = pour_base;
-  soil_discs(base_layer, 1e300, s2);
+  copy_gravel(base_layer, sc, 1e300, s2);
   add_ring(s2, spec, ring, sc.lining_material, true);
   DiscFill upper = fill;
   upper.y_lo = base_top + 0.01 * cell;
@@ -417,15 +490,14 @@ PreparedLining prepare_lining(const LiningScene& sc) {
   const double above_area = W * (spec.centre.y() + 0.5 * D + sc.cover - base_top) - std::numbers::pi * 0.25 * D * D;
   upper.count = int(std::ceil(1.25 * kSettledPacking * std::max(above_area, 0.0) / area));
   const Vec3 centre = spec.centre;
-  column = 0.0;
-  for (const auto& d : fill_discs(upper, [&](const Vec3& c, double half) { return (c - centre).norm() < ring_out + std::sqrt(2.0) * half; })) {
-    s2.particles.add_disc(d.centre, Vec3::Zero(), Vec3::Zero(), d.radius, rho, sc.soil_material, false);
-    column = std::max(column, d.centre.y() + d.radius);
-  }
+  const double ring_out = ring.mean_radius + ring.disc_radius;
+  const double upper_column = add_gravel(s2, sc, upper, [&](const Vec3& c, double half) {
+    return (c - centre).norm() < ring_out + std::sqrt(2.0) * half;
+  });
   out.particles = s2.particles.size();
   Simulation pour(std::move(s2));
-  out.poured = settle(pour, sc, column - base_top, steps);
-  phase("pour", pour.system().time);
+  out.poured = settle(pour, sc, upper_column - base_top, out.steps);
+  log.end("pour", pour.system().time);
   out.failure = lining_failure(pour, sc, "pouring round the lining");
   if (!out.failure.empty()) return out;
 
@@ -433,15 +505,15 @@ PreparedLining prepare_lining(const LiningScene& sc) {
   // take the weight of the cover.
   const double surface = centre.y() + ring.mean_radius + 0.5 * t + sc.cover;  // the wall's crown + cover
   System s3 = prepared_base;
-  soil_discs(pour, surface, s3);
+  copy_gravel(pour, sc, surface, s3);
   out.soil_discs = s3.particles.size();
-  out.poured_discs = pour.system().particles.size() - n_ring;
+  out.poured_discs = pour.system().particles.size() - ring.discs;
   out.ring_ids = add_ring(s3, spec, ring, sc.lining_material, false);
   out.particles = s3.particles.size();
   Simulation sim(std::move(s3));
   // Already packed: no free fall to wait for, a few grain diameters' worth.
-  out.resettled = settle(sim, sc, 8.0 * sc.r_hi, steps);
-  phase("cover", sim.system().time);
+  out.resettled = settle(sim, sc, 8.0 * sc.r_hi, out.steps);
+  log.end("cover", sim.system().time);
   out.failure = lining_failure(sim, sc, "settling under the cover");
   out.state = sim.system();
   return out;
@@ -474,16 +546,9 @@ std::shared_ptr<const PreparedLining> prepared_lining(const LiningScene& sc, boo
   return fresh;
 }
 
-}  // namespace
-
-json run_lining(const LiningScene& sc) {
-  if (sc.threads > 0) omp_set_num_threads(sc.threads);
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  const double W = sc.box_width, D = sc.ring.outer_diameter, t = sc.ring.wall_thickness;
+// The start of the result: the time steps and the lining's make-up.
+json lining_result_start(const LiningScene& sc) {
   const RingLayout& ring = sc.layout;
-  const int n_ring = ring.discs;
-
   json out;
   out["test"] = "lining";
   out["time_step"] = sc.base.settings.time_step;
@@ -492,101 +557,78 @@ json run_lining(const LiningScene& sc) {
   out["pour_time_step"] = sc.pour_time_step;
   out["critical_time_step"] = sc.critical_time_step;
   out["time_step_rule"] = sc.step_rule;
-  out["lining"] = {{"discs", n_ring},
+  out["lining"] = {{"discs", ring.discs},
                    {"disc_diameter", ring.chord},
                    {"mean_radius", ring.mean_radius},
                    {"bending_stiffness", ring.bending_stiffness},
                    {"bond_normal_stiffness", ring.bond_normal_stiffness},
                    {"bond_shear_stiffness", ring.bond_shear_stiffness},
                    {"disc_density", ring.disc_density}};
-  bool reused = false;
-  const std::shared_ptr<const PreparedLining> prepared = prepared_lining(sc, reused);
-  // This trial's own work: none of the preparation's when it was reused.
-  std::int64_t steps = reused ? 0 : prepared->steps;
-  const int particles = prepared->particles;
-  json phases = reused ? json::object() : prepared->phases;
-  double phase_start = elapsed();
-  std::int64_t phase_steps = steps;
-  auto phase = [&](const std::string& name, double simulated) {
-    phases[name] = {{"wall_seconds", elapsed() - phase_start}, {"steps", steps - phase_steps}, {"simulated_time", simulated}};
-    phase_start = elapsed();
-    phase_steps = steps;
-  };
-  out["preparation"] = {{"soil_discs", prepared->soil_discs}, {"poured_discs", prepared->poured_discs},
-                        {"base_layer_settled", prepared->base_settled}, {"pour_settled", prepared->poured},
-                        {"cover_settled", prepared->resettled}, {"reused", reused}, {"seed", sc.preparation_seed},
-                        {"friction", sc.preparation_materials.interaction(sc.soil_material, sc.soil_material).friction},
-                        {"rolling_friction",
-                         sc.preparation_materials.interaction(sc.soil_material, sc.soil_material).rolling_friction}};
-  auto unstable = [&](const std::string& why) {
-    out["status"] = "unstable";
-    out["phases"] = phases;
-    out["reason"] = why;
-    out["measurements"] = json::object();
-    out["cost"] = cost_json(elapsed(), steps, particles);
-    return out;
-  };
-  if (!prepared->failure.empty()) return unstable(prepared->failure);
+  return out;
+}
 
-  // The loading runs with the trial's materials; where the preparation's differ, the bed first settles
-  // under the trial's (contacts beyond the new friction limit slip) before the reference is taken.
-  System loaded = prepared->state;
-  loaded.materials = sc.base.materials;
-  Simulation sim(std::move(loaded));
-  if (sc.preparation_fixed) {
-    const double t0 = sim.system().time;
-    settle(sim, sc, 8.0 * sc.r_hi, steps);
-    phase("resettle", sim.system().time - t0);
-    if (auto why = lining_failure(sim, sc, "settling under the trial's friction"); !why.empty()) return unstable(why);
-  }
-  const std::vector<int>& ring2 = prepared->ring_ids;
+json preparation_json(const LiningScene& sc, const PreparedLining& prepared, bool reused) {
+  const Interaction& gg = sc.preparation_materials.interaction(sc.soil_material, sc.soil_material);
+  return {{"soil_discs", prepared.soil_discs}, {"poured_discs", prepared.poured_discs},
+          {"base_layer_settled", prepared.base_settled}, {"pour_settled", prepared.poured},
+          {"cover_settled", prepared.resettled}, {"reused", reused}, {"seed", sc.preparation_seed},
+          {"friction", gg.friction}, {"rolling_friction", gg.rolling_friction}};
+}
 
-  // 3. Reference state, loaded discs, ramp and hold.
-  IdIndex ring_at(ring2);
-  std::vector<Vec3> reference(kMarkers);
-  {
-    const auto& at = ring_at.at(sim);
-    for (int m = 0; m < kMarkers; ++m) reference[m] = sim.system().particles.position.col(at[m * n_ring / kMarkers]);
-  }
-  const RingShape before = ring_shape(sim.system().particles, ring_at.at(sim));
-  const ParticleStore& P = sim.system().particles;
-  const int bins = std::max(1, int(sc.load_width / (2.0 * sc.r_hi)));
-  const double bin = sc.load_width / bins, x_lo = before.centroid.x() - 0.5 * sc.load_width;
-  std::vector<int> top(bins, -1);
-  double soil_top = 0.0, soil_mass = 0.0;
+// The discs the surcharge acts on: the highest soil disc of each bin of the load strip (bins one
+// largest diameter wide, the strip centred on the lining at `centre_x`); also the soil's top and mass.
+struct LoadedSoil {
+  int bins = 1;
+  std::vector<int> ids;  // particle ids of the loaded discs (an empty bin has none)
+  double top = 0.0;      // highest soil disc top [m]
+  double mass = 0.0;     // [kg/m]
+};
+
+LoadedSoil loaded_soil(const ParticleStore& P, const LiningScene& sc, double centre_x) {
+  LoadedSoil soil;
+  soil.bins = std::max(1, int(sc.load_width / (2.0 * sc.r_hi)));
+  const double bin = sc.load_width / soil.bins, x_lo = centre_x - 0.5 * sc.load_width;
+  std::vector<int> top(soil.bins, -1);
   for (int i = 0; i < P.size(); ++i) {
     if (P.material[i] != sc.soil_material) continue;
-    soil_top = std::max(soil_top, P.position(1, i) + P.radius[i]);
-    soil_mass += P.mass[i];
+    soil.top = std::max(soil.top, P.position(1, i) + P.radius[i]);
+    soil.mass += P.mass[i];
     const int b = int(std::floor((P.position(0, i) - x_lo) / bin));
-    if (b < 0 || b >= bins) continue;
+    if (b < 0 || b >= soil.bins) continue;
     if (top[b] < 0 || P.position(1, i) + P.radius[i] > P.position(1, top[b]) + P.radius[top[b]]) top[b] = i;
   }
-  std::vector<int> loaded_ids;
-  for (int b = 0; b < bins; ++b)
-    if (top[b] >= 0) loaded_ids.push_back(P.id[top[b]]);
-  IdIndex loaded_at(loaded_ids);
+  for (int b = 0; b < soil.bins; ++b)
+    if (top[b] >= 0) soil.ids.push_back(P.id[top[b]]);
+  return soil;
+}
+
+// What the loading gave: sums over the averaged steps (the last fifth of the hold) of the marker
+// displacements from the reference and of the shape changes, the load-deformation curve (one point per
+// check), and why the lining collapsed ("" if it did not).
+struct Loading {
+  std::vector<Vec3> displacement = std::vector<Vec3>(kMarkers, Vec3::Zero());
+  double oval_sum = 0.0, dv_sum = 0.0, dh_sum = 0.0, ke_sum = 0.0;
+  std::int64_t averaged = 0;
+  double duration = 0.0;  // of the ramp and the hold [s], whether or not they ran to the end
+  std::string failure;
+  std::vector<double> curve_load, curve_oval, curve_dv, curve_dh;  // [N/m], [-], [m], [m]
+};
+
+// Ramps the surcharge on the loaded discs over ramp_time and holds it for hold_time.
+Loading load_lining(Simulation& sim, const LiningScene& sc, IdIndex& ring_at, const RingShape& before,
+                    const std::vector<Vec3>& reference, const LoadedSoil& soil, std::int64_t& steps, VtkSeries* vtk) {
+  const int n_ring = sc.layout.discs;
+  IdIndex loaded_at(soil.ids);
   // Per metre of length: the lab's resultant over the lab lining length (see lining.hpp).
   const double q_total = sc.surcharge_force / sc.lining_length;  // [N/m]
-  const double share = q_total / double(bins);  // an empty bin's share is dropped, never moved elsewhere
+  const double share = q_total / double(soil.bins);  // an empty bin's share is dropped, never moved elsewhere
   const double dt = sim.system().settings.time_step;
   const auto ramp = std::max<std::int64_t>(1, std::llround(sc.ramp_time / dt));
   const auto hold = std::max<std::int64_t>(1, std::llround(sc.hold_time / dt));
   const auto average_from = ramp + hold - std::max<std::int64_t>(1, hold / 5);
-  std::vector<Vec3> displacement(kMarkers, Vec3::Zero());
-  double oval_sum = 0.0, dv_sum = 0.0, dh_sum = 0.0, ke_sum = 0.0;
-  std::int64_t averaged = 0;
-  std::string failure;
-  // The load-deformation curve, one point per check: surcharge [N/m], ovalisation, diameter changes [m].
-  std::vector<double> curve_load, curve_oval, curve_dv, curve_dh;
-  auto store_curve = [&] {
-    out["series"]["load_curve"] = {{"surcharge_per_metre", curve_load}, {"ovalisation", curve_oval},
-                                   {"vertical_diameter_change", curve_dv}, {"horizontal_diameter_change", curve_dh}};
-  };
-  std::unique_ptr<VtkSeries> vtk;
-  if (!sc.output.vtk_dir.empty()) vtk = std::make_unique<VtkSeries>(sc.output.vtk_dir);
-  if (vtk) vtk->write_frame(sim.system());
   const auto check = std::max<std::int64_t>(1, std::llround(sc.check_every / dt));
+  Loading out;
+  out.duration = double(ramp + hold) * dt;
   for (std::int64_t k = 1; k <= ramp + hold; ++k) {
     if (!sim.step()) break;
     ++steps;
@@ -601,67 +643,145 @@ json run_lining(const LiningScene& sc) {
     if (k % check == 0 || k == ramp + hold) {
       if (sim.system().broken_bonds > 0) break;
       const RingShape now = ring_shape(sim.system().particles, at);
-      curve_load.push_back(q_total * std::min(1.0, double(k) / double(ramp)));
-      curve_oval.push_back(now.ovalisation);
-      curve_dv.push_back(now.vertical - before.vertical);
-      curve_dh.push_back(now.horizontal - before.horizontal);
+      out.curve_load.push_back(q_total * std::min(1.0, double(k) / double(ramp)));
+      out.curve_oval.push_back(now.ovalisation);
+      out.curve_dv.push_back(now.vertical - before.vertical);
+      out.curve_dh.push_back(now.horizontal - before.horizontal);
       if (now.ovalisation > sc.max_ovalisation) {
-        failure = "lining collapsed: ovalisation " + fmt(now.ovalisation) + " above " + fmt(sc.max_ovalisation) +
-                  " at " + fmt(100.0 * std::min(1.0, double(k) / double(ramp))) + " % of the surcharge (t = " +
-                  fmt(sim.system().time) + " s)";
+        out.failure = "lining collapsed: ovalisation " + fmt(now.ovalisation) + " above " + fmt(sc.max_ovalisation) +
+                      " at " + fmt(100.0 * std::min(1.0, double(k) / double(ramp))) + " % of the surcharge (t = " +
+                      fmt(sim.system().time) + " s)";
         break;
       }
     }
     if (k >= average_from) {
       const ParticleStore& Q = sim.system().particles;
-      for (int m = 0; m < kMarkers; ++m) displacement[m] += Vec3(Q.position.col(at[m * n_ring / kMarkers])) - reference[m];
+      for (int m = 0; m < kMarkers; ++m) out.displacement[m] += Vec3(Q.position.col(at[m * n_ring / kMarkers])) - reference[m];
       const RingShape now = ring_shape(Q, at);
-      oval_sum += now.ovalisation;
-      dv_sum += now.vertical - before.vertical;
-      dh_sum += now.horizontal - before.horizontal;
-      ke_sum += sim.kinetic_energy();
-      ++averaged;
+      out.oval_sum += now.ovalisation;
+      out.dv_sum += now.vertical - before.vertical;
+      out.dh_sum += now.horizontal - before.horizontal;
+      out.ke_sum += sim.kinetic_energy();
+      ++out.averaged;
     }
   }
-  phase("load", double(ramp + hold) * dt);
-  out["phases"] = phases;
-  out["ovalisation_before_load"] = before.ovalisation;
-  store_curve();  // kept for a collapsed lining too: it shows how it went
-  if (auto why = lining_failure(sim, sc, "loading"); !why.empty()) return unstable(why);
-  if (!failure.empty()) return unstable(failure);
+  return out;
+}
 
-  json markers = json::object(), rows = json::array();
+// The "measurements" (lining_measurement_names) and the marker rows (marker, dx, dy) of a loading.
+json lining_measurements(const LiningScene& sc, const Loading& load, const RingShape& before, const LoadedSoil& soil,
+                         json& rows) {
+  const double D = sc.ring.outer_diameter, t = sc.ring.wall_thickness;
+  const double averaged = double(load.averaged);
+  json markers = json::object();
+  rows = json::array();
   for (int m = 0; m < kMarkers; ++m) {
-    const Vec3 d = displacement[m] / double(averaged);
+    const Vec3 d = load.displacement[m] / averaged;
     markers[std::to_string(m + 1)] = {{"dx", d.x()}, {"dy", d.y()}};
     rows.push_back({m + 1, d.x(), d.y()});
   }
   json meas;
   meas["markers"] = markers;
-  meas["ovalisation"] = oval_sum / averaged;
+  meas["ovalisation"] = load.oval_sum / averaged;
   meas["ovalisation_before_load"] = before.ovalisation;
-  meas["vertical_diameter_change"] = dv_sum / averaged;
-  meas["horizontal_diameter_change"] = dh_sum / averaged;
-  meas["kinetic_energy_hold"] = ke_sum / averaged;
-  const double soil_area = W * soil_top - std::numbers::pi * 0.25 * D * D;
-  meas["bulk_density"] = soil_mass / soil_area;
-  meas["soil_surface"] = soil_top;
-  meas["cover"] = soil_top - (before.centroid.y() + ring.mean_radius + 0.5 * t);
-  meas["depth_below"] = before.centroid.y() - ring.mean_radius - 0.5 * t;
-  meas["surcharge_per_metre"] = q_total;
-  meas["loaded_discs"] = int(loaded_ids.size());
-  out["measurements"] = meas;
-  out["marker_displacements"] = {{"columns", {"marker", "dx_m", "dy_m"}}, {"rows", rows}};
-  if (!sc.output.csv.empty()) {
-    std::ofstream csv(sc.output.csv);
-    if (!csv) throw InputError(sc.output.csv + ": cannot write the marker displacements");
-    csv.precision(10);
-    csv << "marker,dx_m,dy_m\n";
-    for (const auto& row : rows) csv << row[0].get<int>() << ',' << row[1].get<double>() << ',' << row[2].get<double>() << '\n';
+  meas["vertical_diameter_change"] = load.dv_sum / averaged;
+  meas["horizontal_diameter_change"] = load.dh_sum / averaged;
+  meas["kinetic_energy_hold"] = load.ke_sum / averaged;
+  const double soil_area = sc.box_width * soil.top - std::numbers::pi * 0.25 * D * D;
+  meas["bulk_density"] = soil.mass / soil_area;
+  meas["soil_surface"] = soil.top;
+  meas["cover"] = soil.top - (before.centroid.y() + sc.layout.mean_radius + 0.5 * t);
+  meas["depth_below"] = before.centroid.y() - sc.layout.mean_radius - 0.5 * t;
+  meas["surcharge_per_metre"] = sc.surcharge_force / sc.lining_length;
+  meas["loaded_discs"] = int(soil.ids.size());
+  return meas;
+}
+
+void write_markers_csv(const std::string& path, const json& rows) {
+  std::ofstream csv(path);
+  if (!csv) throw InputError(path + ": cannot write the marker displacements");
+  csv.precision(10);
+  csv << "marker,dx_m,dy_m\n";
+  for (const auto& row : rows) csv << row[0].get<int>() << ',' << row[1].get<double>() << ',' << row[2].get<double>() << '\n';
+}
+
+}  // namespace
+
+std::vector<std::string> lining_measurement_names() {
+  std::vector<std::string> names;
+  for (int m = 1; m <= kMarkers; ++m)
+    for (const char* axis : {"dx", "dy"}) names.push_back("markers." + std::to_string(m) + "." + axis);
+  for (const char* k : {"ovalisation", "ovalisation_before_load", "vertical_diameter_change", "horizontal_diameter_change",
+                        "kinetic_energy_hold", "bulk_density", "soil_surface", "cover", "depth_below",
+                        "surcharge_per_metre", "loaded_discs"})
+    names.emplace_back(k);
+  return names;
+}
+
+json run_lining(const LiningScene& sc) {
+  const WallClock clock = start_scene_run(sc.threads);
+  const int n_ring = sc.layout.discs;
+  json out = lining_result_start(sc);
+  bool reused = false;
+  const std::shared_ptr<const PreparedLining> prepared = prepared_lining(sc, reused);
+  // This trial's own work: none of the preparation's when it was reused.
+  std::int64_t steps = reused ? 0 : prepared->steps;
+  const int particles = prepared->particles;
+  json phases = reused ? json::object() : prepared->phases;
+  PhaseLog log{clock, steps, phases, clock.seconds(), steps};
+  out["preparation"] = preparation_json(sc, *prepared, reused);
+  auto unstable = [&](const std::string& why) {
+    out["status"] = "unstable";
+    out["phases"] = phases;
+    out["reason"] = why;
+    out["measurements"] = json::object();
+    out["cost"] = cost_json(clock.seconds(), steps, particles);
+    return out;
+  };
+  if (!prepared->failure.empty()) return unstable(prepared->failure);
+
+  // The loading runs with the trial's materials; where the preparation's differ, the bed first settles
+  // under the trial's (contacts beyond the new friction limit slip) before the reference is taken.
+  System loaded = prepared->state;
+  loaded.materials = sc.base.materials;
+  Simulation sim(std::move(loaded));
+  if (sc.preparation_fixed) {
+    const double t0 = sim.system().time;
+    settle(sim, sc, 8.0 * sc.r_hi, steps);
+    log.end("resettle", sim.system().time - t0);
+    if (auto why = lining_failure(sim, sc, "settling under the trial's friction"); !why.empty()) return unstable(why);
   }
+
+  // 3. Reference state, loaded discs, ramp and hold.
+  IdIndex ring_at(prepared->ring_ids);
+  std::vector<Vec3> reference(kMarkers);
+  {
+    const auto& at = ring_at.at(sim);
+    for (int m = 0; m < kMarkers; ++m) reference[m] = sim.system().particles.position.col(at[m * n_ring / kMarkers]);
+  }
+  const RingShape before = ring_shape(sim.system().particles, ring_at.at(sim));
+  const LoadedSoil soil = loaded_soil(sim.system().particles, sc, before.centroid.x());
+  std::unique_ptr<VtkSeries> vtk;
+  if (!sc.output.vtk_dir.empty()) vtk = std::make_unique<VtkSeries>(sc.output.vtk_dir);
+  if (vtk) vtk->write_frame(sim.system());
+  const Loading load = load_lining(sim, sc, ring_at, before, reference, soil, steps, vtk.get());
+  log.end("load", load.duration);
+  out["phases"] = phases;
+  out["ovalisation_before_load"] = before.ovalisation;
+  // The load-deformation curve: surcharge [N/m], ovalisation, diameter changes [m]; kept for a collapsed
+  // lining too: it shows how it went.
+  out["series"]["load_curve"] = {{"surcharge_per_metre", load.curve_load}, {"ovalisation", load.curve_oval},
+                                 {"vertical_diameter_change", load.curve_dv}, {"horizontal_diameter_change", load.curve_dh}};
+  if (auto why = lining_failure(sim, sc, "loading"); !why.empty()) return unstable(why);
+  if (!load.failure.empty()) return unstable(load.failure);
+
+  json rows;
+  out["measurements"] = lining_measurements(sc, load, before, soil, rows);
+  out["marker_displacements"] = {{"columns", {"marker", "dx_m", "dy_m"}}, {"rows", rows}};
+  if (!sc.output.csv.empty()) write_markers_csv(sc.output.csv, rows);
   if (vtk) out["vtk"] = {{"dir", vtk->directory()}, {"frames", vtk->frames()}};
   out["status"] = "complete";
-  out["cost"] = cost_json(elapsed(), steps, particles);
+  out["cost"] = cost_json(clock.seconds(), steps, particles);
   return out;
 }
 

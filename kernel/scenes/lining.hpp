@@ -52,6 +52,7 @@
 // {"vtk": {"dir", "every"}} writes frames of the loading phase.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -95,5 +96,8 @@ struct LiningScene {
 
 LiningScene read_lining(const nlohmann::json& root, const std::string& file);
 nlohmann::json run_lining(const LiningScene& scene);
+// The numbers a complete run reports under "measurements" (scene_table.hpp): markers.K.dx and
+// markers.K.dy for K = 1..12, the lining's shape changes and the soil's state.
+std::vector<std::string> lining_measurement_names();
 
 }  // namespace demcal

@@ -1,10 +1,7 @@
 #include "kernel/scenes/penetration.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <fstream>
-
-#include <omp.h>
 
 #include "kernel/common/input_error.hpp"
 #include "kernel/io/vtk_writer.hpp"
@@ -42,15 +39,12 @@ PenetrationScene read_penetration(const json& root, const std::string& file) {
   JsonReader r(file);
   PenetrationScene sc;
   sc.file = file;
-  r.known_keys(root, "", {"test", "gravity", "time_step", "materials", "interactions", "model", "watchdog",
-                          "neighbor_skin", "threads", "particles", "seed", "settle", "cache", "cone", "container",
-                          "speed", "max_depth", "window", "sample_depth", "output"});
-  const SceneCommon common = read_common(r, root);
+  BedSceneInput in =
+      read_bed_scene(r, root, false, {"cone", "container", "speed", "max_depth", "window", "sample_depth", "output"});
+  const SceneCommon& common = in.common;
   sc.threads = common.threads;
-  sc.base = base_system(common);
-  r.throw_if_errors();
-  sc.bed = read_bed_spec(r, root, sc.base.materials);
-  r.throw_if_errors();
+  sc.base = std::move(in.base);
+  sc.bed = std::move(in.bed);
   const int mat = sc.bed.particles.material;
   const double d = sc.bed.particles.mean_diameter();
   const json empty = json::object();
@@ -109,21 +103,31 @@ PenetrationScene read_penetration(const json& root, const std::string& file) {
   return sc;
 }
 
-json run_penetration(const PenetrationScene& sc) {
-  if (sc.threads > 0) omp_set_num_threads(sc.threads);
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  const Bed bed = prepare_bed(sc.base, sc.bed);
-  json out = bed_scene_result("penetration", sc.base, sc.critical_time_step, bed);
-  if (finish_if_bed_unstable(out, bed, elapsed())) return out;
-  const double d = sc.bed.particles.mean_diameter();
+std::vector<std::string> penetration_measurement_names() {
+  return {"cone_index_kPa", "max_force",    "window_points", "base_area",
+          "cone_length",    "bulk_density", "porosity",      "surface_height"};
+}
+
+namespace {
+
+// One point of the force-depth curve: the sample's mean force at its mid-travel depths [m], [N].
+struct CurvePoint {
+  double apex_depth, base_depth, force;
+};
+
+// The apex's start height: clear of every particle (the surface is a mean, single spheres stand above
+// it), and at least one diameter above the mean surface, so the curve begins with no contact.
+double apex_start_height(const Bed& bed, double d) {
   const double surface = bed.metrics.surface_height;
-  // Start clear of every particle (the surface is a mean, single spheres stand above it), and at least
-  // one diameter above the mean surface, so the curve begins with no contact.
   double highest = surface;
   for (int i = 0; i < bed.system.particles.size(); ++i)
     highest = std::max(highest, bed.system.particles.position(2, i) + bed.system.particles.radius[i]);
-  const double apex_start = std::max(surface + d, highest + 0.25 * d);
+  return std::max(surface + d, highest + 0.25 * d);
+}
+
+// The settled bed with the cone added as its last wall, apex at `apex_start`, moving down at the speed.
+System with_cone(const PenetrationScene& sc, const Bed& bed, double apex_start) {
+  const double d = sc.bed.particles.mean_diameter();
   auto mesh = cone_penetrometer_mesh(sc.base_diameter, sc.shaft_diameter, sc.max_depth + 4.0 * d);
   for (Vec3& v : mesh.vertices) v.z() += apex_start;
   mesh = geometry::TriangleMesh::from_triangles([&] {
@@ -132,22 +136,20 @@ json run_penetration(const PenetrationScene& sc) {
     return soup;
   }());
   System s = bed.system;
-  const int cone = int(s.walls.size());
   s.walls.push_back(mesh_wall("cone", std::make_shared<geometry::TriangleMesh>(std::move(mesh)), sc.tool_material));
-  s.walls[cone].wall.motion.velocity = Vec3(0.0, 0.0, -sc.speed);
-  Simulation sim(std::move(s));
-  std::unique_ptr<VtkSeries> vtk;
-  if (!sc.output.vtk_dir.empty()) vtk = std::make_unique<VtkSeries>(sc.output.vtk_dir);
-  if (vtk) vtk->write_frame(sim.system());
+  s.walls.back().wall.motion.velocity = Vec3(0.0, 0.0, -sc.speed);
+  return s;
+}
 
+// Pushes the cone (wall `cone`) until its base is max_depth below the surface, averaging the force's z
+// component over every sample_depth of travel.
+std::vector<CurvePoint> push_cone(Simulation& sim, const PenetrationScene& sc, int cone, double apex_start,
+                                  double surface, VtkSeries* vtk) {
   const double dt = sim.system().settings.time_step;
   const std::int64_t per_sample = std::max<std::int64_t>(1, std::llround(sc.sample_depth / (sc.speed * dt)));
   const double travel = (apex_start - surface) + sc.cone_length + sc.max_depth;
   const std::int64_t total = std::llround(std::ceil(travel / (sc.speed * dt)));
-  struct Point {
-    double apex_depth, base_depth, force;
-  };
-  std::vector<Point> curve;
+  std::vector<CurvePoint> curve;
   double f_sum = 0.0;
   std::int64_t in_sample = 0;
   while (sim.system().step < total && sim.step()) {
@@ -161,10 +163,17 @@ json run_penetration(const PenetrationScene& sc) {
     f_sum = 0.0;
     in_sample = 0;
   }
+  return curve;
+}
+
+// The "measurements" of the curve (penetration_measurement_names, and the window); `window_n` is the
+// count of curve points in the cone-base depth window.
+json penetration_measurements(const PenetrationScene& sc, const Bed& bed, const std::vector<CurvePoint>& curve,
+                              int& window_n) {
   const double area = 0.25 * M_PI * sc.base_diameter * sc.base_diameter;
   double window_sum = 0.0, max_force = 0.0;
-  int window_n = 0;
-  for (const Point& p : curve) {
+  window_n = 0;
+  for (const CurvePoint& p : curve) {
     max_force = std::max(max_force, p.force);
     if (p.base_depth >= sc.window_lo && p.base_depth <= sc.window_hi) {
       window_sum += p.force;
@@ -180,27 +189,50 @@ json run_penetration(const PenetrationScene& sc) {
   m["cone_length"] = sc.cone_length;
   m["bulk_density"] = bed.metrics.bulk_density;
   m["porosity"] = bed.metrics.porosity;
-  m["surface_height"] = surface;
+  m["surface_height"] = bed.metrics.surface_height;
+  return m;
+}
+
+// The curve as rows ("curve") and as arrays for campaigns to store with the trial ("series").
+void add_curve(json& out, const std::vector<CurvePoint>& curve) {
   json jc = json::array();
-  for (const Point& p : curve) jc.push_back({p.apex_depth, p.base_depth, p.force});
+  for (const CurvePoint& p : curve) jc.push_back({p.apex_depth, p.base_depth, p.force});
   out["curve"] = {{"columns", {"apex_depth", "base_depth", "force_z"}}, {"points", jc}};
-  {
-    // The same curve as arrays, for campaigns to store with the trial ("series").
-    nlohmann::json depth = nlohmann::json::array(), force = nlohmann::json::array();
-    for (const Point& p : curve) {
-      depth.push_back(p.base_depth);
-      force.push_back(p.force);
-    }
-    out["series"]["force_depth"] = {{"base_depth", depth}, {"force_z", force}};
+  json depth = json::array(), force = json::array();
+  for (const CurvePoint& p : curve) {
+    depth.push_back(p.base_depth);
+    force.push_back(p.force);
   }
-  out["measurements"] = m;
-  if (!sc.output.csv.empty()) {
-    std::ofstream csv(sc.output.csv);
-    if (!csv) throw InputError(sc.output.csv + ": cannot write the force-depth curve");
-    csv.precision(10);
-    csv << "apex_depth_m,base_depth_m,force_z_N\n";
-    for (const Point& p : curve) csv << p.apex_depth << ',' << p.base_depth << ',' << p.force << '\n';
-  }
+  out["series"]["force_depth"] = {{"base_depth", depth}, {"force_z", force}};
+}
+
+void write_curve_csv(const std::string& path, const std::vector<CurvePoint>& curve) {
+  std::ofstream csv(path);
+  if (!csv) throw InputError(path + ": cannot write the force-depth curve");
+  csv.precision(10);
+  csv << "apex_depth_m,base_depth_m,force_z_N\n";
+  for (const CurvePoint& p : curve) csv << p.apex_depth << ',' << p.base_depth << ',' << p.force << '\n';
+}
+
+}  // namespace
+
+json run_penetration(const PenetrationScene& sc) {
+  const WallClock clock = start_scene_run(sc.threads);
+  auto [bed, out, bed_unstable] = start_bed_scene("penetration", sc.base, sc.critical_time_step, sc.bed, clock);
+  if (bed_unstable) return out;
+  const double surface = bed.metrics.surface_height;
+  const double apex_start = apex_start_height(bed, sc.bed.particles.mean_diameter());
+  System s = with_cone(sc, bed, apex_start);
+  const int cone = int(s.walls.size()) - 1;
+  Simulation sim(std::move(s));
+  std::unique_ptr<VtkSeries> vtk;
+  if (!sc.output.vtk_dir.empty()) vtk = std::make_unique<VtkSeries>(sc.output.vtk_dir);
+  if (vtk) vtk->write_frame(sim.system());
+  const std::vector<CurvePoint> curve = push_cone(sim, sc, cone, apex_start, surface, vtk.get());
+  int window_n = 0;
+  out["measurements"] = penetration_measurements(sc, bed, curve, window_n);
+  add_curve(out, curve);
+  if (!sc.output.csv.empty()) write_curve_csv(sc.output.csv, curve);
   if (!sim.status().stable) {
     out["status"] = "unstable";
     out["reason"] = sim.status().reason;
@@ -211,7 +243,7 @@ json run_penetration(const PenetrationScene& sc) {
     out["status"] = "complete";
   }
   if (vtk) out["vtk"] = {{"dir", vtk->directory()}, {"frames", vtk->frames()}};
-  out["cost"] = cost_json(elapsed(), bed.settle_steps + sim.system().step, sim.system().particles.size());
+  out["cost"] = cost_json(clock.seconds(), bed.settle_steps + sim.system().step, sim.system().particles.size());
   return out;
 }
 

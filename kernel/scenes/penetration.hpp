@@ -47,5 +47,7 @@ struct PenetrationScene {
 
 PenetrationScene read_penetration(const nlohmann::json& root, const std::string& file);
 nlohmann::json run_penetration(const PenetrationScene& scene);
+// The numbers a complete run reports under "measurements" (scene_table.hpp).
+std::vector<std::string> penetration_measurement_names();
 
 }  // namespace demcal

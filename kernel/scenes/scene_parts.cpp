@@ -2,11 +2,28 @@
 
 #include <set>
 
-#include "kernel/scenes/bed.hpp"
+#include <omp.h>
 
 namespace demcal {
 
 using nlohmann::json;
+
+std::vector<std::string> scene_keys(std::initializer_list<const char*> own) {
+  std::vector<std::string> keys{"test",  "gravity",  "time_step",     "materials", "interactions",
+                                "model", "watchdog", "neighbor_skin", "threads"};
+  keys.insert(keys.end(), own.begin(), own.end());
+  return keys;
+}
+
+std::vector<std::string> bed_keys(bool compact) {
+  if (compact) return {"particles", "seed", "settle", "compact", "cache"};
+  return {"particles", "seed", "settle", "cache"};
+}
+
+WallClock start_scene_run(int threads) {
+  if (threads > 0) omp_set_num_threads(threads);
+  return WallClock();
+}
 
 WallState plane_wall(const std::string& name, const Vec3& point, const Vec3& normal, int material) {
   WallState w;
@@ -135,6 +152,28 @@ bool finish_if_bed_unstable(json& out, const Bed& bed, double wall_seconds) {
   out["measurements"] = json::object();
   out["cost"] = cost_json(wall_seconds, bed.settle_steps, bed.system.particles.size());
   return true;
+}
+
+BedSceneInput read_bed_scene(JsonReader& r, const json& root, bool compact, std::initializer_list<const char*> own) {
+  std::vector<std::string> keys = scene_keys({});
+  for (const std::string& k : bed_keys(compact)) keys.push_back(k);
+  keys.insert(keys.end(), own.begin(), own.end());
+  r.known_keys(root, "", keys);
+  BedSceneInput in;
+  in.common = read_common(r, root);
+  in.base = base_system(in.common);
+  r.throw_if_errors();
+  in.bed = read_bed_spec(r, root, in.base.materials);
+  r.throw_if_errors();
+  return in;
+}
+
+BedSceneStart start_bed_scene(const std::string& test, const System& base, double critical_time_step,
+                              const BedSpec& spec, const WallClock& clock) {
+  BedSceneStart start{prepare_bed(base, spec), json(), false};
+  start.out = bed_scene_result(test, base, critical_time_step, start.bed);
+  start.unstable = finish_if_bed_unstable(start.out, start.bed, clock.seconds());
+  return start;
 }
 
 ResolvedStep resolve_bed_time_step(const std::string& file, const TimeStepSpec& spec, const BedSpec& bed, System& base) {

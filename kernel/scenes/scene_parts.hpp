@@ -1,6 +1,9 @@
 #pragma once
-// Pieces the built-in virtual tests (angle_of_repose, penetration) share: walls built in code, the
-// material of a wall named in the scene, the interaction check, output options and the cost record.
+// Pieces the built-in virtual tests share: the keys and the start of reading and running a scene,
+// walls built in code, the material of a wall named in the scene, the interaction check, output
+// options and the cost record.
+#include <chrono>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <vector>
@@ -8,10 +11,31 @@
 #include <nlohmann/json.hpp>
 
 #include "kernel/json/json_reader.hpp"
+#include "kernel/scenes/bed.hpp"
 #include "kernel/scenes/scene_common.hpp"
 #include "kernel/sim/system.hpp"
 
 namespace demcal {
+
+// The top-level keys of a scene file: the ones every built-in scene reads (read_common: "test",
+// "gravity", "time_step", "materials", "interactions", "model", "watchdog", "neighbor_skin",
+// "threads"), then `own`, in this order (the order "known:" lists them in).
+std::vector<std::string> scene_keys(std::initializer_list<const char*> own);
+// The keys read_bed_spec reads: "particles", "seed", "settle", "compact" (where the scene offers
+// compaction), "cache".
+std::vector<std::string> bed_keys(bool compact);
+
+// Wall seconds since construction.
+class WallClock {
+ public:
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// What every scene's run starts with: its thread count set (0: OpenMP's default), its clock started.
+WallClock start_scene_run(int threads);
 
 WallState plane_wall(const std::string& name, const Vec3& point, const Vec3& normal, int material);
 // Contact on the inside surface; the axis runs from `point` along `axis` for `length`.
@@ -42,8 +66,6 @@ SceneOutputSpec read_scene_output(JsonReader& r, const nlohmann::json& root, boo
 // {wall_seconds, steps, particles, particle_steps_per_second}.
 nlohmann::json cost_json(double wall_seconds, std::int64_t steps, int particles);
 
-struct Bed;
-struct BedSpec;
 nlohmann::json bed_json(const Bed& bed);
 
 // The start of a bed-based test's result: {"test", "time_step", "critical_time_step", "bed"}.
@@ -51,6 +73,28 @@ nlohmann::json bed_scene_result(const std::string& test, const System& base, dou
 // When the bed's settling went unstable, completes `out` as an unstable result (status, reason, empty
 // measurements, cost of the settling) and returns true; the scene then returns `out` as it is.
 bool finish_if_bed_unstable(nlohmann::json& out, const Bed& bed, double wall_seconds);
+
+// What reading every bed scene starts with: the top-level keys checked (scene_keys with bed_keys,
+// then `own`), the common block read and made into the base system, then the bed spec read. Throws
+// InputError for the mistakes found up to each of those two steps.
+struct BedSceneInput {
+  SceneCommon common;
+  System base;  // base_system(common)
+  BedSpec bed;
+};
+BedSceneInput read_bed_scene(JsonReader& r, const nlohmann::json& root, bool compact,
+                             std::initializer_list<const char*> own);
+
+// What every bed scene's run starts with, after start_scene_run: the bed prepared (or loaded from
+// the cache) and the result begun (bed_scene_result). When the bed's settling went unstable, `out` is
+// the whole result already (finish_if_bed_unstable) and `unstable` is set.
+struct BedSceneStart {
+  Bed bed;
+  nlohmann::json out;
+  bool unstable = false;
+};
+BedSceneStart start_bed_scene(const std::string& test, const System& base, double critical_time_step,
+                              const BedSpec& spec, const WallClock& clock);
 
 // Resolves base.settings.time_step as if the bed's smallest sphere were in the system already (the
 // bed is inserted later, but its spheres set the critical step). Returns what resolve_time_step does.

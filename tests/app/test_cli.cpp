@@ -85,4 +85,26 @@ TEST(Cli, ModelsListsEveryRegisteredModel) {
     EXPECT_NE(r.out.find(std::string("\"") + name + "\""), std::string::npos) << name;
 }
 
+TEST(Cli, ValidateAndRunRefuseAMeasurementTheSceneDoesNotReport) {
+  // The scene is a built-in one, whose measurement names are known before any run.
+  const fs::path study = write("misspelt_target.json", R"({"name": "cone",
+    "tests": [{"scene": ")" DEMCAL_SOURCE_DIR R"(/studies/scenes/penetration_cone.json"}],
+    "models": {"normal": ["hertz"], "tangential": ["mindlin"]},
+    "targets": [{"measurement": "max_force", "range": [0, 100]},
+                {"measurement": "cone_index", "value": 900, "tolerance": 90}]})");
+  const std::string message = study.string() +
+                              ": /targets/1/measurement: unknown measurement 'cone_index'; known: base_area, "
+                              "bulk_density, cone_index_kPa, cone_length, max_force, porosity, surface_height, "
+                              "window_points\n";
+  const Result validate = run("validate " + study.string());
+  EXPECT_EQ(validate.code, 2);
+  EXPECT_EQ(validate.out, "demcal validate: " + message);
+  const fs::path db = study.parent_path() / "misspelt_target.sqlite";
+  fs::remove(db);
+  const Result campaign = run("run " + study.string() + " --db " + db.string());
+  EXPECT_EQ(campaign.code, 2);
+  EXPECT_EQ(campaign.out, "demcal run: " + message);
+  EXPECT_FALSE(fs::exists(db));
+}
+
 }  // namespace

@@ -69,7 +69,9 @@ TEST(MarkerCsv, AStudyExpandsACsvTargetAndReportsItsErrors) {
   study["targets"] = nlohmann::json::array({{{"csv", csv}, {"measurement_prefix", "walls.floor"}}});
   study["objective"] = "sum_squared_errors";
   // The custom scene's measurement names are known, so markers under walls.floor are refused by name.
-  EXPECT_NE(testing::study_errors(study).find("unknown measurement 'walls.floor.1.dx'"), std::string::npos)
+  // The error points at the csv entry that brought the name in.
+  EXPECT_NE(testing::study_errors(study).find("study.json: /targets/0/csv: unknown measurement 'walls.floor.1.dx'; known: "),
+            std::string::npos)
       << testing::study_errors(study);
   study["targets"][0]["csv"] = write("study_bad.csv", "marker,dx_m,dy_m\nx,1,2\n");
   EXPECT_NE(testing::study_errors(study).find("/targets/0/csv: "), std::string::npos) << testing::study_errors(study);

@@ -102,6 +102,52 @@ TEST(Study, UnknownMeasurementInATarget) {
   EXPECT_NE(e.find("walls.floor.mean_force.x"), std::string::npos);
 }
 
+// A study on the cone penetrometer scene (no parameters: nothing to design), targeting `measurement`.
+nlohmann::json penetration_study(const std::string& measurement) {
+  const nlohmann::json scene = nlohmann::json::parse(R"({"test": "penetration",
+    "materials": {"soil": {"density": 2600, "young": 5e6, "poisson": 0.3},
+                  "steel": {"density": 7800, "young": 2e11, "poisson": 0.3}},
+    "interactions": [{"between": ["soil", "soil"], "restitution": 0.3, "friction": 0.5},
+                     {"between": ["soil", "steel"], "restitution": 0.3, "friction": 0.3}],
+    "particles": {"material": "soil", "radius_range": [0.0027, 0.0033]},
+    "cone": {"material": "steel"}, "container": {"diameter": 0.07}, "max_depth": 0.01, "cache": false})");
+  nlohmann::json s;
+  s["name"] = "cone";
+  s["tests"] = nlohmann::json::array({scene});
+  s["models"] = {{"normal", {"hertz"}}, {"tangential", {"mindlin"}}};
+  s["targets"] = nlohmann::json::array(
+      {{{"name", "ci"}, {"measurement", measurement}, {"value", 100.0}, {"tolerance", 10.0}}});
+  return s;
+}
+
+TEST(Study, AMeasurementABuiltInSceneDoesNotReportIsRefused) {
+  EXPECT_EQ(study_errors(penetration_study("cone_index_kPa")), "");
+  EXPECT_EQ(study_errors(penetration_study("cone_index_kpa")),
+            "study.json: /targets/0/measurement: unknown measurement 'cone_index_kpa'; known: base_area, bulk_density, "
+            "cone_index_kPa, cone_length, max_force, porosity, surface_height, window_points");
+}
+
+TEST(Study, TheCriterionsForcesMustBeMeasurements) {
+  auto s = penetration_study("max_force");
+  s["criterion"] = {{"forces", {"max_force", "Ry.mean", "max_force"}}, {"ranges", {{"m", {0.0, 1.0}}}}};
+  EXPECT_EQ(study_errors(s),
+            "study.json: /criterion/forces/1: unknown measurement 'Ry.mean'; known: base_area, bulk_density, "
+            "cone_index_kPa, cone_length, max_force, porosity, surface_height, window_points");
+}
+
+TEST(Study, SeveralTestsPrefixTheirMeasurementsWithTheirNames) {
+  auto s = penetration_study("cone.cone_index_kPa");
+  s["tests"] = nlohmann::json::array({{{"name", "cone"}, {"scene", s["tests"][0]}}, {{"name", "pair"}, {"scene", testing::tiny_scene()}}});
+  s["targets"].push_back({{"measurement", "pair.walls.floor.mean_force.z"}, {"range", {-1.0, 0.0}}});
+  EXPECT_EQ(study_errors(s), "");
+  s["targets"].push_back({{"measurement", "cone_index_kPa"}, {"range", {0.0, 1.0}}});
+  const std::string e = study_errors(s);
+  EXPECT_EQ(e.rfind("study.json: /targets/2/measurement: unknown measurement 'cone_index_kPa'; known: cone.base_area, ", 0),
+            0u)
+      << e;
+  EXPECT_NE(e.find(", pair.walls.floor.torque.z"), std::string::npos) << e;
+}
+
 TEST(Study, SeveralMistakesAtOnce) {
   auto s = tiny_study();
   s["replicates"] = 0;

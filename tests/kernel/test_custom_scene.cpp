@@ -7,6 +7,7 @@
 
 #include "kernel/common/input_error.hpp"
 #include "kernel/scenes/custom_scene.hpp"
+#include "scene_test_support.hpp"
 
 namespace demcal {
 namespace {
@@ -66,6 +67,7 @@ TEST(Determinism, SameInputGivesIdenticalOutput) {
   a.erase("cost");
   b.erase("cost");
   EXPECT_EQ(a.dump(), b.dump());
+  testing::expect_declared_measurements(scene, a);
 }
 
 std::string error_of(const json& scene) {

@@ -8,6 +8,7 @@
 
 #include "kernel/common/input_error.hpp"
 #include "kernel/scenes/lining.hpp"
+#include "scene_test_support.hpp"
 
 namespace demcal {
 namespace {
@@ -61,6 +62,7 @@ TEST(LiningScene, PreparesLoadsAndReportsTwentyFourMarkerComponents) {
   // up to two grains (20 mm), which is what the measured cover shows.
   EXPECT_GT(m["cover"].get<double>(), 0.035);
   EXPECT_LT(m["cover"].get<double>(), 0.065);
+  testing::expect_declared_measurements(scene, out);
 }
 
 // The small lining with its bed prepared at fixed gravel values (mu 0.4, epsilon 0.4, seed 5), loaded

@@ -9,7 +9,8 @@
 #include <unistd.h>
 
 #include "kernel/scenes/draft_force.hpp"
-#include "kernel/scenes/scene_dispatch.hpp"
+#include "kernel/scenes/scene_table.hpp"
+#include "scene_test_support.hpp"
 
 namespace demcal {
 namespace {
@@ -65,6 +66,7 @@ TEST_F(DraftForce, RunsCoverTheTravelAndShareOneBed) {
     EXPECT_NEAR((*run)["measurements"]["travel"].get<double>(), 0.25, 1e-3);
     EXPECT_GT((*run)["measurements"]["steady_samples"].get<int>(), 20);
     EXPECT_GT((*run)["measurements"]["steady_start_travel"].get<double>(), 0.0);
+    testing::expect_declared_measurements(tine_scene(0.05, 1.5), *run);
   }
   EXPECT_EQ(shallow["bed"]["key"], deep["bed"]["key"]);
   EXPECT_TRUE(deep["bed"]["from_cache"].get<bool>());

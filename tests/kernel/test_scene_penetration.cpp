@@ -7,7 +7,8 @@
 
 #include "kernel/geometry/triangle_mesh.hpp"
 #include "kernel/scenes/penetration.hpp"
-#include "kernel/scenes/scene_dispatch.hpp"
+#include "kernel/scenes/scene_table.hpp"
+#include "scene_test_support.hpp"
 
 namespace demcal {
 namespace {
@@ -48,6 +49,7 @@ class Penetration : public ::testing::Test {
 
 TEST_F(Penetration, NoForceBeforeContactThenGrowingWithDepth) {
   ASSERT_EQ(light["status"], "complete") << light.dump(1);
+  testing::expect_declared_measurements(penetration_scene(2600.0, ""), light);
   const auto& points = light["curve"]["points"];
   ASSERT_GT(points.size(), 20u);
   // The same curve as arrays for campaigns to store (base depth, force).

@@ -2,7 +2,8 @@
 // frictionless spheres without rolling resistance slump to a low heap, frictional ones stand steeper.
 #include <gtest/gtest.h>
 
-#include "kernel/scenes/scene_dispatch.hpp"
+#include "kernel/scenes/scene_table.hpp"
+#include "scene_test_support.hpp"
 
 namespace demcal {
 namespace {
@@ -40,6 +41,7 @@ TEST(AngleOfRepose, FrictionRaisesTheAngle) {
   for (const char* key : {"wall_seconds", "steps", "particles", "particle_steps_per_second"})
     EXPECT_TRUE(rough["cost"].contains(key)) << key;
   EXPECT_GT(rough["time_step"].get<double>(), 0.0);
+  testing::expect_declared_measurements(repose_scene(0.5, 0.1), rough);
 }
 
 TEST(AngleOfRepose, UnknownKeyIsAnError) {
