@@ -22,9 +22,9 @@
 // bed settles again, so what is reported is the density after spring-back.
 // Cache: `<cache_dir>/<key>.bed`, key = FNV-1a 64 of a canonical JSON dump of everything that shaped
 // the bed (materials, interactions, model, gravity, time step, container walls, fixed particles,
-// particle spec, region, seed, settle and compaction criteria). Both the fresh and the cached path
-// rebuild the returned System from the stored body records (velocities zero, no contact history), so a
-// cache hit is bit-identical to a miss.
+// particle spec, region, seed, settle and compaction criteria), also kept in the process while the file
+// exists (bed_cache.hpp). Both the fresh and the cached path rebuild the returned System from the
+// stored body records (velocities zero, no contact history), so a cache hit is bit-identical to a miss.
 #include <cstdint>
 #include <optional>
 #include <string>

@@ -8,8 +8,22 @@ namespace demcal {
 
 namespace fs = std::filesystem;
 
-bool load_bed_cache(const std::string& file, const std::string& key, std::vector<BedBody>& bodies,
-                    CompactionResult& compaction) {
+namespace {
+
+struct StoredBed {
+  std::string key;
+  std::vector<BedBody> bodies;
+  CompactionResult compaction;
+};
+
+// The beds of this process's cache files, by file name.
+KeptBeds<StoredBed>& kept_files() {
+  static KeptBeds<StoredBed> kept(4);
+  return kept;
+}
+
+bool read_bed_file(const std::string& file, const std::string& key, std::vector<BedBody>& bodies,
+                   CompactionResult& compaction) {
   std::ifstream in(file);
   if (!in) return false;
   std::string magic, version, word, stored_key;
@@ -26,8 +40,8 @@ bool load_bed_cache(const std::string& file, const std::string& key, std::vector
   return bool(in);
 }
 
-void store_bed_cache(const std::string& file, const std::string& key, const std::vector<BedBody>& bodies,
-                     const CompactionResult& compaction) {
+void write_bed_file(const std::string& file, const std::string& key, const std::vector<BedBody>& bodies,
+                    const CompactionResult& compaction) {
   std::error_code ec;
   fs::create_directories(fs::path(file).parent_path(), ec);
   const std::string tmp = file + ".tmp" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
@@ -47,6 +61,29 @@ void store_bed_cache(const std::string& file, const std::string& key, const std:
   }
   fs::rename(tmp, file, ec);
   if (ec) fs::remove(tmp, ec);
+}
+
+}  // namespace
+
+bool load_bed_cache(const std::string& file, const std::string& key, std::vector<BedBody>& bodies,
+                    CompactionResult& compaction) {
+  // Kept only while the file is there: removing the cache folder prepares the bed afresh, as without
+  // the in-process layer.
+  std::error_code ec;
+  if (const auto kept = kept_files().find(file); kept && kept->key == key && fs::exists(file, ec)) {
+    bodies = kept->bodies;
+    compaction = kept->compaction;
+    return true;
+  }
+  if (!read_bed_file(file, key, bodies, compaction)) return false;
+  kept_files().store(file, std::make_shared<const StoredBed>(StoredBed{key, bodies, compaction}));
+  return true;
+}
+
+void store_bed_cache(const std::string& file, const std::string& key, const std::vector<BedBody>& bodies,
+                     const CompactionResult& compaction) {
+  write_bed_file(file, key, bodies, compaction);
+  kept_files().store(file, std::make_shared<const StoredBed>(StoredBed{key, bodies, compaction}));
 }
 
 }  // namespace demcal

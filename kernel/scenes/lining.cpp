@@ -4,9 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -14,6 +12,7 @@
 #include "kernel/common/input_error.hpp"
 #include "kernel/contact/registry.hpp"
 #include "kernel/io/vtk_writer.hpp"
+#include "kernel/scenes/bed_cache.hpp"
 #include "kernel/scenes/disc_fill.hpp"
 #include "kernel/sim/simulation.hpp"
 #include "kernel/sim/time_step.hpp"
@@ -519,30 +518,18 @@ PreparedLining prepare_lining(const LiningScene& sc) {
   return out;
 }
 
-// Prepared beds of this process by preparation key: trials of a campaign that share the preparation
-// (a "preparation" block, or replicates of one point) prepare once. A few are kept; the oldest goes.
+// Prepared beds of this process by preparation key, in the bed cache's in-process layer (bed_cache.hpp):
+// trials of a campaign that share the preparation (a "preparation" block, or replicates of one point)
+// prepare once. A few are kept; the oldest goes.
 std::shared_ptr<const PreparedLining> prepared_lining(const LiningScene& sc, bool& reused) {
-  static std::mutex mutex;
-  static std::map<std::string, std::shared_ptr<const PreparedLining>> cache;
-  static std::vector<std::string> order;
-  constexpr size_t kKept = 4;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (auto it = cache.find(sc.preparation_key); it != cache.end()) {
-      reused = true;
-      return it->second;
-    }
+  static KeptBeds<PreparedLining> kept(4);
+  if (auto bed = kept.find(sc.preparation_key)) {
+    reused = true;
+    return bed;
   }
   reused = false;
   auto fresh = std::make_shared<const PreparedLining>(prepare_lining(sc));
-  std::lock_guard<std::mutex> lock(mutex);
-  if (cache.emplace(sc.preparation_key, fresh).second) {
-    order.push_back(sc.preparation_key);
-    if (order.size() > kKept) {
-      cache.erase(order.front());
-      order.erase(order.begin());
-    }
-  }
+  kept.store(sc.preparation_key, fresh);
   return fresh;
 }
 

@@ -98,6 +98,21 @@ TEST(Bed, CacheReturnsIdenticalBed) {
   EXPECT_EQ(second.settle_steps, 0);
   expect_same_spheres(first.system, second.system);
   EXPECT_EQ(second.metrics.porosity, first.metrics.porosity);
+  // That reuse came from this process's layer; a file another process wrote (here: a copy in another
+  // folder) is read from disk, with the same bed.
+  const std::string other = fresh_dir("identical_copy");
+  fs::create_directories(other);
+  fs::copy_file(first.cache_file, fs::path(other) / fs::path(first.cache_file).filename());
+  const Bed third = prepare_bed(base, spec(other));
+  EXPECT_TRUE(third.from_cache);
+  expect_same_spheres(first.system, third.system);
+  EXPECT_EQ(third.metrics.porosity, first.metrics.porosity);
+  // The process keeps a bed only while its file is there: without it the bed is prepared again.
+  fs::remove(first.cache_file);
+  const Bed fourth = prepare_bed(base, spec(dir));
+  EXPECT_FALSE(fourth.from_cache);
+  EXPECT_GT(fourth.settle_steps, 0);
+  expect_same_spheres(first.system, fourth.system);
 }
 
 TEST(Bed, ChangedParameterMissesCache) {
