@@ -12,7 +12,7 @@
 #include "kernel/geometry/stl_reader.hpp"
 #include "kernel/io/vtk_writer.hpp"
 #include "kernel/scenes/scene_parts.hpp"
-#include "kernel/sim/contact_episodes.hpp"
+#include "kernel/scenes/contact_episodes.hpp"
 #include "kernel/sim/simulation.hpp"
 #include "kernel/sim/time_step.hpp"
 #include "kernel/contact/models.hpp"

@@ -1,4 +1,4 @@
-#include "kernel/sim/contact_episodes.hpp"
+#include "kernel/scenes/contact_episodes.hpp"
 
 namespace demcal {
 
