@@ -1,5 +1,5 @@
-// One suite over every valid combination of the registry (kernel/contact/models.hpp): two spheres
-// driven along a prescribed closed path (approach, press to a peak overlap, slide forth and back,
+// One suite over every valid combination of the registry (kernel/contact/models.hpp), in 3D and, for
+// the combinations valid on discs, in 2D: two spheres (discs) driven along a prescribed closed path (approach, press to a peak overlap, slide forth and back,
 // roll forth and back, pull apart), with the force computed by the compiled contact loop itself.
 // Checked for each combination:
 //  - unloading returns to the state the law defines: zero force and cleared history once apart; on
@@ -78,20 +78,37 @@ std::vector<Leg> closed_path(const Eigen::Matrix3d& q) {
   return out;
 }
 
-// Runs the combination along the path: the still sphere at the origin, the mover starting at
-// distance 2 r + gap along q's x axis. `mover_first`: which particle index moves (0 or 1).
-std::vector<Sample> run_path(const contact::ModelChoice& model, const Eigen::Matrix3d& q, bool mover_first) {
+// A combination and the dimension it runs in (2: plane-strain discs of unit thickness in x-y).
+struct Case {
+  contact::ModelChoice model;
+  int dimension;
+};
+
+// The probe's two bodies, the still one at the origin and the mover at `mover_at`.
+System probe_system(const Case& c, const Vec3& mover_at, int mover) {
   System s;
   const int m = s.materials.add_material(kSoil);
   s.materials.set_interaction(m, m, probe_interaction());
-  s.model = model;
+  s.model = c.model;
   s.settings.gravity = Vec3::Zero();
+  s.settings.dimension = c.dimension;
+  for (int k = 0; k < 2; ++k) {
+    const Vec3 x = k == mover ? mover_at : Vec3::Zero();
+    if (c.dimension == 2) s.particles.add_disc(x, Vec3::Zero(), Vec3::Zero(), kRadius, kSoil.density, m, false);
+    else s.particles.add_sphere(x, Vec3::Zero(), Vec3::Zero(), kRadius, kSoil.density, m, false);
+  }
+  return s;
+}
+
+double step_of(const Case& c) { return 0.1 * critical_time_step(probe_system(c, Vec3(1, 0, 0), 0)).seconds; }
+
+// Runs the combination along the path: the still body at the origin, the mover starting at distance
+// 2 r + gap along q's x axis (q turns about z in 2D). `mover_first`: which particle index moves.
+std::vector<Sample> run_path(const Case& c, const Eigen::Matrix3d& q, bool mover_first) {
   const int mover = mover_first ? 0 : 1, still = 1 - mover;
   const Vec3 start = q * Vec3(2 * kRadius + kStartGap, 0, 0);
-  for (int k = 0; k < 2; ++k)
-    s.particles.add_sphere(k == mover ? start : Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), kRadius, kSoil.density, m,
-                           false);
-  const double dt = 0.1 * critical_time_step(s).seconds;
+  System s = probe_system(c, start, mover);
+  const double dt = step_of(c);
   s.settings.time_step = dt;
   auto engine = contact::make_force_engine(s);
   PairList& L = s.pairs;
@@ -160,27 +177,18 @@ double contact_work(const std::vector<Sample>& path, double dt) {
   return work;
 }
 
-class EveryCombination : public ::testing::TestWithParam<contact::ModelChoice> {
- protected:
-  static double step_of(const contact::ModelChoice& model) {
-    System s;
-    const int m = s.materials.add_material(kSoil);
-    s.materials.set_interaction(m, m, probe_interaction());
-    s.model = model;
-    s.particles.add_sphere(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), kRadius, kSoil.density, m, false);
-    return 0.1 * critical_time_step(s).seconds;
-  }
-};
+class EveryCombination : public ::testing::TestWithParam<Case> {};
 
 // The same combination without adhesion.
-contact::ModelChoice without_adhesion(contact::ModelChoice m) {
-  m.adhesion = contact::choice_of<contact::adhesion::None>();
-  return m;
+Case without_adhesion(Case c) {
+  c.model.adhesion = contact::choice_of<contact::adhesion::None>();
+  return c;
 }
 
 TEST_P(EveryCombination, ReturnsToTheUnloadedStateTheLawDefines) {
-  const contact::ModelChoice model = GetParam();
-  const auto path = run_path(model, Eigen::Matrix3d::Identity(), true);
+  const Case c = GetParam();
+  const contact::ModelChoice& model = c.model;
+  const auto path = run_path(c, Eigen::Matrix3d::Identity(), true);
   const Sample& last = path.back();
   EXPECT_EQ(last.force_mover.norm(), 0.0);
   EXPECT_EQ(last.torque_mover.norm(), 0.0);
@@ -192,7 +200,7 @@ TEST_P(EveryCombination, ReturnsToTheUnloadedStateTheLawDefines) {
   // contact alone below; the unloaded state of the contact is that of the combination without them.
   const bool additive = contact::uses<contact::adhesion::Constant>(model) ||
                         contact::uses<contact::adhesion::LinearCohesion>(model);
-  const auto contact_only = additive ? run_path(without_adhesion(model), Eigen::Matrix3d::Identity(), true) : path;
+  const auto contact_only = additive ? run_path(without_adhesion(c), Eigen::Matrix3d::Identity(), true) : path;
   const size_t unload_begin = path.size() - 1 - kStepsPerLeg;
   double last_touching = 0.0, lowest = 0.0, first_zero_overlap = -1.0;
   for (size_t k = unload_begin; k + 1 < path.size(); ++k) {
@@ -235,9 +243,9 @@ TEST_P(EveryCombination, ReturnsToTheUnloadedStateTheLawDefines) {
 }
 
 TEST_P(EveryCombination, CreatesNoEnergyOverAClosedCycle) {
-  const contact::ModelChoice model = GetParam();
-  const auto path = run_path(model, Eigen::Matrix3d::Identity(), true);
-  const double work = contact_work(path, step_of(model));
+  const Case c = GetParam();
+  const auto path = run_path(c, Eigen::Matrix3d::Identity(), true);
+  const double work = contact_work(path, step_of(c));
   // The contact may only take energy out (dashpots, friction, plasticity, adhesion hysteresis). The
   // trapezoidal work of an elastic cycle is zero up to the curvature of a Hertzian spring over one step:
   // 1e-4 of the peak force times the peak overlap bounds that.
@@ -245,10 +253,11 @@ TEST_P(EveryCombination, CreatesNoEnergyOverAClosedCycle) {
 }
 
 TEST_P(EveryCombination, IsObjective) {
-  const contact::ModelChoice model = GetParam();
-  const Eigen::Matrix3d q = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
-  const auto plain = run_path(model, Eigen::Matrix3d::Identity(), true);
-  const auto turned = run_path(model, q, true);
+  const Case c = GetParam();
+  const Vec3 axis = c.dimension == 2 ? Vec3(0, 0, 1) : Vec3(1, 2, 3).normalized();
+  const Eigen::Matrix3d q = Eigen::AngleAxisd(0.7, axis).toRotationMatrix();
+  const auto plain = run_path(c, Eigen::Matrix3d::Identity(), true);
+  const auto turned = run_path(c, q, true);
   ASSERT_EQ(plain.size(), turned.size());
   // Rotating the inputs rounds differently: 1e-9 of the peak force (and peak force x radius).
   const double f_tol = 1e-9 * peak_force(plain), t_tol = f_tol * kRadius;
@@ -259,8 +268,8 @@ TEST_P(EveryCombination, IsObjective) {
 }
 
 TEST_P(EveryCombination, IsSymmetricBetweenTheTwoSpheres) {
-  const contact::ModelChoice model = GetParam();
-  const auto path = run_path(model, Eigen::Matrix3d::Identity(), true);
+  const Case c = GetParam();
+  const auto path = run_path(c, Eigen::Matrix3d::Identity(), true);
   const double f_tol = 1e-12 * peak_force(path), t_tol = 1e-9 * peak_force(path) * kRadius;
   for (size_t k = 0; k < path.size(); ++k) {
     const Sample& p = path[k];
@@ -270,7 +279,7 @@ TEST_P(EveryCombination, IsSymmetricBetweenTheTwoSpheres) {
   }
   // The same path with the mover stored second: the pair's row is the still sphere's. Same force on the
   // mover up to rounding (1e-9 of the peak).
-  const auto swapped = run_path(model, Eigen::Matrix3d::Identity(), false);
+  const auto swapped = run_path(c, Eigen::Matrix3d::Identity(), false);
   ASSERT_EQ(swapped.size(), path.size());
   for (size_t k = 0; k < path.size(); ++k) {
     ASSERT_LE((swapped[k].force_mover - path[k].force_mover).norm(), 1e-9 * peak_force(path)) << "step " << k;
@@ -278,12 +287,21 @@ TEST_P(EveryCombination, IsSymmetricBetweenTheTwoSpheres) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, EveryCombination, ::testing::ValuesIn(contact::valid_combinations()),
-                         [](const ::testing::TestParamInfo<contact::ModelChoice>& info) {
-                           std::string name = contact::describe(info.param);
-                           for (char& c : name)
-                             if (c == ' ') c = '_';
-                           return name;
+std::vector<Case> every_case() {
+  std::vector<Case> out;
+  for (const auto& m : contact::valid_combinations()) {
+    out.push_back({m, 3});
+    if (contact::invalid_in_2d_reason(m).empty()) out.push_back({m, 2});
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, EveryCombination, ::testing::ValuesIn(every_case()),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           std::string name = contact::describe(info.param.model);
+                           for (char& ch : name)
+                             if (ch == ' ') ch = '_';
+                           return name + (info.param.dimension == 2 ? "_2d" : "");
                          });
 
 }  // namespace
