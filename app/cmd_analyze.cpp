@@ -1,12 +1,12 @@
 // demcal analyze DB: main effects, response surfaces and Sobol indices of a campaign's stored
-// measurements (calibration/analysis.hpp), or with --speed-error the cost and error of each
-// fidelity level (calibration/speed_error.hpp). Opens the store read-only, so it can run while a
+// measurements (calibration/analysis/analysis.hpp), or with --speed-error the cost and error of each
+// fidelity level (calibration/analysis/speed_error.hpp). Opens the store read-only, so it can run while a
 // campaign is still writing.
 #include <iostream>
 
 #include "app/commands.hpp"
-#include "calibration/analysis.hpp"
-#include "calibration/speed_error.hpp"
+#include "calibration/analysis/analysis.hpp"
+#include "calibration/analysis/speed_error.hpp"
 #include "db/store.hpp"
 #include "kernel/common/input_error.hpp"
 

@@ -1,10 +1,10 @@
 // demcal report DB --html FILE: the campaign's store as one self-contained HTML page
-// (calibration/report_html.hpp). Opens the store read-only, so it can run while a campaign writes.
+// (calibration/report/report_html.hpp). Opens the store read-only, so it can run while a campaign writes.
 #include <fstream>
 #include <iostream>
 
 #include "app/commands.hpp"
-#include "calibration/report_html.hpp"
+#include "calibration/report/report_html.hpp"
 #include "db/store.hpp"
 #include "kernel/common/input_error.hpp"
 

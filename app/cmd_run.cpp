@@ -6,8 +6,8 @@
 #include <unistd.h>
 
 #include "app/commands.hpp"
-#include "calibration/campaign.hpp"
-#include "calibration/study.hpp"
+#include "calibration/campaign/campaign.hpp"
+#include "calibration/study/study.hpp"
 #include "db/store.hpp"
 #include "kernel/common/input_error.hpp"
 

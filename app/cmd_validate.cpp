@@ -1,8 +1,8 @@
 #include <iostream>
 
 #include "app/commands.hpp"
-#include "calibration/plan.hpp"
-#include "calibration/study.hpp"
+#include "calibration/study/plan.hpp"
+#include "calibration/study/study.hpp"
 #include "kernel/common/input_error.hpp"
 
 namespace demcal::app {

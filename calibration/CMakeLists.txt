@@ -1,4 +1,16 @@
-# Studies, targets, the angle-and-ratio criterion, scoring and the campaign runner.
+# Studies, targets, the angle-and-ratio criterion, scoring and the campaign runner, in rooms. A room may
+# include the rooms before it in this list, never one after it (tests/calibration/test_layout.cpp
+# enforces it):
+#   study       reading and checking a study; plans, fidelity levels, scene patches, the scene table's
+#               calibration view, content hashes, displacement CSV targets
+#   scoring     a scene's measurements, the angle-and-ratio criterion, scoring a point against targets
+#   optimizers  the optimiser interface and its NLopt and Ceres methods (no store, no DEM)
+#   campaign    the campaign runner: store, budget, progress, trial runner, worker pool and work queue,
+#               and the plan, screen and optimizer campaigns
+#   analysis    `demcal analyze` over a store: parameter sensitivity per measurement, and the speed and
+#               error of each fidelity level
+#   report      the HTML report, its SVG plots and its speed-error section
+# One library over all rooms: the order is a rule of the sources, not of the link line.
 file(GLOB_RECURSE DEMCAL_CALIBRATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(DEMCAL_CALIBRATION_SOURCES)
   add_library(demcal_calibration STATIC ${DEMCAL_CALIBRATION_SOURCES})

@@ -368,7 +368,7 @@ json run_draft_force(const DraftForceScene& sc) {
   out["prune"] = {{"enabled", prune}, {"behind", sc.prune_behind}, {"every", sc.prune_every}, {"prunes", tr.prunes},
                   {"removed", tr.removed}};
   if (!no_prune.empty()) out["prune"]["why_not"] = no_prune;
-  // The force trace, for campaigns to store with the trial (calibration/trial_runner.hpp: "series").
+  // The force trace, for campaigns to store with the trial (calibration/campaign/trial_runner.hpp: "series").
   out["series"]["force_trace"] = {{"travel", tr.travel_of}, {"Rx", tr.series[0]}, {"Ry", tr.series[1]}, {"Rz", tr.series[2]}};
   if (!sc.output.csv.empty()) write_trace_csv(sc.output.csv, tr);
   set_draft_status(out, sc, *sim, tr, travel);

@@ -2,7 +2,7 @@
 // Every virtual test, one entry each: the name a scene file's "test" key gives, how its scene is read
 // (and so checked without running), how it runs, and which measurements its result reports.
 // `demcal simulate` (run_scene_file), the campaign runner and `demcal validate`
-// (calibration/scene_runner.hpp) all go through this table: a scene added here is known to all three.
+// (calibration/study/scene_runner.hpp) all go through this table: a scene added here is known to all three.
 //
 // Measurements are the named scalars targets and criteria refer to. A built-in scene reports a
 // "measurements" object: every number in it is a measurement under its own name, nested objects

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "calibration/study.hpp"
+#include "calibration/study/study.hpp"
 #include "kernel/common/input_error.hpp"
 
 namespace demcal::calibration::testing {

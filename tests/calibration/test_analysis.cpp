@@ -10,7 +10,7 @@
 
 #include <unistd.h>
 
-#include "calibration/analysis.hpp"
+#include "calibration/analysis/analysis.hpp"
 #include "db/store.hpp"
 
 namespace demcal::calibration {

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "calibration/angle_ratio_criterion.hpp"
+#include "calibration/scoring/angle_ratio_criterion.hpp"
 
 namespace demcal::calibration {
 namespace {

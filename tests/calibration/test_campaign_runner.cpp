@@ -7,7 +7,7 @@
 
 #include <unistd.h>
 
-#include "calibration/campaign.hpp"
+#include "calibration/campaign/campaign.hpp"
 #include "db/store.hpp"
 #include "study_fixture.hpp"
 

@@ -8,8 +8,8 @@
 
 #include <unistd.h>
 
-#include "calibration/displacement_csv.hpp"
-#include "calibration/scoring.hpp"
+#include "calibration/scoring/scoring.hpp"
+#include "calibration/study/displacement_csv.hpp"
 #include "study_fixture.hpp"
 
 namespace demcal::calibration {

@@ -2,7 +2,7 @@
 // edit to the study or scene keys that breaks one fails here rather than in a user's evening.
 #include <gtest/gtest.h>
 
-#include "calibration/study.hpp"
+#include "calibration/study/study.hpp"
 
 namespace demcal::calibration {
 namespace {

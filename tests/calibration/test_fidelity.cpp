@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "calibration/fidelity.hpp"
-#include "calibration/plan.hpp"
-#include "calibration/scene_runner.hpp"
-#include "calibration/speed_error.hpp"
+#include "calibration/analysis/speed_error.hpp"
+#include "calibration/study/fidelity.hpp"
+#include "calibration/study/plan.hpp"
+#include "calibration/study/scene_runner.hpp"
 #include "study_fixture.hpp"
 
 namespace demcal::calibration {

@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "calibration/optimizer.hpp"
-#include "calibration/optimizer_ceres.hpp"
-#include "calibration/optimizer_nlopt.hpp"
+#include "calibration/optimizers/optimizer.hpp"
+#include "calibration/optimizers/optimizer_ceres.hpp"
+#include "calibration/optimizers/optimizer_nlopt.hpp"
 
 namespace demcal::calibration {
 namespace {

@@ -14,10 +14,10 @@
 
 #include <unistd.h>
 
-#include "calibration/campaign.hpp"
-#include "calibration/optimizer_campaign.hpp"
-#include "calibration/scene_runner.hpp"
-#include "calibration/measurements.hpp"
+#include "calibration/campaign/campaign.hpp"
+#include "calibration/campaign/optimizer_campaign.hpp"
+#include "calibration/scoring/measurements.hpp"
+#include "calibration/study/scene_runner.hpp"
 #include "db/store.hpp"
 #include "study_fixture.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <set>
 
-#include "calibration/plan.hpp"
+#include "calibration/study/plan.hpp"
 #include "study_fixture.hpp"
 
 namespace demcal::calibration {

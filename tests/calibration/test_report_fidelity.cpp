@@ -17,8 +17,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "calibration/report_html.hpp"
-#include "calibration/speed_error.hpp"
+#include "calibration/analysis/speed_error.hpp"
+#include "calibration/report/report_html.hpp"
 #include "db/store.hpp"
 
 namespace demcal::calibration {

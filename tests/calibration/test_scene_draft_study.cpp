@@ -3,8 +3,8 @@
 // criterion block can name them. No DEM run: the result is in the draft scene's output shape.
 #include <gtest/gtest.h>
 
-#include "calibration/measurements.hpp"
-#include "calibration/scoring.hpp"
+#include "calibration/scoring/measurements.hpp"
+#include "calibration/scoring/scoring.hpp"
 #include "study_fixture.hpp"
 
 namespace demcal::calibration {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "calibration/scoring.hpp"
+#include "calibration/scoring/scoring.hpp"
 #include "study_fixture.hpp"
 
 namespace demcal::calibration {

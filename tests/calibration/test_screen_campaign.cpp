@@ -8,9 +8,9 @@
 
 #include <unistd.h>
 
-#include "calibration/campaign.hpp"
-#include "calibration/screen_campaign.hpp"
-#include "calibration/speed_error.hpp"
+#include "calibration/analysis/speed_error.hpp"
+#include "calibration/campaign/campaign.hpp"
+#include "calibration/campaign/screen_campaign.hpp"
 #include "db/store.hpp"
 #include "study_fixture.hpp"
 

@@ -4,8 +4,8 @@
 
 #include <sstream>
 
-#include "calibration/plan.hpp"
-#include "calibration/scene_runner.hpp"
+#include "calibration/study/plan.hpp"
+#include "calibration/study/scene_runner.hpp"
 #include "kernel/contact/registry.hpp"
 #include "study_fixture.hpp"
 

@@ -2,9 +2,9 @@
 // unstable run and an exception become stored outcomes rather than ending the campaign.
 #include <gtest/gtest.h>
 
-#include "calibration/measurements.hpp"
-#include "calibration/plan.hpp"
-#include "calibration/trial_runner.hpp"
+#include "calibration/campaign/trial_runner.hpp"
+#include "calibration/scoring/measurements.hpp"
+#include "calibration/study/plan.hpp"
 #include "study_fixture.hpp"
 
 namespace demcal::calibration {

@@ -1,0 +1,95 @@
+#include "calibration/campaign/campaign_progress.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+namespace demcal::calibration {
+
+namespace {
+
+std::string number_text(double v, int precision) {
+  std::ostringstream o;
+  o << std::setprecision(precision) << v;
+  return o.str();
+}
+
+}  // namespace
+
+std::string clock_text(double seconds) {
+  const long s = std::lround(std::max(0.0, seconds));
+  std::ostringstream o;
+  o << s / 3600 << ':' << std::setw(2) << std::setfill('0') << (s / 60) % 60 << ':' << std::setw(2) << s % 60;
+  return o.str();
+}
+
+CampaignProgress::CampaignProgress(std::ostream* log, bool bar, std::int64_t total, const db::TrialCounts& finished,
+                                   std::int64_t to_run, bool total_is_bound)
+    : log_(log),
+      bar_(bar && log),
+      total_(total),
+      done_(finished.complete),
+      failed_(finished.failed + finished.unstable),
+      to_run_(to_run),
+      bound_(total_is_bound) {
+  if (bar_) draw();
+}
+
+CampaignProgress::~CampaignProgress() { finish(); }
+
+void CampaignProgress::trial_done(const db::TrialRecord& trial, const TrialOutcome& outcome,
+                                  const std::optional<db::RankingRow>& best) {
+  ++ran_;
+  (outcome.status == db::TrialStatus::complete ? done_ : failed_) += 1;
+  if (best && best->objective) best_ = best->objective;
+  if (!log_) return;
+  if (bar_) {
+    draw();
+    return;
+  }
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double rate = elapsed / double(ran_);
+  *log_ << '[' << done_ + failed_ << '/' << (bound_ ? "<=" : "") << total_ << "] point " << trial.point_id << " rep "
+        << trial.replicate << ' ' << db::to_string(outcome.status) << ' ' << number_text(outcome.wall_seconds, 2)
+        << " s";
+  if (!outcome.reason.empty()) *log_ << " (" << outcome.reason << ')';
+  if (best) {
+    *log_ << "  best: point " << best->point_id;
+    if (best->objective) *log_ << " objective " << number_text(*best->objective, 3);
+    if (best->criteria_total > 0) *log_ << " passed " << best->criteria_passed << '/' << best->criteria_total;
+  }
+  *log_ << "  ETA " << clock_text(rate * double(std::max<std::int64_t>(0, to_run_ - ran_))) << '\n';
+}
+
+void CampaignProgress::draw() {
+  constexpr int kWidth = 24;
+  const double fraction = total_ > 0 ? std::clamp(double(done_ + failed_) / double(total_), 0.0, 1.0) : 0.0;
+  const int filled = int(std::lround(fraction * kWidth));
+  std::ostringstream line;
+  line << '\r' << '[' << std::string(std::size_t(filled), '#') << std::string(std::size_t(kWidth - filled), '.')
+       << "] " << done_ << " done, " << failed_ << " failed / " << (bound_ ? "<=" : "") << total_;
+  if (best_) line << "  best " << number_text(*best_, 4);
+  if (ran_ > 0) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    line << "  ETA " << clock_text(elapsed / double(ran_) * double(std::max<std::int64_t>(0, to_run_ - ran_)));
+  }
+  line << "\x1b[K";  // clear what a longer earlier line left to the right
+  *log_ << line.str() << std::flush;
+  drawn_ = true;
+}
+
+void CampaignProgress::say(const std::string& line) {
+  if (!log_) return;
+  if (bar_ && drawn_) *log_ << "\r\x1b[K";
+  *log_ << line << '\n';
+  if (bar_) draw();
+}
+
+void CampaignProgress::finish() {
+  if (bar_ && drawn_) *log_ << '\n' << std::flush;
+  drawn_ = false;
+}
+
+}  // namespace demcal::calibration

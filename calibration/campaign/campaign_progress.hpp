@@ -1,0 +1,47 @@
+#pragma once
+// What a campaign tells the person running it after each finished trial. On a terminal: one
+// progress line redrawn in place (a bar, trials done/failed/total, the current best objective,
+// ETA). Otherwise (a log file, a test): one plain line per trial, as grep and tail want it.
+#include <chrono>
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "calibration/campaign/trial_runner.hpp"
+#include "db/records.hpp"
+
+namespace demcal::calibration {
+
+class CampaignProgress {
+ public:
+  // total: trials in the campaign (for an optimizer, the most it can run: `total_is_bound`);
+  // finished: complete/failed/unstable trials already in the store; to_run: what this run expects
+  // to run, for the ETA.
+  CampaignProgress(std::ostream* log, bool bar, std::int64_t total, const db::TrialCounts& finished,
+                   std::int64_t to_run, bool total_is_bound = false);
+  ~CampaignProgress();
+
+  void trial_done(const db::TrialRecord& trial, const TrialOutcome& outcome, const std::optional<db::RankingRow>& best);
+  // A line of its own (e.g. an optimiser's summary): on a terminal the bar is cleared first and
+  // redrawn after it.
+  void say(const std::string& line);
+  // Ends the bar's line so later output starts on a fresh one.
+  void finish();
+
+ private:
+  void draw();
+
+  std::ostream* log_;
+  bool bar_;
+  std::int64_t total_, done_, failed_, to_run_, ran_ = 0;
+  bool bound_;
+  std::optional<double> best_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// h:mm:ss
+std::string clock_text(double seconds);
+
+}  // namespace demcal::calibration

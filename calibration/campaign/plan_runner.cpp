@@ -1,0 +1,93 @@
+#include "calibration/campaign/plan_runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <ostream>
+#include <thread>
+
+#include "calibration/campaign/campaign_budget.hpp"
+#include "calibration/campaign/campaign_progress.hpp"
+#include "calibration/campaign/campaign_store.hpp"
+#include "calibration/campaign/worker_pool.hpp"
+#include "kernel/common/input_error.hpp"
+
+namespace demcal::calibration {
+
+CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOptions& opt, const std::string& phase) {
+  db::Store store = db::Store::open(opt.db_path, db::OpenMode::create_or_open);
+  const auto point_index = enqueue_plan(store, study, plan);
+  const std::int64_t reset = store.reset_running_trials();
+
+  const int cores = opt.cores > 0 ? opt.cores : std::max(1, int(std::thread::hardware_concurrency()));
+  db::TrialCounts counts = store.trial_counts();
+  const std::int64_t to_run = counts.pending;
+  int jobs = opt.jobs > 0 ? opt.jobs : study.jobs > 0 ? study.jobs : cores;
+  jobs = int(std::clamp<std::int64_t>(std::min<std::int64_t>(jobs, to_run), 1, cores));
+  const int threads = std::max(1, cores / jobs);
+  std::ostream* log = opt.log;
+  if (log) {
+    *log << "demcal run: " << study.name << ": " << phase << plan.points.size() << " points, " << counts.total() << " trials, "
+         << counts.complete + counts.failed + counts.unstable << " already finished, " << to_run << " to run; "
+         << jobs << " job(s) x " << threads << " thread(s); results in " << store.path() << '\n';
+    if (reset > 0) *log << "demcal run: " << reset << " trial(s) left running by an earlier run will run again\n";
+  }
+
+  const BudgetClock budget(study);
+  CampaignReport report;
+  std::string budget_reason;
+  std::int64_t finished = counts.complete + counts.failed + counts.unstable;
+  const std::string worker = worker_name();
+  {
+    CampaignProgress progress(log, opt.progress_bar, counts.total(), counts, to_run);
+    WorkerPool pool(study, jobs, threads);
+    int in_flight = 0;
+    bool exhausted = false;
+    for (;;) {
+      const bool stopping = opt.stop && opt.stop->load();
+      while (!stopping && !exhausted && budget_reason.empty() && in_flight < jobs) {
+        budget_reason = budget.exhausted(finished + in_flight);
+        if (!budget_reason.empty()) break;
+        // The lease only matters to a second runner on the same file; on restart, running
+        // trials are reset anyway.
+        auto trial = store.claim_next_trial(worker, 24 * 3600.0, db::unix_now());
+        if (!trial) {
+          exhausted = true;
+          break;
+        }
+        const auto idx = point_index.find(trial->point_id);
+        if (idx == point_index.end())
+          throw InputError(store.path() + ": trial " + std::to_string(trial->id) + " belongs to no point of this study");
+        pool.tasks.push({*trial, plan.points[idx->second]});
+        ++in_flight;
+      }
+      if (in_flight == 0) break;
+      auto done = pool.done.pop_for(std::chrono::milliseconds(200));
+      if (!done) continue;
+      --in_flight;
+      write_outcome(store, study, done->task.point, done->task.trial, done->outcome);
+      ++finished;
+      ++report.ran;
+      const auto best = store.ranking(1);
+      progress.trial_done(done->task.trial, done->outcome,
+                          best.empty() ? std::nullopt : std::optional<db::RankingRow>(best[0]));
+    }
+  }
+  report.counts = store.trial_counts();
+  const std::int64_t left = report.counts.pending + report.counts.running;
+  if (opt.stop && opt.stop->load()) {
+    report.end = CampaignEnd::interrupted;
+    report.message = "interrupted; " + std::to_string(left) + " trial(s) not run; run the same command again to resume";
+  } else if (!budget_reason.empty() && left > 0) {
+    report.end = CampaignEnd::budget;
+    report.message = "budget reached (" + budget_reason + "); " + std::to_string(left) +
+                     " trial(s) not run; raise the budget and run again to resume";
+  } else {
+    report.end = CampaignEnd::finished;
+    report.message = "finished: " + std::to_string(report.counts.complete) + " complete, " +
+                     std::to_string(report.counts.failed) + " failed, " + std::to_string(report.counts.unstable) +
+                     " unstable, in " + clock_text(budget.elapsed());
+  }
+  return report;
+}
+
+}  // namespace demcal::calibration

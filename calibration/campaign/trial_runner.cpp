@@ -1,0 +1,70 @@
+#include "calibration/campaign/trial_runner.hpp"
+
+#include <time.h>
+
+#include <chrono>
+#include <exception>
+
+#include "calibration/scoring/measurements.hpp"
+#include "calibration/study/fidelity.hpp"
+#include "calibration/study/scene_patch.hpp"
+#include "calibration/study/scene_runner.hpp"
+
+namespace demcal::calibration {
+
+namespace {
+
+// User and system time of every thread of the process, OpenMP's included [s].
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+}  // namespace
+
+db::TrialStatus trial_status_of_scene(const std::string& scene_status) {
+  if (scene_status == "complete" || scene_status == "not_converged") return db::TrialStatus::complete;
+  return scene_status == "unstable" ? db::TrialStatus::unstable : db::TrialStatus::failed;
+}
+
+TrialOutcome run_trial(const Study& study, const PlannedPoint& point, int threads, std::int64_t seed) {
+  TrialOutcome out;
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_seconds();
+  for (const TestSpec& t : study.tests) {
+    const std::string label = t.name.empty() ? std::string() : t.name + ": ";
+    try {
+      nlohmann::json scene = patched_scene(t.scene, point.models, study.parameters, point.values, threads, seed);
+      // A level's patches go on after the parameters, so a "multiply" scales the point's value.
+      if (study.fidelity) scene = apply_level(scene, study.fidelity->levels.at(std::size_t(point.fidelity_level)), t.name);
+      const nlohmann::json result = run_scene(scene, t.file);
+      for (const auto& [name, v] : scene_measurements(result))
+        out.measurements[t.name.empty() ? name : t.name + "." + name] = v;
+      for (db::SeriesRecord& s : scene_series(result, t.name.empty() ? std::string() : t.name + "."))
+        out.series.push_back(std::move(s));
+      if (const auto cost = result.find("cost"); cost != result.end()) {
+        const std::int64_t particles = cost->value("particles", std::int64_t{0});
+        const std::int64_t steps = cost->value("steps", std::int64_t{0});
+        out.particles += particles;
+        out.steps += steps;
+        out.particle_steps += particles * steps;
+      }
+      const std::string status = result.value("status", std::string("?"));
+      if (trial_status_of_scene(status) != db::TrialStatus::complete) {
+        out.status = trial_status_of_scene(status);
+        out.reason = label + (status == "unstable" ? "" : status + ": ") + result.value("reason", std::string());
+        break;
+      }
+    } catch (const std::exception& e) {
+      out.status = db::TrialStatus::failed;
+      out.reason = label + e.what();
+      break;
+    }
+  }
+  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.cpu_seconds = process_cpu_seconds() - cpu_start;
+  return out;
+}
+
+}  // namespace demcal::calibration

@@ -1,0 +1,112 @@
+#pragma once
+// A calibration study: which virtual tests to run, which contact-model combinations and parameter
+// values to try, and what the results are scored against. read_study checks the whole file and
+// reports every mistake at once ("FILE: /json/path: what was expected, got what"), so a campaign
+// meant to run overnight cannot die at 3 a.m. on a typo. The keys are described for users in
+// studies/schema.json; this file is what actually enforces them.
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "calibration/study/criterion_range.hpp"
+#include "calibration/study/fidelity.hpp"
+#include "doe/design.hpp"
+
+namespace demcal::calibration {
+
+// One virtual test a point is scored on.
+struct TestSpec {
+  std::string name;      // prefix of its measurements ("<name>.walls.tool...") when several tests
+  std::string file;      // the scene's own file (the study file for inline scenes): paths inside
+                         // the scene, such as STL walls, are relative to it
+  nlohmann::json scene;  // as written; models and parameters are applied per point
+};
+
+struct ModelCombination {
+  std::string normal, tangential, adhesion, rolling;
+  nlohmann::json to_json() const;
+};
+
+struct Parameter {
+  std::string name;
+  std::vector<std::string> paths;  // JSON pointers set in every test scene
+  std::optional<double> value;     // a fixed value; otherwise `range` is designed over
+  doe::ParameterRange range;
+};
+
+struct DesignSpec {
+  std::string type;  // full_factorial | lhs | sobol | ccd | box_behnken | plackett_burman | list
+  std::vector<int> levels;  // full_factorial, one per range parameter
+  int points = 0;           // lhs, sobol
+  std::uint64_t seed = 1;   // lhs, sobol
+  int iterations = 2000;    // lhs maximin exchanges
+  bool scramble = true;     // sobol
+  std::string ccd_kind = "circumscribed";
+  int center_points = 1;    // ccd, box_behnken
+  std::vector<std::map<std::string, double>> list;  // list: values of the range parameters
+};
+
+struct OptimizerSpec {
+  std::string method;  // "nlopt:<ALGORITHM>" or "ceres"
+  int max_evaluations = 100;
+  std::optional<double> xtol_rel, ftol_rel;
+  double relative_step = 0.05;  // ceres numeric derivatives: DEM output is noisy
+};
+
+// A measured value a point should reproduce: value +- tolerance, or a closed range.
+struct Target {
+  std::string name;
+  std::string measurement;
+  std::optional<double> value, tolerance;
+  std::optional<double> low, high;
+  std::string json_path;  // where the study names the measurement, for messages: "/targets/2/measurement",
+                          // or a marker file's "/targets/0/csv"
+};
+
+// Seed 001's angles and ratios of three force measurements (see calibration/scoring/angle_ratio_criterion.hpp).
+struct CriterionSpec {
+  std::array<std::string, 3> forces;  // measurements giving Rx, Ry, Rz
+  std::array<double, 3> signs{1.0, 1.0, 1.0};
+  std::vector<CriterionRange> ranges;
+};
+
+struct Budget {
+  std::optional<std::int64_t> max_trials;  // finished trials in the store, over every run
+  std::optional<double> max_hours;         // of this run
+  std::optional<int> stop_at_minute;       // local clock time, minutes after midnight
+};
+
+struct Study {
+  std::string file;
+  std::string name;
+  nlohmann::json json;  // the study as written
+  std::string hash;     // over the study (less budget, jobs, ranking) and every scene it names
+  std::vector<TestSpec> tests;
+  std::vector<ModelCombination> combinations;
+  // Cross-product combinations that are not meaningful (e.g. mindlin with a linear normal spring),
+  // left out, each as "normal tangential adhesion rolling: why", for the runner to print.
+  std::vector<std::string> skipped_combinations;
+  std::vector<Parameter> parameters;
+  std::optional<DesignSpec> design;
+  std::optional<OptimizerSpec> optimizer;
+  int replicates = 1;
+  std::vector<Target> targets;
+  std::optional<CriterionSpec> criterion;
+  std::optional<FidelitySpec> fidelity;  // levels of the same tests (fidelity.hpp)
+  int ranking_top = 10;
+  Budget budget;
+  int jobs = 0;  // 0: as many as cores allow
+
+  std::vector<const Parameter*> range_parameters() const;
+};
+
+// Throws InputError listing every mistake, one per line.
+Study read_study(const nlohmann::json& root, const std::string& file);
+Study load_study(const std::string& file);
+
+}  // namespace demcal::calibration
