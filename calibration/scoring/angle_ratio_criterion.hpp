@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "calibration/study/criterion_range.hpp"
+#include "kernel/scenes/draft_angles.hpp"
 
 namespace demcal::calibration {
 
@@ -17,9 +18,7 @@ struct DraftForces {
   double rx, ry, rz;  // [N]
 };
 
-struct AngleRatios {
-  double upsilon_deg, psi_deg, xi_deg, m, n;
-};
+using AngleRatios = DraftAngles;
 
 // Undefined ratios (Rx or Ry of zero) come out as NaN, which fails any range.
 AngleRatios angle_ratios(const DraftForces& f);

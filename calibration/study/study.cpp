@@ -20,6 +20,7 @@
 #include "kernel/common/input_error.hpp"
 #include "kernel/contact/registry.hpp"
 #include "kernel/json/json_reader.hpp"
+#include "kernel/scenes/draft_angles.hpp"
 
 namespace demcal::calibration {
 
@@ -502,7 +503,7 @@ void read_criterion(JsonReader& r, const json& root, Study& s) {
           r.error("/criterion/signs/" + std::to_string(k), "expected 1 or -1, got " + json_type_name(v));
       }
   }
-  const std::vector<std::string> known{"upsilon_deg", "psi_deg", "xi_deg", "m", "n"};
+  const std::vector<std::string> known(kDraftAngleNames.begin(), kDraftAngleNames.end());
   if (const json* ranges = r.member(*c, "/criterion", "ranges", json::value_t::object, true)) {
     r.known_keys(*ranges, "/criterion/ranges", known);
     if (ranges->empty()) r.error("/criterion/ranges", "expected at least one of: " + join(known));

@@ -5,6 +5,7 @@
 //   m = Rz / Rx, n = Ry / Rx                                             [-]
 // Rx opposes travel, Ry is lateral, Rz vertical [N]; sign conventions: docs/scenes.md, "Axes and signs".
 // A ratio with a zero denominator comes out as NaN (undefined, and it fails any range it is scored on).
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -14,6 +15,11 @@ namespace demcal {
 struct DraftAngles {
   double upsilon_deg, psi_deg, xi_deg, m, n;
 };
+
+// Their names, in DraftAngles' order: the draft_force scene's measurement names and the keys of a
+// study's criterion ranges.
+inline constexpr std::array<const char*, 5> kDraftAngleNames{"upsilon_deg", "psi_deg", "xi_deg", "m", "n"};
+inline std::array<double, 5> values(const DraftAngles& a) { return {a.upsilon_deg, a.psi_deg, a.xi_deg, a.m, a.n}; }
 
 inline DraftAngles draft_angles(double rx, double ry, double rz) {
   auto ratio = [](double num, double den) { return den != 0.0 ? num / den : std::numeric_limits<double>::quiet_NaN(); };

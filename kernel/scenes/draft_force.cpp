@@ -23,7 +23,6 @@ constexpr int kBatch = 5;  // MSER-5
 const char* const kComponents[6] = {"Rx", "Ry", "Rz", "Mx", "My", "Mz"};
 const char* const kStatistics[4] = {"mean", "std", "cv", "standard_error"};
 // Of the mean components (draft_angles.hpp); null where undefined (a zero denominator).
-const char* const kAngles[5] = {"upsilon_deg", "psi_deg", "xi_deg", "m", "n"};
 
 struct Stats {
   double mean = 0.0, std = 0.0, cv = 0.0, standard_error = 0.0;
@@ -171,7 +170,7 @@ std::vector<std::string> draft_force_measurement_names() {
   std::vector<std::string> names;
   for (const char* c : kComponents)
     for (const char* s : kStatistics) names.push_back(std::string(c) + "." + s);
-  for (const char* a : kAngles) names.emplace_back(a);
+  for (const char* a : kDraftAngleNames) names.emplace_back(a);
   for (const char* k : {"travel", "steady_start_travel", "steady_samples", "stopped_on_precision",
                         "relative_standard_error_Rx", "bulk_density", "porosity", "surface_height", "particles_removed"})
     names.emplace_back(k);
@@ -292,8 +291,8 @@ json draft_measurements(const DraftTrace& tr, int first, double travel, const Be
   const DraftAngles a = draft_angles(st[0].mean, st[1].mean, st[2].mean);
   json m;
   for (int c = 0; c < 6; ++c) m[kComponents[c]] = stats_json(st[c]);
-  const double angles[5] = {a.upsilon_deg, a.psi_deg, a.xi_deg, a.m, a.n};
-  for (int k = 0; k < 5; ++k) m[kAngles[k]] = std::isfinite(angles[k]) ? json(angles[k]) : json(nullptr);
+  const auto angles = values(a);
+  for (int k = 0; k < 5; ++k) m[kDraftAngleNames[k]] = std::isfinite(angles[k]) ? json(angles[k]) : json(nullptr);
   m["travel"] = travel;
   m["steady_start_travel"] = tr.travel_of.empty() ? 0.0 : tr.travel_of[first];
   m["steady_samples"] = int(tr.series[0].size()) - first;
