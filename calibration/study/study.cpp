@@ -534,6 +534,39 @@ void read_budget(JsonReader& r, const json& root, Study& s) {
   }
 }
 
+// The known name nearest to a misspelt one, ignoring case, when it is within a tenth of its length
+// (at least one edit) of it: "" otherwise.
+std::string nearest_name(const std::string& name, const std::set<std::string>& known) {
+  auto lower = [](std::string t) {
+    for (char& c : t) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return t;
+  };
+  const std::string a = lower(name);
+  const size_t limit = std::max<size_t>(1, a.size() / 10);
+  std::string best;
+  size_t best_distance = limit + 1;
+  for (const std::string& k : known) {
+    const std::string b = lower(k);
+    // Levenshtein distance, one row at a time.
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+      size_t diagonal = row[0];
+      row[0] = i;
+      for (size_t j = 1; j <= b.size(); ++j) {
+        const size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diagonal = up;
+      }
+    }
+    if (row[b.size()] < best_distance) {
+      best_distance = row[b.size()];
+      best = k;
+    }
+  }
+  return best;
+}
+
 // Every measurement a target or the criterion names must be one the tests report (the scene table
 // declares each scene's names, so a misspelt one is refused here, not left without a value by every trial).
 void check_measurements(JsonReader& r, Study& s) {
@@ -546,7 +579,9 @@ void check_measurements(JsonReader& r, Study& s) {
     if (m.empty() || known.count(m)) return;
     std::string list;
     for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-    r.error(at, "unknown measurement '" + m + "'; known: " + list);
+    const std::string near = nearest_name(m, known);
+    r.error(at, "unknown measurement '" + m + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                    "; known: " + list);
   };
   for (const Target& t : s.targets) check(t.measurement, t.json_path);
   if (s.criterion)

@@ -123,7 +123,8 @@ nlohmann::json penetration_study(const std::string& measurement) {
 TEST(Study, AMeasurementABuiltInSceneDoesNotReportIsRefused) {
   EXPECT_EQ(study_errors(penetration_study("cone_index_kPa")), "");
   EXPECT_EQ(study_errors(penetration_study("cone_index_kpa")),
-            "study.json: /targets/0/measurement: unknown measurement 'cone_index_kpa'; known: base_area, bulk_density, "
+            "study.json: /targets/0/measurement: unknown measurement 'cone_index_kpa' (did you mean 'cone_index_kPa'?); "
+            "known: base_area, bulk_density, "
             "cone_index_kPa, cone_length, max_force, porosity, surface_height, window_points");
 }
 
