@@ -1,21 +1,29 @@
 # One GoogleTest executable per library folder, mirroring the layout (tests/kernel, tests/doe, ...).
 include(GoogleTest)
 
+# demcal_test_suite(FOLDER [RECURSE] LIBS...): the tests in tests/FOLDER linked to LIBS; RECURSE takes
+# the sub-folders too (tests/kernel/contact, ... mirror kernel/contact, ...: still one executable).
+# Test sources include shared test headers by their path from the repository root.
 function(demcal_test_suite folder)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  cmake_parse_arguments(PARSE_ARGV 1 suite "RECURSE" "" "")
+  if(suite_RECURSE)
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  else()
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  endif()
   if(NOT sources)
     return()
   endif()
   set(name demcal_${folder}_tests)
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${suite_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     DEMCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DEMCAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endfunction()
 
-demcal_test_suite(kernel demcal_kernel)
+demcal_test_suite(kernel RECURSE demcal_kernel)
 if(TARGET demcal_doe)
   demcal_test_suite(doe demcal_doe)
 endif()

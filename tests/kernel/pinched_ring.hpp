@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "kernel/scenes/lining_ring.hpp"
-#include "kernel_test_support.hpp"
+#include "tests/kernel/kernel_test_support.hpp"
 #include "kernel/contact/models.hpp"
 
 namespace demcal::testing {

@@ -10,8 +10,8 @@
 
 #include "kernel/scenes/custom_scene.hpp"
 #include "kernel/scenes/lining_ring.hpp"
-#include "kernel_test_support.hpp"
-#include "pinched_ring.hpp"
+#include "tests/kernel/kernel_test_support.hpp"
+#include "tests/kernel/pinched_ring.hpp"
 #include "kernel/contact/models.hpp"
 
 namespace demcal {

@@ -8,7 +8,7 @@
 
 #include "kernel/common/input_error.hpp"
 #include "kernel/scenes/custom_scene.hpp"
-#include "kernel_test_support.hpp"
+#include "tests/kernel/kernel_test_support.hpp"
 #include "kernel/contact/models.hpp"
 
 namespace demcal {

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "geometry_test_shapes.hpp"
+#include "tests/kernel/geometry/geometry_test_shapes.hpp"
 #include "kernel/geometry/mesh_contacts.hpp"
 
 namespace demcal::geometry {

@@ -17,7 +17,7 @@
 #include "kernel/contact/normal/hysteretic_linear_spring.hpp"
 #include "kernel/contact/registry.hpp"
 #include "kernel/contact/tangential/mindlin_deresiewicz.hpp"
-#include "kernel_test_support.hpp"
+#include "tests/kernel/kernel_test_support.hpp"
 #include "kernel/contact/models.hpp"
 
 namespace demcal {

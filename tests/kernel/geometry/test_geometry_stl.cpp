@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry_test_shapes.hpp"
+#include "tests/kernel/geometry/geometry_test_shapes.hpp"
 #include "kernel/common/input_error.hpp"
 #include "kernel/geometry/stl_reader.hpp"
 

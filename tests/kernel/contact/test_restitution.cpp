@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "kernel/contact/normal/hertz_damping.hpp"
-#include "kernel_test_support.hpp"
+#include "tests/kernel/kernel_test_support.hpp"
 #include "kernel/contact/models.hpp"
 
 namespace demcal {

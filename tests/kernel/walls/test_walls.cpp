@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "kernel_test_support.hpp"
+#include "tests/kernel/kernel_test_support.hpp"
 
 namespace demcal {
 namespace {

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "kernel_test_support.hpp"
+#include "tests/kernel/kernel_test_support.hpp"
 #include "kernel/contact/models.hpp"
 
 namespace demcal {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "kernel/scenes/scene_table.hpp"
-#include "scene_test_support.hpp"
+#include "tests/kernel/scenes/scene_test_support.hpp"
 
 namespace demcal {
 namespace {

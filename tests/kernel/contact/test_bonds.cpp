@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "kernel_test_support.hpp"
+#include "tests/kernel/kernel_test_support.hpp"
 #include "kernel/contact/models.hpp"
 
 namespace demcal {

@@ -11,7 +11,7 @@
 #include "kernel/scenes/bed.hpp"
 #include "kernel/scenes/bed_bodies.hpp"
 #include "kernel/scenes/scene_parts.hpp"
-#include "kernel_test_support.hpp"
+#include "tests/kernel/kernel_test_support.hpp"
 #include "kernel/contact/models.hpp"
 
 namespace demcal {

@@ -8,7 +8,7 @@
 
 #include "kernel/common/input_error.hpp"
 #include "kernel/scenes/lining.hpp"
-#include "scene_test_support.hpp"
+#include "tests/kernel/scenes/scene_test_support.hpp"
 
 namespace demcal {
 namespace {

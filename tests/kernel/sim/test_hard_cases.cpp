@@ -11,11 +11,11 @@
 #include <numbers>
 #include <random>
 
-#include "geometry_test_shapes.hpp"
+#include "tests/kernel/geometry/geometry_test_shapes.hpp"
 #include "kernel/geometry/triangle_grid.hpp"
 #include "kernel/scenes/bed.hpp"
 #include "kernel/scenes/scene_parts.hpp"
-#include "kernel_test_support.hpp"
+#include "tests/kernel/kernel_test_support.hpp"
 #include "kernel/contact/models.hpp"
 
 namespace demcal {

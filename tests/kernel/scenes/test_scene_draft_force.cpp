@@ -10,7 +10,7 @@
 
 #include "kernel/scenes/draft_force.hpp"
 #include "kernel/scenes/scene_table.hpp"
-#include "scene_test_support.hpp"
+#include "tests/kernel/scenes/scene_test_support.hpp"
 
 namespace demcal {
 namespace {

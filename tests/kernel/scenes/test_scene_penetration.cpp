@@ -8,7 +8,7 @@
 #include "kernel/geometry/triangle_mesh.hpp"
 #include "kernel/scenes/penetration.hpp"
 #include "kernel/scenes/scene_table.hpp"
-#include "scene_test_support.hpp"
+#include "tests/kernel/scenes/scene_test_support.hpp"
 
 namespace demcal {
 namespace {

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "kernel/neighbor/pair_list.hpp"
-#include "kernel_test_support.hpp"
+#include "tests/kernel/kernel_test_support.hpp"
 
 namespace demcal {
 namespace {

@@ -11,8 +11,8 @@
 #include <numbers>
 
 #include "kernel/scenes/lining_ring.hpp"
-#include "kernel_test_support.hpp"
-#include "pinched_ring.hpp"
+#include "tests/kernel/kernel_test_support.hpp"
+#include "tests/kernel/pinched_ring.hpp"
 #include "kernel/contact/models.hpp"
 
 namespace demcal {

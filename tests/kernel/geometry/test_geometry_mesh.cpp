@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "geometry_test_shapes.hpp"
+#include "tests/kernel/geometry/geometry_test_shapes.hpp"
 #include "kernel/geometry/triangle_mesh.hpp"
 
 namespace demcal::geometry {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "kernel_test_support.hpp"
+#include "tests/kernel/kernel_test_support.hpp"
 
 namespace demcal {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "kernel/common/input_error.hpp"
 #include "kernel/scenes/custom_scene.hpp"
-#include "scene_test_support.hpp"
+#include "tests/kernel/scenes/scene_test_support.hpp"
 
 namespace demcal {
 namespace {
