@@ -1,8 +1,9 @@
 #pragma once
 // The bench stress suite: the hard cases a calibration campaign meets, at full size,
 // each with the behaviour it must show. A case either stays stable with bounded energy, or ends
-// `unstable` with a reason; never NaN, never a crash or a hang. Small versions of the same cases are
-// tests (tests/kernel/test_hard_cases.cpp); these are figures a person reads, with PASS/FAIL against
+// `unstable` with a reason; never NaN, never a crash or a hang. The cases are built by the hard-case
+// library (bench/hard_cases/hard_cases.hpp), whose small sizes are tests
+// (tests/kernel/sim/test_hard_cases.cpp); these are figures a person reads, with PASS/FAIL against
 // the stated expectation, and `demcal bench --stress` exits non-zero when any case fails it.
 #include <cstdint>
 #include <functional>

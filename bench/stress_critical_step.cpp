@@ -7,6 +7,8 @@
 // ratio ~0.36) lowers the leapfrog limit omega dt = 2 further, so 0.9 x Rayleigh is expected to be
 // caught by the watchdog within a few steps; that is the behaviour this case checks for.
 #include "bench/dense_bed.hpp"
+#include "bench/hard_cases/energy.hpp"
+#include "bench/hard_cases/systems.hpp"
 #include "bench/stress_cases.hpp"
 #include "bench/stress_support.hpp"
 #include "kernel/sim/time_step.hpp"
@@ -20,11 +22,11 @@ StressResult run_at(const StressOptions& options, const contact::ModelChoice& mo
   spec.n = 10000;
   const System settled = settled_bed(spec, options.cache_dir, false);
   System s = with_model(settled, spec, model);
-  set_step_factor(s, factor);
+  hard_cases::set_step_factor(s, factor);
   Simulation sim(std::move(s));
-  EnergyTrack e;
+  hard_cases::EnergyTrack e;
   bool finite = true;
-  const std::int64_t done = run_tracking_energy(sim, 2000, 50, e, finite);
+  const std::int64_t done = hard_cases::run_tracking_energy(sim, 2000, 50, e, finite);
   StressResult out;
   record_run(sim, done, out);
   out.energy_figure = e.relative_rise();

@@ -1,26 +1,24 @@
-// 10^7 steps of an elastic box of particles, with the drift of the total energy reported. 64 spheres
-// (r = 5 mm, E = 30 MPa) in a closed box of six planes (100 mm), thrown in random directions at
-// 0.5 m/s under gravity: a granular gas with some thousand collisions per second. Nothing dissipates:
-// restitution 1 (the Hertz dashpot is zero) and no friction (mu = 0: no tangential force, so no
-// friction work and no spin; friction with e = 1 would still dissipate in sliding). Total energy =
-// kinetic + gravitational (zero at the floor) + Hertz elastic (2/5 F delta).
+// 10^7 steps of an elastic box of particles, with the drift of the total energy reported: the hard
+// case elastic_box at full size (bench/hard_cases/hard_cases.hpp: 64 spheres, r = 5 mm, E = 30 MPa, in
+// a closed box of six planes of 100 mm, thrown in random directions at 0.5 m/s under gravity; a granular
+// gas with some thousand collisions per second that dissipates nothing). Total energy = kinetic +
+// gravitational (zero at the floor) + Hertz elastic (2/5 F delta).
 // Velocity Verlet is symplectic and has no secular drift on a smooth potential, but the Hertz force
 // switches on between two steps, so each collision (about 15 steps at 0.2 x Rayleigh and 0.5 m/s)
 // misses its pair's energy by a little, with either sign, and the total error random-walks
-// (tests/kernel/test_hard_cases.cpp: +-1.7e-3 of E_0 over 5e4 steps of 27 spheres; a random walk
+// (tests/kernel/sim/test_hard_cases.cpp: +-1.7e-3 of E_0 over 5e4 steps of 27 spheres; a random walk
 // over 200 times as many collisions reaches ~sqrt(200) times that). The case runs 10^7 steps at
 // 0.2 x Rayleigh and, for the same simulated time (the same number of collisions), 5 x 10^6 steps
 // at 0.4 x Rayleigh, and reports the relative drift at the end and the largest relative deviation
 // of both; their ratio shows how the error scales with the step (4 for second order). Pass: stable,
 // no NaN, largest deviation < 5 % at 0.2 x Rayleigh and smaller than at 0.4 x.
-// The skin is 2.5 mm (half a radius, not the default tenth of a diameter): in a dilute gas the list
-// holds few pairs anyway, and rebuilding it every ~50 steps instead of ~20 keeps 10^7 steps cheap.
-#include <random>
+#include <algorithm>
+#include <string>
 
+#include "bench/hard_cases/energy.hpp"
+#include "bench/hard_cases/hard_cases.hpp"
 #include "bench/stress_cases.hpp"
 #include "bench/stress_support.hpp"
-#include "kernel/scenes/scene_parts.hpp"
-#include "kernel/contact/models.hpp"
 
 namespace demcal::bench {
 
@@ -29,41 +27,21 @@ namespace {
 struct DriftRun {
   RunStatus status;
   bool finite = true;
-  EnergyTrack energy;
+  hard_cases::EnergyTrack energy;
   std::int64_t steps = 0;
   double time_step = 0.0;
 };
 
 DriftRun run_box(double factor, std::int64_t steps) {
-  const double r = 0.005, side = 0.1;
-  const Material soil{"soil", 2600.0, 30e6, 0.3};
-  Interaction in;
-  in.set(contact::param::restitution, 1.0);
-  in.set(contact::param::friction, 0.0);
-  System s = one_material(soil, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
-                                     contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::None>()},
-                          Vec3(0, 0, -9.81));
-  add_box_walls(s, side, side);
-  s.walls.push_back(plane_wall("ceiling", Vec3(0, 0, side), -Vec3::UnitZ(), 0));
-  std::mt19937_64 rng(6);
-  std::normal_distribution<double> gauss;
-  const double pitch = side / 4.0;
-  for (int k = 0; k < 64; ++k) {
-    const Vec3 x = Vec3(0.5 + k % 4, 0.5 + (k / 4) % 4, 0.5 + k / 16) * pitch;
-    const Vec3 v = 0.5 * Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
-    s.particles.add_sphere(x, v, Vec3::Zero(), r, soil.density, 0, false);
-  }
-  set_step_factor(s, factor);
-  s.settings.skin = 0.5 * r;
-  Simulation sim(std::move(s));
+  Simulation sim(hard_cases::elastic_box(hard_cases::Size::full, factor));
   DriftRun out;
   out.time_step = sim.system().settings.time_step;
-  out.energy.sample(total_energy(sim));
+  out.energy.sample(hard_cases::total_energy(sim));
   constexpr std::int64_t kEvery = 10000;
   while (out.steps < steps && sim.status().stable) {
     out.steps += sim.run(std::min(kEvery, steps - out.steps));
-    out.finite = out.finite && state_finite(sim.system());
-    out.energy.sample(total_energy(sim));
+    out.finite = out.finite && hard_cases::state_finite(sim.system());
+    out.energy.sample(hard_cases::total_energy(sim));
   }
   out.status = sim.status();
   return out;

@@ -1,32 +1,26 @@
-// A 1:5 polydisperse bed: spheres of 1 mm and 5 mm radius, 25 % / 75 % of the mass (about 42 small
-// spheres per large one), 4000 spheres poured and settled in a 60 mm box, then run on for 5000 steps.
-// The step follows the small spheres, the cell grid the large ones (cells of 2 r_max hold many small
-// spheres). Must settle, stay stable with the total energy not rising (at rest), keep every sphere
-// inside the box (a small sphere squeezed through a wall by a large one would show here) and keep
-// both sizes.
+// A 1:5 polydisperse bed: the hard case polydisperse_bed at full size (bench/hard_cases/hard_cases.hpp:
+// spheres of 1 mm and 5 mm radius, 25 % / 75 % of the mass, 4000 spheres settled in a 60 mm box), run
+// on for 5000 steps. Must settle, stay stable with the total energy not rising (at rest), keep every
+// sphere inside the box (a small sphere squeezed through a wall by a large one would show here) and
+// keep both sizes.
+#include <string>
+
+#include "bench/hard_cases/energy.hpp"
+#include "bench/hard_cases/hard_cases.hpp"
 #include "bench/stress_cases.hpp"
 #include "bench/stress_support.hpp"
-#include "kernel/scenes/scene_parts.hpp"
 
 namespace demcal::bench {
 
 StressResult stress_polydisperse(const StressOptions& options) {
-  const double side = 0.06;
-  System base = soil_system();
-  add_box_walls(base, side, side);
-  BedSpec spec;
-  spec.particles.sizes = {{0.001, 0.001, 0.25}, {0.005, 0.005, 0.75}};
-  spec.particles.r_lo = 0.001;
-  spec.particles.r_hi = 0.005;
-  spec.particles.count = 4000;
-  spec.region.hi = Vec3(side, side, 1.0);
-  resolve_bed_time_step("stress_polydisperse", TimeStepSpec{}, spec, base);
-  Bed bed = stress_bed(base, spec, options);
+  hard_cases::BoxedBed c = hard_cases::polydisperse_bed(hard_cases::Size::full, stress_cache_dir(options));
+  const double side = c.side;
+  Bed bed = stable_bed(std::move(c.bed));
   const bool settled = bed.settled;
   Simulation sim(std::move(bed.system));
-  EnergyTrack e;
+  hard_cases::EnergyTrack e;
   bool finite = true;
-  const std::int64_t done = run_tracking_energy(sim, 5000, 100, e, finite);
+  const std::int64_t done = hard_cases::run_tracking_energy(sim, 5000, 100, e, finite);
   const ParticleStore& P = sim.system().particles;
   int large = 0, outside = 0;
   for (int i = 0; i < P.size(); ++i) {

@@ -23,7 +23,7 @@ function(demcal_test_suite folder)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endfunction()
 
-demcal_test_suite(kernel RECURSE demcal_kernel)
+demcal_test_suite(kernel RECURSE demcal_kernel demcal_hard_cases)
 if(TARGET demcal_doe)
   demcal_test_suite(doe demcal_doe)
 endif()
