@@ -35,7 +35,8 @@ if(TARGET demcal_calibration)
 endif()
 # End-to-end tests drive the demcal program itself (bad input, determinism, kill-and-resume).
 if(TARGET demcal)
-  demcal_test_suite(app demcal_kernel)
+  # calibration: the studies test checks every scene file under studies/scenes/ as a campaign does.
+  demcal_test_suite(app demcal_kernel demcal_calibration)
   if(TARGET demcal_app_tests)
     add_dependencies(demcal_app_tests demcal)
     target_compile_definitions(demcal_app_tests PRIVATE DEMCAL_EXE="$<TARGET_FILE:demcal>")
