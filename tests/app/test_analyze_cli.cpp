@@ -86,7 +86,8 @@ TEST(AnalyzeCli, UsageMistakesExitWith2) {
   EXPECT_EQ(run("analyze a.sqlite --csv").code, 2);
   const Result missing = run("analyze " + (kDir / "none.sqlite").string(), true);
   EXPECT_EQ(missing.code, 2);
-  EXPECT_NE(missing.out.find("no demcal results store here"), std::string::npos) << missing.out;
+  EXPECT_EQ(missing.out, "demcal analyze: " + (kDir / "none.sqlite").string() +
+                            ": no demcal results store here (missing or empty file)\n");
 }
 
 TEST(OptimizerCli, SecondRunReplaysAndRunsNothing) {

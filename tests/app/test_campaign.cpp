@@ -21,6 +21,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "kernel/contact/registry.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -180,10 +182,10 @@ TEST(Campaign, ValidatePrintsTheSizeOrEveryMistake) {
   const Result refused = demcal::app_test::run_demcal("validate " + bad_file.string());
   const std::string& out = refused.out;
   EXPECT_EQ(refused.code, 2);
-  EXPECT_NE(out.find(bad_file.string() + ": /models/normal/0: unknown normal model 'herz'"), std::string::npos) << out;
-  EXPECT_NE(out.find(bad_file.string() + ": /replicates: expected an integer >= 1, got a number (-1)"),
-            std::string::npos)
-      << out;
+  // Every mistake, each with the file and its JSON path, in one message: the whole of it is the contract.
+  EXPECT_EQ(out, "demcal validate: " + bad_file.string() + ": /models/normal/0: unknown normal model 'herz'; known: " +
+                     demcal::contact::known_models(demcal::contact::Slot::Normal) + "\n" + bad_file.string() +
+                     ": /replicates: expected an integer >= 1, got a number (-1)\n");
 }
 
 TEST(Campaign, RankRefusesAFileThatIsNotAStore) {

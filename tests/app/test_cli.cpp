@@ -10,6 +10,8 @@
 #include <fstream>
 #include <string>
 
+#include "kernel/contact/registry.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -52,14 +54,16 @@ TEST(Cli, UnknownModelName) {
   const fs::path p = write("bad_model.json", scene("herz", "0.005"));
   const Result r = run("simulate " + p.string());
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.out.find(p.string() + ": /model/normal: unknown normal model 'herz'; known: hertz"), std::string::npos) << r.out;
+  // The whole message is the contract: program, file, JSON path, the bad value and what is known.
+  EXPECT_EQ(r.out, "demcal simulate: " + p.string() + ": /model/normal: unknown normal model 'herz'; known: " +
+                       demcal::contact::known_models(demcal::contact::Slot::Normal) + "\n");
 }
 
 TEST(Cli, NegativeRadius) {
   const fs::path p = write("bad_radius.json", scene("hertz", "-0.005"));
   const Result r = run("simulate " + p.string());
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.out.find(p.string() + ": /particles/0/radius: must be > 0, got -0.005"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out, "demcal simulate: " + p.string() + ": /particles/0/radius: must be > 0, got -0.005\n");
 }
 
 TEST(Cli, MissingStl) {

@@ -78,10 +78,12 @@ TEST_F(SpeedErrorCli, JsonNamesTheCheapestLevelWithinTheGivenError) {
 TEST_F(SpeedErrorCli, RefusesABadMaxError) {
   auto r = run_demcal("analyze " + db() + " --speed-error --max-error five");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("--max-error: expected a fraction >= 0 (0.05 is 5 %), got 'five'"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out, "demcal analyze: --max-error: expected a fraction >= 0 (0.05 is 5 %), got 'five'\n");
   r = run_demcal("analyze " + db() + " --max-error 0.1");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("--max-error goes with --speed-error"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out,
+            "demcal analyze: --max-error goes with --speed-error; usage: demcal analyze DB [--json] [--speed-error "
+            "[--max-error FRACTION]]\n");
 }
 
 }  // namespace

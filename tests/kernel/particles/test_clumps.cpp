@@ -142,8 +142,8 @@ TEST(ClumpScene, ClumpsFromJsonRunAndReport) {
     read_custom_scene(scene, "clumps.json");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("clumps.json: /clumps/0/template: unknown clump template 'tetra'; known: single, triangle3, chain4"),
-              std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()),
+              "clumps.json: /clumps/0/template: unknown clump template 'tetra'; known: single, triangle3, chain4");
   }
 }
 

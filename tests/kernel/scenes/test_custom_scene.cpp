@@ -6,6 +6,7 @@
 #include <random>
 
 #include "kernel/common/input_error.hpp"
+#include "kernel/contact/registry.hpp"
 #include "kernel/scenes/custom_scene.hpp"
 #include "tests/kernel/scenes/scene_test_support.hpp"
 
@@ -105,9 +106,12 @@ TEST(CustomSceneInput, EveryMistakeIsReportedAtOnce) {
   scene["particles"][1]["positon"] = {0, 0, 0};
   scene["model"]["rolling"] = "epsd2";
   const std::string e = error_of(scene);
-  EXPECT_NE(e.find("/particles/0/radius: must be > 0, got 0"), std::string::npos) << e;
-  EXPECT_NE(e.find("/particles/1/positon: unknown key 'positon'"), std::string::npos) << e;
-  EXPECT_NE(e.find("/model/rolling: unknown rolling model 'epsd2'"), std::string::npos) << e;
+  // One message, one line per mistake in JSON-path order, each with the file.
+  EXPECT_EQ(e, "scene.json: /model/rolling: unknown rolling model 'epsd2'; known: " +
+                   contact::known_models(contact::Slot::Rolling) +
+                   "\nscene.json: /particles/0/radius: must be > 0, got 0\n"
+                   "scene.json: /particles/1/positon: unknown key 'positon'; known: material, radius, position, "
+                   "velocity, angular_velocity, fixed");
 }
 
 TEST(CustomSceneInput, MissingInteractionIsNamed) {

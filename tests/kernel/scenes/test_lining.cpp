@@ -117,16 +117,14 @@ TEST(LiningScene, BadInputNamesTheFileAndThePath) {
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("lining.json: /model/adhesion: the lining is made of bonded discs: expected 'bonded', got 'none'"),
-              std::string::npos) << what;
+    EXPECT_EQ(what, "lining.json: /model/adhesion: the lining is made of bonded discs: expected 'bonded', got 'none'");
   }
   scene["model"]["adhesion"] = "bonded";
   try {
     read_lining(scene, "lining.json");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("lining.json: /soil/cover: must be at least two gravel diameters"), std::string::npos)
-        << e.what();
+    EXPECT_EQ(std::string(e.what()), "lining.json: /soil/cover: must be at least two gravel diameters (0.02 m)");
   }
 }
 

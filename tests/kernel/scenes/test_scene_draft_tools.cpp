@@ -149,14 +149,11 @@ TEST(DraftForceInput, BadToolDepthAndStlNameFileAndPath) {
   auto scene = small_draft_scene();
   EXPECT_NO_THROW(read_draft_force(scene, "tine.json"));
   scene["tool"]["type"] = "harrow";
-  EXPECT_NE(read_error(scene, "bins/tine.json").find("bins/tine.json: /tool/type: unknown tool type 'harrow'; known: tine, "
-                                                     "strip_till_shank, plow_body, stl"),
-            std::string::npos)
-      << read_error(scene, "bins/tine.json");
+  EXPECT_EQ(read_error(scene, "bins/tine.json"),
+            "bins/tine.json: /tool/type: unknown tool type 'harrow'; known: tine, strip_till_shank, plow_body, stl");
   scene = small_draft_scene();
   scene["depth"] = -0.05;
-  EXPECT_NE(read_error(scene, "tine.json").find("tine.json: /depth: must be > 0, got -0.05"), std::string::npos)
-      << read_error(scene, "tine.json");
+  EXPECT_EQ(read_error(scene, "tine.json"), "tine.json: /depth: must be > 0, got -0.05");
   scene = small_draft_scene();
   scene["tool"] = {{"type", "stl"}, {"file", "no_such_tool.stl"}, {"material", "steel"}};
   const std::string e = read_error(scene, "/tmp/draft_scenes/tool.json");
@@ -165,8 +162,8 @@ TEST(DraftForceInput, BadToolDepthAndStlNameFileAndPath) {
   EXPECT_NE(e.find("/tmp/draft_scenes/tool.json: /tool/file: /tmp/draft_scenes/no_such_tool.stl"), std::string::npos) << e;
   scene = small_draft_scene();
   scene["tool"]["rake"] = 10;
-  EXPECT_NE(read_error(scene, "tine.json").find("tine.json: /tool/rake: unknown key 'rake'; known: type, material, width, thickness, rake_deg, height"), std::string::npos)
-      << read_error(scene, "tine.json");
+  EXPECT_EQ(read_error(scene, "tine.json"),
+            "tine.json: /tool/rake: unknown key 'rake'; known: type, material, width, thickness, rake_deg, height");
 }
 
 TEST(DraftForceInput, StlToolIsPlacedScaledAndRotated) {
