@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "calibration/scene_runner.hpp"
+#include "calibration/study/scene_runner.hpp"
 
 namespace {
 
