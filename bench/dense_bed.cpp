@@ -51,8 +51,8 @@ System empty_system(const BedSpec& spec, double side) {
   in.set(contact::param::friction, spec.friction);
   in.set(contact::param::rolling_friction, spec.rolling_friction);
   s.materials.set_interaction(m, m, in);
-  s.model = {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::None>(),
-             contact::choice_of<contact::rolling::ConstantTorque>()};
+  s.model = contact::combination<contact::normal::Hertz, contact::tangential::Mindlin, contact::adhesion::None,
+                                 contact::rolling::ConstantTorque>();
   auto plane = [&](const char* name, Vec3 p, Vec3 n) {
     WallState w;
     w.wall.name = name;

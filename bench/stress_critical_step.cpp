@@ -38,10 +38,11 @@ StressResult run_at(const StressOptions& options, const contact::ModelChoice& mo
   out.pass = must_be_stable ? sim.status().stable && bounded : (sim.status().stable ? bounded : stopped);
   return out;
 }
-const contact::ModelChoice kHertz{contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
-                                  contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::ConstantTorque>()};
-const contact::ModelChoice kLinear{contact::choice_of<contact::normal::LinearSpringDashpot>(), contact::choice_of<contact::tangential::LinearSpringCoulomb>(),
-                                   contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::ConstantTorque>()};
+const contact::ModelChoice kHertz = contact::combination<contact::normal::Hertz, contact::tangential::Mindlin,
+                                                         contact::adhesion::None, contact::rolling::ConstantTorque>();
+const contact::ModelChoice kLinear = contact::combination<contact::normal::LinearSpringDashpot,
+                                                          contact::tangential::LinearSpringCoulomb,
+                                                          contact::adhesion::None, contact::rolling::ConstantTorque>();
 }  // namespace
 
 StressResult stress_step_0_9_hertz(const StressOptions& o) { return run_at(o, kHertz, 0.9, false); }

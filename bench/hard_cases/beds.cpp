@@ -71,8 +71,8 @@ SurchargeCase surcharge_lid_bed() {
   in.set(contact::param::restitution, 0.3);
   in.set(contact::param::friction, 0.5);
   System base = one_material(soil, in,
-                             {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
-                              contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::None>()},
+                             contact::combination<contact::normal::Hertz, contact::tangential::Mindlin,
+                                                  contact::adhesion::None, contact::rolling::None>(),
                              Vec3(0, 0, -9.81));
   add_box_walls(base, side, side);
   BedSpec spec;

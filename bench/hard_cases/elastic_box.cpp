@@ -17,8 +17,8 @@ System elastic_box(Size size, double step_factor) {
   in.set(contact::param::restitution, 1.0);
   in.set(contact::param::friction, 0.0);
   System s = one_material(soil, in,
-                          {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
-                           contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::None>()},
+                          contact::combination<contact::normal::Hertz, contact::tangential::Mindlin,
+                                               contact::adhesion::None, contact::rolling::None>(),
                           Vec3(0, 0, -9.81));
   add_box_walls(s, side, side);
   s.walls.push_back(plane_wall("ceiling", Vec3(0, 0, side), -Vec3::UnitZ(), 0));

@@ -40,8 +40,8 @@ HangingPairs sized(Size size) {
 
 HangingPairs jkr_pairs(Size size) {
   HangingPairs c = sized(size);
-  c.model = {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
-             contact::choice_of<contact::adhesion::Jkr>(), contact::choice_of<contact::rolling::None>()};
+  c.model = contact::combination<contact::normal::Hertz, contact::tangential::Mindlin, contact::adhesion::Jkr,
+                                 contact::rolling::None>();
   c.interaction.set(contact::param::restitution, 0.5);
   c.interaction.set(contact::param::friction, 0.3);
   c.interaction.set(contact::param::surface_energy, 0.05);  // [J/m^2]
@@ -56,8 +56,8 @@ HangingPairs jkr_pairs(Size size) {
 
 HangingPairs bond_pairs(Size size) {
   HangingPairs c = sized(size);
-  c.model = {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
-             contact::choice_of<contact::adhesion::Bonded>(), contact::choice_of<contact::rolling::None>()};
+  c.model = contact::combination<contact::normal::Hertz, contact::tangential::Mindlin, contact::adhesion::Bonded,
+                                 contact::rolling::None>();
   Interaction& in = c.interaction;
   in.set(contact::param::restitution, 0.5);
   in.set(contact::param::friction, 0.3);

@@ -25,8 +25,8 @@ TimedCase stiff_spheres(Size size) {
   Interaction in;
   in.set(contact::param::restitution, 0.5);
   in.set(contact::param::friction, 0.5);
-  const contact::ModelChoice model{contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
-                                   contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::None>()};
+  const contact::ModelChoice model = contact::combination<contact::normal::Hertz, contact::tangential::Mindlin,
+                                                          contact::adhesion::None, contact::rolling::None>();
   const Vec3 v(0, 0, -1.0);
   TimedCase c;
   if (size == Size::test) {
@@ -49,9 +49,9 @@ TimedCase linear_pile(double step_factor) {
   Interaction in;
   in.set(contact::param::restitution, 0.5);
   in.set(contact::param::friction, 0.5);
-  const contact::ModelChoice linear{contact::choice_of<contact::normal::LinearSpringDashpot>(),
-                                    contact::choice_of<contact::tangential::LinearSpringCoulomb>(),
-                                    contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::None>()};
+  const contact::ModelChoice linear = contact::combination<contact::normal::LinearSpringDashpot,
+                                                           contact::tangential::LinearSpringCoulomb,
+                                                           contact::adhesion::None, contact::rolling::None>();
   TimedCase c{lattice_in_box(glass, in, linear, 4, r, 0.02, 10.0 * r, Vec3(0, 0, -0.5)), 4000, 100};
   set_step_factor(c.system, step_factor);
   return c;

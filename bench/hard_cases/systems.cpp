@@ -24,8 +24,8 @@ System soil_system() {
   in.set(contact::param::friction, 0.5);
   in.set(contact::param::rolling_friction, 0.1);
   return one_material(soil, in,
-                      {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
-                       contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::ConstantTorque>()},
+                      contact::combination<contact::normal::Hertz, contact::tangential::Mindlin,
+                                           contact::adhesion::None, contact::rolling::ConstantTorque>(),
                       Vec3(0, 0, -9.81));
 }
 

@@ -1,19 +1,16 @@
 #pragma once
 // Small scenes built in code for the kernel's physics tests.
+#include "bench/hard_cases/systems.hpp"
 #include "kernel/contact/models.hpp"
 #include "kernel/sim/simulation.hpp"
 #include "kernel/sim/time_step.hpp"
 
 namespace demcal::testing {
 
+// One material interacting with itself (the hard-case library's builder; no gravity by default).
 inline System one_material_system(const Material& m, const Interaction& in, contact::ModelChoice model,
                                   Vec3 gravity = Vec3::Zero()) {
-  System s;
-  const int k = s.materials.add_material(m);
-  s.materials.set_interaction(k, k, in);
-  s.model = model;
-  s.settings.gravity = gravity;
-  return s;
+  return hard_cases::one_material(m, in, model, gravity);
 }
 
 inline void add_plane(System& s, const Vec3& point, const Vec3& normal, const std::string& name = "floor") {

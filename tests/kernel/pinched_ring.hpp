@@ -16,8 +16,9 @@
 
 namespace demcal::testing {
 
-inline const contact::ModelChoice kRingModel{contact::choice_of<contact::normal::LinearSpringDashpot>(),
-                                             contact::choice_of<contact::tangential::LinearSpringCoulomb>(), contact::choice_of<contact::adhesion::Bonded>()};
+inline const contact::ModelChoice kRingModel = contact::combination<contact::normal::LinearSpringDashpot,
+                                                                    contact::tangential::LinearSpringCoulomb,
+                                                                    contact::adhesion::Bonded>();
 
 // Seed 002's ring pinched at the crown and invert, as in Bonds2D's ring test, with the loads applied as
 // impulses at the step of the run; returns the loaded and the perpendicular diameter changes [m].

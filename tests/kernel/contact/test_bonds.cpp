@@ -29,8 +29,9 @@ Interaction bond_interaction() {
 
 TEST(Bonds, PairPulledApartBreaksAtTheTensileStrength) {
   const Interaction in = bond_interaction();
-  System s = testing::one_material_system(kClod, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
-                                                      contact::choice_of<contact::adhesion::Bonded>()});
+  System s = testing::one_material_system(kClod, in, contact::combination<contact::normal::Hertz,
+                                                                          contact::tangential::Mindlin,
+                                                                          contact::adhesion::Bonded>());
   const double r = 0.005, speed = 2e-3;
   // The anchor is free but a million times heavier; the other sphere is fixed, i.e. moves at its
   // prescribed velocity: a quasi-static, displacement-controlled pull.
@@ -66,8 +67,9 @@ TEST(Bonds, CantileverDeflectsLikeEulerBernoulli) {
   in.set(contact::param::bond_normal_strength, 1e12);
   in.set(contact::param::bond_normal_stiffness, 2e11);  // stiff enough that the tip deflects ~4 % of a radius: small loads
   in.set(contact::param::bond_shear_stiffness, 2e11);
-  System s = testing::one_material_system(kClod, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
-                                                      contact::choice_of<contact::adhesion::Bonded>()},
+  System s = testing::one_material_system(kClod, in, contact::combination<contact::normal::Hertz,
+                                                                          contact::tangential::Mindlin,
+                                                                          contact::adhesion::Bonded>(),
                                           Vec3(0, 0, -9.81));
   const double r = 0.005;
   const int n = 10;

@@ -18,8 +18,9 @@ namespace demcal {
 namespace {
 
 const Material kClod{"clod", 2600.0, 3e7, 0.3};
-const contact::ModelChoice kLinearBonded{contact::choice_of<contact::normal::LinearSpringDashpot>(),
-                                         contact::choice_of<contact::tangential::LinearSpringCoulomb>(), contact::choice_of<contact::adhesion::Bonded>()};
+const contact::ModelChoice kLinearBonded = contact::combination<contact::normal::LinearSpringDashpot,
+                                                                contact::tangential::LinearSpringCoulomb,
+                                                                contact::adhesion::Bonded>();
 
 Interaction bond_interaction() {
   Interaction in;

@@ -37,7 +37,8 @@ TEST(WaltonBraun, RestitutionIsSqrtOfStiffnessRatioAndLeavesResidualOverlap) {
     in.set(contact::param::friction, 0.3);
     in.set(contact::param::normal_stiffness, 1e5);
     System s = testing::one_material_system(testing::kGlass, in,
-                                            {contact::choice_of<contact::normal::HystereticLinearSpring>(), contact::choice_of<contact::tangential::LinearSpringCoulomb>()});
+                                            contact::combination<contact::normal::HystereticLinearSpring,
+                                                                 contact::tangential::LinearSpringCoulomb>());
     const double r = 0.005, v = 0.5;
     s.particles.add_sphere(Vec3(-r - 1e-6, 0, 0), Vec3(v / 2, 0, 0), Vec3::Zero(), r, 2500.0, 0, false);
     s.particles.add_sphere(Vec3(r + 1e-6, 0, 0), Vec3(-v / 2, 0, 0), Vec3::Zero(), r, 2500.0, 0, false);
@@ -97,7 +98,9 @@ TEST(Jkr, PairPulledApartSlowlyPullsOffAndSeparatesAtDeltaC) {
   in.set(contact::param::restitution, 1.0);  // no dashpot: a quasi-static pull measures the JKR law alone
   in.set(contact::param::friction, 0.3);
   in.set(contact::param::surface_energy, 0.05);
-  System s = testing::one_material_system(soft, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::Jkr>()});
+  System s = testing::one_material_system(soft, in, contact::combination<contact::normal::Hertz,
+                                                                         contact::tangential::Mindlin,
+                                                                         contact::adhesion::Jkr>());
   const double r = 0.005, speed = 1e-4;  // slow: inertia negligible against the pull-off
   // Start at the zero-load equilibrium overlap, then pull: one sphere fixed, the other moved at `speed`.
   const double r_eff = r / 2;
@@ -157,7 +160,7 @@ TEST(CoulombFriction, SlidingSphereDeceleratesAtMuGAndRollsAtFiveSevenths) {
   Interaction in;
   in.set(contact::param::restitution, 0.3);
   in.set(contact::param::friction, 0.3);
-  Simulation sim = sphere_on_plane(in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Coulomb>()}, Vec3(1, 0, 0), Vec3(0, 0, -9.81));
+  Simulation sim = sphere_on_plane(in, contact::combination<contact::normal::Hertz, contact::tangential::Coulomb>(), Vec3(1, 0, 0), Vec3(0, 0, -9.81));
   const double t_roll = 2.0 / (7.0 * 0.3 * 9.81);
   while (sim.system().time < 0.5 * t_roll) sim.step();
   EXPECT_NEAR((1.0 - sim.system().particles.velocity(0, 0)) / sim.system().time / (0.3 * 9.81), 1.0, 0.01);
@@ -173,7 +176,10 @@ TEST(Epsd, RollingSphereStopsAtTheDistanceOfItsRollingLimit) {
   in.set(contact::param::friction, 0.5);
   in.set(contact::param::rolling_friction, 0.05);
   const double v1 = 0.5, r = 0.01;
-  System s = testing::one_material_system(kSoft, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::Epsd>()},
+  System s = testing::one_material_system(kSoft, in, contact::combination<contact::normal::Hertz,
+                                                                          contact::tangential::Mindlin,
+                                                                          contact::adhesion::None,
+                                                                          contact::rolling::Epsd>(),
                                           Vec3(0, 0, -9.81));
   testing::add_plane(s, Vec3::Zero(), Vec3::UnitZ());
   const double m = 2500.0 * 4.0 / 3.0 * kPi * r * r * r;
@@ -206,7 +212,8 @@ TEST(Epsd, SphereOnSlopeBelowRollingResistanceAngleStays) {
     in.set(contact::param::rolling_friction, 0.1);
     const double th = theta_deg * kPi / 180.0;
     const Vec3 g(9.81 * std::sin(th), 0, -9.81 * std::cos(th));  // tilt gravity instead of the plane
-    Simulation sim = sphere_on_plane(in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::Epsd>()},
+    Simulation sim = sphere_on_plane(in, contact::combination<contact::normal::Hertz, contact::tangential::Mindlin,
+                                                              contact::adhesion::None, contact::rolling::Epsd>(),
                                      Vec3::Zero(), g);
     while (sim.system().time < 1.0) EXPECT_TRUE(sim.step());
     return sim.system().particles.position(0, 0);
@@ -216,9 +223,14 @@ TEST(Epsd, SphereOnSlopeBelowRollingResistanceAngleStays) {
 }
 
 TEST(Combinations, MindlinAndJkrNeedHertzAndTheRestAreValid) {
-  EXPECT_EQ(contact::invalid_combination_reason({contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(), contact::choice_of<contact::adhesion::Jkr>()}), "");
-  EXPECT_NE(contact::invalid_combination_reason({contact::choice_of<contact::normal::LinearSpringDashpot>(), contact::choice_of<contact::tangential::Mindlin>()}), "");
-  EXPECT_NE(contact::invalid_combination_reason({contact::choice_of<contact::normal::HystereticLinearSpring>(), contact::choice_of<contact::tangential::Coulomb>(), contact::choice_of<contact::adhesion::Jkr>()}), "");
+  EXPECT_EQ(contact::invalid_combination_reason(contact::combination<contact::normal::Hertz,
+                                                                     contact::tangential::Mindlin,
+                                                                     contact::adhesion::Jkr>()), "");
+  EXPECT_NE(contact::invalid_combination_reason(contact::combination<contact::normal::LinearSpringDashpot,
+                                                                     contact::tangential::Mindlin>()), "");
+  EXPECT_NE(contact::invalid_combination_reason(contact::combination<contact::normal::HystereticLinearSpring,
+                                                                     contact::tangential::Coulomb,
+                                                                     contact::adhesion::Jkr>()), "");
   // hertz: 4 tangential x 5 adhesion; each linear normal: 2 tangential x 4 adhesion; all x 3 rolling.
   EXPECT_EQ(contact::valid_combinations().size(), size_t((20 + 8 + 8) * 3));
 }

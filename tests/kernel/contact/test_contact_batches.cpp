@@ -103,11 +103,13 @@ void expect_batches_match_lone_pairs(const contact::ModelChoice& model, int thre
   EXPECT_LE((all.particles.torque - torque).cwiseAbs().maxCoeff(), 1e-12 * t_scale);
 }
 
-const contact::ModelChoice kHertzMindlinRolling{contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
-                                                contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::ConstantTorque>()};
-const contact::ModelChoice kLinearEpsd{contact::choice_of<contact::normal::LinearSpringDashpot>(),
-                                       contact::choice_of<contact::tangential::LinearSpringCoulomb>(), contact::choice_of<contact::adhesion::None>(),
-                                       contact::choice_of<contact::rolling::Epsd>()};
+const contact::ModelChoice kHertzMindlinRolling = contact::combination<contact::normal::Hertz,
+                                                                       contact::tangential::Mindlin,
+                                                                       contact::adhesion::None,
+                                                                       contact::rolling::ConstantTorque>();
+const contact::ModelChoice kLinearEpsd = contact::combination<contact::normal::LinearSpringDashpot,
+                                                              contact::tangential::LinearSpringCoulomb,
+                                                              contact::adhesion::None, contact::rolling::Epsd>();
 
 TEST(ContactBatches, HertzMindlinRollingMatchesLonePairsOnOneThread) {
   expect_batches_match_lone_pairs(kHertzMindlinRolling, 1);

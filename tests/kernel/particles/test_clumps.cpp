@@ -83,8 +83,10 @@ TEST(ClumpMotion, DroppedClumpComesToRestWithoutDrift) {
   in.set(contact::param::restitution, 0.3);
   in.set(contact::param::friction, 0.5);
   in.set(contact::param::rolling_friction, 0.1);
-  System s = testing::one_material_system(soft, in, {contact::choice_of<contact::normal::Hertz>(), contact::choice_of<contact::tangential::Mindlin>(),
-                                                     contact::choice_of<contact::adhesion::None>(), contact::choice_of<contact::rolling::ConstantTorque>()},
+  System s = testing::one_material_system(soft, in, contact::combination<contact::normal::Hertz,
+                                                                         contact::tangential::Mindlin,
+                                                                         contact::adhesion::None,
+                                                                         contact::rolling::ConstantTorque>(),
                                           Vec3(0, 0, -9.81));
   testing::add_plane(s, Vec3::Zero(), Vec3::UnitZ());
   add_clump(s.clumps, s.particles, clump_template("chain4", 0.005), Vec3(0, 0, 0.03),

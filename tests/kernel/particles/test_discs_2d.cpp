@@ -22,7 +22,8 @@ System disc_pair(double restitution, std::optional<double> damping_ratio, double
   if (damping_ratio) in.set(contact::param::damping_ratio, *damping_ratio);
   in.set(contact::param::friction, 0.3);
   in.set(contact::param::tangential_stiffness_ratio, 0.15);  // seed 002: k_s = k_n nu_c
-  System s = testing::one_material_system(kGravel, in, {contact::choice_of<contact::normal::LinearSpringDashpot>(), contact::choice_of<contact::tangential::LinearSpringCoulomb>()});
+  System s = testing::one_material_system(kGravel, in, contact::combination<contact::normal::LinearSpringDashpot,
+                                                                            contact::tangential::LinearSpringCoulomb>());
   s.settings.dimension = 2;
   s.particles.add_disc(Vec3(-r - 1e-7, 0, 0), Vec3(v / 2, 0, 0), Vec3::Zero(), r, kGravel.density, 0, false);
   s.particles.add_disc(Vec3(r + 1e-7, 0, 0), Vec3(-v / 2, 0, 0), Vec3::Zero(), r, kGravel.density, 0, false);

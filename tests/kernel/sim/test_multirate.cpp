@@ -18,8 +18,9 @@
 namespace demcal {
 namespace {
 
-const contact::ModelChoice kLinearBonded{contact::choice_of<contact::normal::LinearSpringDashpot>(),
-                                         contact::choice_of<contact::tangential::LinearSpringCoulomb>(), contact::choice_of<contact::adhesion::Bonded>()};
+const contact::ModelChoice kLinearBonded = contact::combination<contact::normal::LinearSpringDashpot,
+                                                                contact::tangential::LinearSpringCoulomb,
+                                                                contact::adhesion::Bonded>();
 
 struct Rebound {
   double soft, dimer;  // final x velocities [m/s]
