@@ -10,12 +10,6 @@ namespace demcal::contact {
 
 static_assert(kEngineShards == 4, "list one make_engine_in_shard<k> per shard below");
 
-int combination_number(const ModelChoice& m) {
-  return m.normal.index +
-         NormalModels::kSize *
-             (m.tangential.index + TangentialModels::kSize * (m.adhesion.index + AdhesionModels::kSize * m.rolling.index));
-}
-
 std::unique_ptr<ForceEngine> make_force_engine(const System& s) {
   const std::string why = invalid_combination_reason(s.model);
   if (!why.empty()) throw std::invalid_argument(why);

@@ -10,14 +10,6 @@
 
 namespace demcal::contact {
 
-template <class N, class T, class A, class R>
-constexpr int combination_number() {
-  return choice_of<N>().index +
-         NormalModels::kSize *
-             (choice_of<T>().index + TangentialModels::kSize *
-                                         (choice_of<A>().index + AdhesionModels::kSize * choice_of<R>().index));
-}
-
 template <int Shard>
 std::unique_ptr<ForceEngine> make_engine_in_shard(const System& s) {
   using Engine = std::unique_ptr<ForceEngine>;
@@ -25,7 +17,8 @@ std::unique_ptr<ForceEngine> make_engine_in_shard(const System& s) {
     return visit_model(s.model.tangential, [&]<class T>() {
       return visit_model(s.model.adhesion, [&]<class A>() {
         return visit_model(s.model.rolling, [&]<class R>() -> Engine {
-          if constexpr (valid_combination<N, T, A, R>() && combination_number<N, T, A, R>() % kEngineShards == Shard)
+          constexpr bool here = combination_number(combination<N, T, A, R>()) % kEngineShards == Shard;
+          if constexpr (valid_combination<N, T, A, R>() && here)
             return std::make_unique<ContactLoop<N, T, A, R>>(s);
           else
             return nullptr;

@@ -12,7 +12,4 @@ inline constexpr int kEngineShards = 4;
 template <int Shard>
 std::unique_ptr<ForceEngine> make_engine_in_shard(const System& s);
 
-// The combination number of a run-time choice (force_engine_shard.hpp's rule).
-int combination_number(const ModelChoice& m);
-
 }  // namespace demcal::contact

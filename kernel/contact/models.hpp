@@ -85,6 +85,14 @@ constexpr ModelChoice combination() {
   return {choice_of<Normal>(), choice_of<Tangential>(), choice_of<Adhesion>(), choice_of<Rolling>()};
 }
 
+// A combination's number, normal fastest, then tangential, adhesion, rolling: which compiled-loop
+// shard holds it (force_engine_shard.hpp), at compile time and at run time alike.
+constexpr int combination_number(const ModelChoice& m) {
+  return m.normal.index +
+         NormalModels::kSize *
+             (m.tangential.index + TangentialModels::kSize * (m.adhesion.index + AdhesionModels::kSize * m.rolling.index));
+}
+
 // Calls f.template operator()<M>() for the model M that `c` chooses in its slot; returns its result
 // (which must be default-constructible).
 template <Slot S, class F>

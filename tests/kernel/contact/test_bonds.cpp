@@ -15,15 +15,8 @@ constexpr double kPi = std::numbers::pi;
 const Material kClod{"clod", 2600.0, 3e7, 0.3};
 
 Interaction bond_interaction() {
-  Interaction in;
+  Interaction in = testing::bonded_clod_interaction();
   in.set(contact::param::restitution, 0.5);
-  in.set(contact::param::friction, 0.5);
-  in.set(contact::param::bond_normal_stiffness, 2e9);
-  in.set(contact::param::bond_shear_stiffness, 2e10);
-  in.set(contact::param::bond_normal_strength, 2e4);
-  in.set(contact::param::bond_shear_strength, 1e9);
-  in.set(contact::param::bond_radius_ratio, 0.5);
-  in.set(contact::param::bond_gap, 1e-6);
   return in;
 }
 

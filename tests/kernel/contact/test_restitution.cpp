@@ -16,23 +16,16 @@ double measured_restitution(contact::NormalChoice normal, double e, double impac
   Interaction in;
   in.set(contact::param::restitution, e);
   in.set(contact::param::friction, 0.3);
-  System s = testing::one_material_system(testing::kGlass, in, {normal, normal == contact::choice_of<contact::normal::Hertz>() ? contact::choice_of<contact::tangential::Mindlin>() : contact::choice_of<contact::tangential::LinearSpringCoulomb>()});
+  const bool hertz = normal == contact::choice_of<contact::normal::Hertz>();
+  const contact::TangentialChoice tangential = hertz ? contact::choice_of<contact::tangential::Mindlin>()
+                                                     : contact::choice_of<contact::tangential::LinearSpringCoulomb>();
+  System s = testing::one_material_system(testing::kGlass, in, {normal, tangential});
   const double r = 0.005;
   s.particles.add_sphere(Vec3(-r - 1e-6, 0, 0), Vec3(impact_speed / 2, 0, 0), Vec3::Zero(), r, 2500.0, 0, false);
   s.particles.add_sphere(Vec3(r + 1e-6, 0, 0), Vec3(-impact_speed / 2, 0, 0), Vec3::Zero(), r, 2500.0, 0, false);
   testing::set_step(s, 0.005);
   Simulation sim(std::move(s));
-  bool touched = false;
-  for (int k = 0; k < 1'000'000; ++k) {
-    sim.step();
-    const auto& P = sim.system().particles;
-    const double gap = (P.position.col(0) - P.position.col(1)).norm() - 2 * r;
-    if (gap < 0) touched = true;
-    if (touched && gap > 1e-7) break;
-  }
-  const auto& P = sim.system().particles;
-  const int a = P.id[0] == 0 ? 0 : 1, b = 1 - a;
-  return (P.velocity(0, b) - P.velocity(0, a)) / impact_speed;
+  return testing::head_on_restitution(sim, impact_speed, 1e-7);
 }
 
 class Restitution : public ::testing::TestWithParam<std::tuple<contact::NormalChoice, double>> {};

@@ -33,19 +33,9 @@ System disc_pair(double restitution, std::optional<double> damping_ratio, double
 double measured_restitution(System s, double v) {
   testing::set_step(s, 0.005);
   Simulation sim(std::move(s));
-  const double r = sim.system().particles.radius[0];
-  bool touched = false;
-  for (int k = 0; k < 1'000'000; ++k) {
-    sim.step();
-    const auto& P = sim.system().particles;
-    const double gap = (P.position.col(0) - P.position.col(1)).norm() - 2 * r;
-    if (gap < 0) touched = true;
-    if (touched && gap > 1e-9) break;
-  }
-  const auto& P = sim.system().particles;
-  const int a = P.id[0] == 0 ? 0 : 1, b = 1 - a;
-  EXPECT_EQ(P.position(2, a), 0.0);  // stays in the plane
-  return (P.velocity(0, b) - P.velocity(0, a)) / v;
+  const double e = testing::head_on_restitution(sim, v, 1e-9);
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(sim.system().particles.position(2, k), 0.0);  // stays in the plane
+  return e;
 }
 
 TEST(Discs2D, MassAndInertiaPerUnitThickness) {
