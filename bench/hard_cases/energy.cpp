@@ -3,26 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "kernel/contact/models.hpp"
+#include "kernel/sim/energy_balance.hpp"
 
 namespace demcal::hard_cases {
 
-double elastic_energy(const System& s) {
-  const double share = s.model.normal == contact::choice_of<contact::normal::Hertz>() ? 0.4 : 0.5;
-  double e = 0.0;
-  const PairList& L = s.pairs;
-  for (int k = 0; k < L.pairs(); ++k)
-    if (L.touching[k] && L.overlap[k] > 0.0) e += share * std::max(L.normal_force[k], 0.0) * L.overlap[k];
-  for (const WallState& w : s.walls) {
-    const WallCandidates& C = w.candidates;
-    for (size_t c = 0; c < C.particle.size(); ++c)
-      for (int q = 0; q < C.active[c]; ++q) {
-        const size_t slot = c * C.slots + q;
-        e += share * std::max(C.normal_force[slot], 0.0) * std::max(C.overlap[slot], 0.0);
-      }
-  }
-  return e;
-}
+double elastic_energy(const System& s) { return normal_spring_energy(s); }
 
 double potential_energy(const System& s) {
   const ParticleStore& P = s.particles;

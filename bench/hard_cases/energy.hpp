@@ -7,10 +7,9 @@
 
 namespace demcal::hard_cases {
 
-// Elastic energy stored in the normal springs of the touching pairs and wall contacts [J]:
-// 2/5 F delta for the Hertz spring (the integral of F = k delta^{3/2}), 1/2 F delta for the linear ones.
-// Uses the last recorded normal force, which includes the dashpot: exact without damping, an estimate
-// with it (a few % of a small number for a bed at rest).
+// Elastic energy stored in the normal springs of the touching pairs and wall contacts [J]: the
+// watchdog's estimate (normal_spring_energy, kernel/sim/energy_balance.hpp), exact without damping, an
+// estimate with it (a few % of a small number for a bed at rest).
 double elastic_energy(const System& s);
 // Gravitational potential energy of the mobile particles, zero at the origin: -sum m g . x [J].
 double potential_energy(const System& s);

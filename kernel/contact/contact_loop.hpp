@@ -525,7 +525,7 @@ class ContactLoop final : public ForceEngine {
     const int slots = C.slots;
     const int base = c * slots;
     const int live_before = C.active[c];
-    const Vec3 w_wall = wall.motion.angular_speed * wall.motion.axis;
+    const Vec3 w_wall = ws.pose.angular_velocity;
     WallBatch& B = w.batch;
     int live = 0;
     for (const WallContactPoint& cp : w.points) {

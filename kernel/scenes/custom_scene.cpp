@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 
 #include <omp.h>
@@ -106,8 +107,13 @@ void read_clumps(JsonReader& r, const json& root, const MaterialTable& table, Sy
   }
 }
 
+// "velocity", "rotation" {"axis", "point", "angular_speed"}, and when the motion starts and how long it
+// takes to reach full speed: "start_time", "ramp_time" [s] (the ramp's form: kernel/walls/wall.hpp).
 void read_motion(JsonReader& r, const json& w, const std::string& path, WallMotion& m) {
   m.velocity = r.vec3(w, path, "velocity", Vec3::Zero());
+  const double forever = std::numeric_limits<double>::infinity();
+  m.start_time = r.in_range(w, path, "start_time", 0.0, forever, false, true, 0.0);
+  m.ramp_time = r.in_range(w, path, "ramp_time", 0.0, forever, false, true, 0.0);
   const json* rot = r.member(w, path, "rotation", json::value_t::object, false);
   if (!rot) return;
   const std::string rp = path + "/rotation";
@@ -139,14 +145,14 @@ void read_walls(JsonReader& r, const json& root, const MaterialTable& table, con
     wall.material = material_ref(r, w, path, table, true);
     read_motion(r, w, path, wall.motion);
     if (type == "plane") {
-      r.known_keys(w, path, {"name", "type", "material", "point", "normal", "velocity", "rotation"});
+      r.known_keys(w, path, {"name", "type", "material", "point", "normal", "velocity", "rotation", "start_time", "ramp_time"});
       wall.kind = WallKind::Plane;
       wall.point = r.vec3(w, path, "point");
       const Vec3 n = r.vec3(w, path, "normal");
       if (n.norm() == 0.0) r.error(path + "/normal", "must be a non-zero vector");
       else wall.normal = n.normalized();
     } else if (type == "cylinder") {
-      r.known_keys(w, path, {"name", "type", "material", "point", "axis", "radius", "length", "velocity", "rotation"});
+      r.known_keys(w, path, {"name", "type", "material", "point", "axis", "radius", "length", "velocity", "rotation", "start_time", "ramp_time"});
       wall.kind = WallKind::Cylinder;
       wall.point = r.vec3(w, path, "point");
       const Vec3 a = r.vec3(w, path, "axis", Vec3::UnitZ());
@@ -155,7 +161,7 @@ void read_walls(JsonReader& r, const json& root, const MaterialTable& table, con
       wall.cyl_radius = r.positive(w, path, "radius");
       wall.length = r.positive(w, path, "length");
     } else if (type == "mesh") {
-      r.known_keys(w, path, {"name", "type", "material", "stl", "scale", "translate", "velocity", "rotation"});
+      r.known_keys(w, path, {"name", "type", "material", "stl", "scale", "translate", "velocity", "rotation", "start_time", "ramp_time"});
       wall.kind = WallKind::Mesh;
       const auto stl = r.string(w, path, "stl");
       const double scale = r.positive(w, path, "scale", 1.0);

@@ -78,6 +78,9 @@ System subset_with_history(const System& s, const std::vector<std::uint8_t>& kee
 double rebase_clock(System& s, int moving_wall) {
   WallState& w = s.walls[moving_wall];
   if (w.wall.motion.angular_speed != 0.0) throw std::logic_error("rebase_clock: only translating walls");
+  // A delayed or ramped motion would need its start time moved too, and cannot be moved mid-ramp.
+  if (w.wall.motion.start_time != 0.0 || w.wall.motion.ramp_time != 0.0)
+    throw std::logic_error("rebase_clock: only motions at full speed from t = 0");
   const Vec3 shift = w.wall.motion.velocity * s.time;
   auto mesh = std::make_shared<geometry::TriangleMesh>(*w.wall.mesh);
   for (Vec3& v : mesh->vertices) v += shift;

@@ -5,9 +5,9 @@
 //
 // Removal rebuilds the System from the kept spheres with their contact history (pair springs and the
 // tool and wall slots), so the soil near the tool does not notice: Simulation's constructor carries
-// that history as it does after a re-sort. The constructor places walls at their t = 0 pose, so the
-// moving tool is re-based first: its mesh is moved to where it is now, the clock restarts at 0 and
-// the caller keeps the time offset. Clumps are not handled (their members would need removing
+// that history as it does after a re-sort. The constructor places walls where their motion puts them
+// at the system time; the moving tool is re-based all the same (its mesh moved to where it is now, the
+// clock restarted at 0, the caller keeping the time offset), which leaves the pose the same. Clumps are not handled (their members would need removing
 // together): prune_behind refuses a System that has any.
 #include <cstdint>
 #include <memory>

@@ -126,10 +126,13 @@ SceneCommon read_common(JsonReader& r, const json& root) {
   c.time_step = read_time_step(r, root);
   c.gravity = r.vec3(root, "", "gravity", Vec3(0.0, 0.0, -9.81));
   if (const json* w = r.member(root, "", "watchdog", json::value_t::object, false)) {
-    r.known_keys(*w, "/watchdog", {"max_overlap_fraction", "max_speed"});
+    r.known_keys(*w, "/watchdog", {"max_overlap_fraction", "max_speed", "max_energy_gain"});
     c.watchdog.max_overlap_fraction =
         r.in_range(*w, "/watchdog", "max_overlap_fraction", 0.0, 1.0, true, false, c.watchdog.max_overlap_fraction);
     if (w->contains("max_speed")) c.watchdog.max_speed = r.positive(*w, "/watchdog", "max_speed");
+    // The energy balance's tolerance (kernel/sim/energy_balance.hpp); 0 switches it off.
+    c.watchdog.max_energy_gain =
+        r.in_range(*w, "/watchdog", "max_energy_gain", 0.0, 1e3, false, false, c.watchdog.max_energy_gain);
   }
   if (root.contains("neighbor_skin")) c.skin = r.positive(root, "", "neighbor_skin");
   if (root.contains("threads")) c.threads = int(r.positive(root, "", "threads"));

@@ -34,7 +34,9 @@ Simulation::Simulation(System system) : s_(std::move(system)) {
   }
   wall_extent_ = extent;
   for (WallState& w : s_.walls) {
-    w.pose = w.wall.pose_at(0.0);
+    // Where the motion puts the wall at the system's time, which need not be 0 (a restart, a later
+    // phase of a scene).
+    w.pose = w.wall.pose_at(s_.time);
     w.pose_at_build = w.pose;
     wall_extent_ = std::max(wall_extent_, (w.wall.motion.pivot - (P.size() ? Vec3(P.position.col(0)) : Vec3::Zero())).norm() + extent);
     v_ref = std::max(v_ref, w.wall.motion.velocity.norm() + std::abs(w.wall.motion.angular_speed) * w.wall.extent(wall_extent_));
@@ -57,6 +59,7 @@ Simulation::Simulation(System system) : s_(std::move(system)) {
   constrain_to_plane();
   s_.max_overlap_fraction_seen = std::max(s_.max_overlap_fraction_seen, fast_worst_overlap_);
   gather_member_loads(s_.clumps, s_.particles);
+  balance_.start(s_, kinetic_energy());
   check_state();
 }
 
@@ -363,9 +366,22 @@ bool Simulation::step() {
     kick_clumps(s_.clumps, 0.5 * dt);
     place_members(s_.clumps, P);
   }
-  const bool ok = check_state();
-  s_.timers.integration += omp_get_wtime() - t3;
+  bool ok = check_state();
+  const double t4 = omp_get_wtime();
+  balance_.account_step(s_, dt);
+  ok = ok && check_energy();
+  const double t5 = omp_get_wtime();
+  balance_seconds_ += t5 - t4;
+  s_.timers.integration += t5 - t3;
   return ok;
+}
+
+bool Simulation::check_energy() {
+  if (!balance_.due(s_.step)) return true;
+  std::string why = balance_.check(s_, kinetic_energy());
+  if (why.empty()) return true;
+  stop(std::move(why));
+  return false;
 }
 
 std::int64_t Simulation::run(std::int64_t steps) {

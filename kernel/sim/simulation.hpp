@@ -1,12 +1,14 @@
 #pragma once
 // One DEM run: velocity Verlet integration of translation and rotation under gravity, contact forces
 // from the chosen model, neighbour lists rebuilt when something has moved more than half the skin,
-// and a watchdog that ends the run with a reason instead of producing NaN.
+// and a watchdog that ends the run with a reason instead of producing NaN (non-finite state, speed,
+// overlap) or running on while the integration creates energy (energy_balance.hpp).
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "kernel/contact/force_engine.hpp"
+#include "kernel/sim/energy_balance.hpp"
 #include "kernel/sim/system.hpp"
 
 namespace demcal {
@@ -31,6 +33,10 @@ class Simulation {
   const System& system() const { return s_; }
 
   double kinetic_energy() const;  // translational + rotational [J]
+  // The watchdog's energy balance at its last check (see energy_balance.hpp).
+  const EnergyBalance& energy_balance() const { return balance_; }
+  // CPU-thread seconds spent in the energy balance so far (its share of the watchdog's cost) [s].
+  double energy_balance_seconds() const { return balance_seconds_; }
   // Index of the particle whose input id is `id` (particles are re-sorted in memory).
   int index_of(int id) const;
 
@@ -41,6 +47,7 @@ class Simulation {
   void move_walls();
   void constrain_to_plane();
   bool check_state();
+  bool check_energy();
   void stop(std::string reason);
   bool multirate() const { return s_.settings.substeps > 1 && !fast_.empty(); }
   void find_fast_particles();
@@ -57,6 +64,8 @@ class Simulation {
   Eigen::Matrix3Xd fast_force_, fast_torque_;
   Eigen::Matrix3Xd fast_at_;  // their positions at the start of a step
   double fast_worst_overlap_ = 0.0;
+  EnergyBalance balance_;
+  double balance_seconds_ = 0.0;
 };
 
 }  // namespace demcal

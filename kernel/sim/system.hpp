@@ -18,6 +18,11 @@ namespace demcal {
 struct WatchdogLimits {
   double max_overlap_fraction = 0.25;  // overlap / smaller radius above which a run is unstable [-]
   double max_speed = 0.0;              // [m/s]; 0: chosen from the scene (see Simulation::prepare)
+  // Energy balance (kernel/sim/energy_balance.hpp): the run is unstable when the energy created since
+  // the balance's lowest point exceeds this fraction of the largest kinetic + elastic energy seen [-];
+  // 0 switches the test off.
+  double max_energy_gain = 0.1;
+  int energy_check_every = 50;  // steps between two evaluations of the balance
 };
 
 struct SimulationSettings {
@@ -63,6 +68,7 @@ struct WallState {
   Vec3 torque = Vec3::Zero();        // about the moving pivot this step [N m]
   Vec3 force_sum = Vec3::Zero();     // sum over steps, for the run average
   Vec3 torque_sum = Vec3::Zero();
+  double work = 0.0;                 // done by the wall on the particles so far [J]
   WallCandidates candidates;
 };
 

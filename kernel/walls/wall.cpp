@@ -3,14 +3,33 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace demcal {
 
+double WallMotion::speed_factor(double t) const {
+  const double tau = t - start_time;
+  if (tau <= 0.0) return 0.0;
+  if (tau >= ramp_time) return 1.0;
+  const double s = std::sin(0.5 * std::numbers::pi * tau / ramp_time);
+  return s * s;
+}
+
+double WallMotion::travel_time(double t) const {
+  const double tau = t - start_time;
+  if (tau <= 0.0) return 0.0;
+  if (tau >= ramp_time) return tau - 0.5 * ramp_time;
+  return 0.5 * tau - ramp_time / (2.0 * std::numbers::pi) * std::sin(std::numbers::pi * tau / ramp_time);
+}
+
 WallPose Wall::pose_at(double t) const {
   WallPose p;
-  p.centre = motion.pivot + motion.velocity * t;
-  p.rotation = motion.angular_speed != 0.0 ? Mat3(Eigen::AngleAxisd(motion.angular_speed * t, motion.axis))
+  const double travelled = motion.travel_time(t), factor = motion.speed_factor(t);
+  p.centre = motion.pivot + motion.velocity * travelled;
+  p.rotation = motion.angular_speed != 0.0 ? Mat3(Eigen::AngleAxisd(motion.angular_speed * travelled, motion.axis))
                                            : Mat3::Identity();
+  p.velocity = motion.velocity * factor;
+  p.angular_velocity = (motion.angular_speed * factor) * motion.axis;
   return p;
 }
 
@@ -22,7 +41,7 @@ double Wall::extent(double domain_extent) const {
 }
 
 namespace {
-// World point -> body frame (the wall's pose at t = 0), and back.
+// World point -> body frame (the wall's pose before its motion starts), and back.
 Vec3 to_body(const Wall& w, const WallPose& pose, const Vec3& x) {
   return w.motion.pivot + pose.rotation.transpose() * (x - pose.centre);
 }
@@ -42,21 +61,35 @@ bool plane_contact(const Wall& w, const Vec3& c, double radius, double reach, Wa
   return true;
 }
 
-// Inside surface of a finite cylinder.
+// Inside surface of a finite cylinder, and the rims of its open ends. Between the ends the contact is
+// with the surface (normal towards the axis); past an end the surface is gone and the closest wall
+// point is on the rim circle, so the normal runs from that point to the centre: a sphere below the
+// bottom edge, inside or outside the radius, is pushed away from the edge. The two agree at the end
+// planes, so a sphere sliding out of the cylinder feels no jump.
 bool cylinder_contact(const Wall& w, const Vec3& c, double radius, double reach, WallContactPoint& out) {
   const Vec3 rel = c - w.point;
   const double axial = rel.dot(w.axis_dir);
-  if (axial < -reach - radius || axial > w.length + radius + reach) return false;
-  // Beyond the open ends only candidates are kept (reach > 0); the rim's edge is not a contact.
-  if ((axial < 0.0 || axial > w.length) && reach == 0.0) return false;
+  if (axial <= -reach - radius || axial >= w.length + radius + reach) return false;
   const Vec3 radial = rel - axial * w.axis_dir;
   const double rho = radial.norm();
-  const double gap = w.cyl_radius - rho;  // distance from the centre to the surface
-  if (gap >= radius + reach || gap <= -radius) return false;
   const Vec3 outward = rho > 0.0 ? Vec3(radial / rho) : Vec3(w.axis_dir.unitOrthogonal());
-  out.point = w.point + axial * w.axis_dir + w.cyl_radius * outward;
-  out.normal = -outward;
-  out.distance = gap;
+  if (axial >= 0.0 && axial <= w.length) {
+    const double gap = w.cyl_radius - rho;  // distance from the centre to the surface
+    if (gap >= radius + reach || gap <= -radius) return false;
+    out.point = w.point + axial * w.axis_dir + w.cyl_radius * outward;
+    out.normal = -outward;
+    out.distance = gap;
+    return true;
+  }
+  const double end = axial < 0.0 ? 0.0 : w.length;
+  const Vec3 rim = w.point + end * w.axis_dir + w.cyl_radius * outward;
+  const Vec3 d = c - rim;
+  const double distance = d.norm();
+  if (distance >= radius + reach) return false;
+  out.point = rim;
+  // A centre exactly on the rim circle has no direction: push it along the axis, out of the cylinder.
+  out.normal = distance > 0.0 ? Vec3(d / distance) : Vec3((axial < 0.0 ? -1.0 : 1.0) * w.axis_dir);
+  out.distance = distance;
   return true;
 }
 }  // namespace

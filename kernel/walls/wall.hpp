@@ -1,8 +1,10 @@
 #pragma once
-// Walls: infinite planes, finite cylinders (contact on the inside surface) and triangle meshes, each
-// with a material and a prescribed rigid motion (translation at constant velocity plus rotation at
-// constant angular speed about an axis through a pivot that translates with the wall).
-// Geometry is stored in the wall's body frame (its pose at t = 0); particles are mapped into it.
+// Walls: infinite planes, finite cylinders (contact on the inside surface and on the rims of the open
+// ends) and triangle meshes, each with a material and a prescribed rigid motion (translation at a
+// velocity plus rotation at an angular speed about an axis through a pivot that translates with the
+// wall, both scaled by one speed factor that may start late and ramp up).
+// Geometry is stored in the wall's body frame (its pose before the motion starts); particles are
+// mapped into it.
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,17 +20,31 @@ namespace demcal {
 
 enum class WallKind { Plane, Cylinder, Mesh };
 
+// The motion is a function of the system time t alone, so a run started at any time (a restart, a
+// later phase of a scene) finds the wall where its motion puts it. With tau = t - start_time and
+// T = ramp_time the speed factor is
+//   s(t) = 0 for tau <= 0,  sin^2(pi tau / (2 T)) for 0 < tau < T,  1 for tau >= T (or T = 0),
+// a ramp whose acceleration is zero at both of its ends (no jolt to the particles), and the wall has
+// travelled the full-speed distances times
+//   S(t) = 0,  tau / 2 - T / (2 pi) sin(pi tau / T),  tau - T / 2   (the integral of s) [s].
 struct WallMotion {
-  Vec3 velocity = Vec3::Zero();      // [m/s]
+  Vec3 velocity = Vec3::Zero();      // at full speed [m/s]
   Vec3 axis = Vec3::UnitZ();         // rotation axis (unit), fixed in space
-  double angular_speed = 0.0;        // [rad/s], right-handed about `axis`
-  Vec3 pivot = Vec3::Zero();         // a point of the axis at t = 0 [m]; torque is reported about it
+  double angular_speed = 0.0;        // at full speed [rad/s], right-handed about `axis`
+  Vec3 pivot = Vec3::Zero();         // a point of the axis before the motion starts [m]; torque is reported about it
+  double start_time = 0.0;           // system time at which the motion starts [s]
+  double ramp_time = 0.0;            // from rest to full speed [s]; 0: full speed at once
+
+  double speed_factor(double t) const;  // s(t) [-]
+  double travel_time(double t) const;   // S(t) [s]
 };
 
-// Where the wall is at time t: x_world = centre + rotation (x_body - pivot).
+// Where the wall is at time t, x_world = centre + rotation (x_body - pivot), and how fast it moves.
 struct WallPose {
   Vec3 centre = Vec3::Zero();
   Mat3 rotation = Mat3::Identity();
+  Vec3 velocity = Vec3::Zero();          // of the pivot [m/s]
+  Vec3 angular_velocity = Vec3::Zero();  // [rad/s]
 };
 
 // One contact point between a sphere and a wall, in world coordinates.
@@ -60,7 +76,7 @@ struct Wall {
   WallPose pose_at(double t) const;
   // Velocity of the wall material at world point p when the wall is at `pose`.
   Vec3 velocity_at(const WallPose& pose, const Vec3& p) const {
-    return motion.velocity + motion.angular_speed * motion.axis.cross(p - pose.centre);
+    return pose.velocity + pose.angular_velocity.cross(p - pose.centre);
   }
   bool moves() const { return motion.velocity.squaredNorm() > 0.0 || motion.angular_speed != 0.0; }
   // Largest distance of any wall point that matters from the pivot, for bounding how far a rotation
@@ -73,6 +89,8 @@ struct Wall {
 bool wall_within_reach(const Wall& w, const WallPose& pose, const Vec3& centre, double radius, double reach);
 
 // Contacts of a sphere with the wall (at most one for planes and cylinders, de-duplicated for meshes).
+// A cylinder's open ends are circles: a sphere whose centre is past an end touches its rim, along the
+// line from the closest point of the rim circle to the centre.
 // `triangles` are the mesh candidates of this sphere (ignored for other kinds). Appends to `out`.
 void wall_contacts(const Wall& w, const WallPose& pose, const Vec3& centre, double radius,
                    const int* triangles, int n_triangles,
