@@ -3,6 +3,7 @@
 #include <optional>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "app/commands.hpp"
 #include "bench/dense_bed.hpp"
@@ -82,6 +83,35 @@ int stress(const std::string& only, bool as_json, const std::string& cache, int 
   return failed ? 1 : 0;
 }
 
+// `demcal bench --watchdog-cost [--n N] [--threads T] [--steps S] [--rounds R] [--json]`: the energy
+// balance's share of a dense step, measured as CPU time, best of R interleaved runs with it on and off.
+int watchdog_cost(const std::vector<int>& sizes, int threads, long steps, int rounds, bool as_json,
+                  const std::string& cache) {
+  if (!as_json)
+    std::cout << std::left << std::setw(8) << "N" << std::setw(9) << "threads" << std::setw(8) << "steps" << std::setw(8)
+              << "rounds" << std::setw(15) << "CPU on [s]" << std::setw(15) << "CPU off [s]" << std::setw(12) << "cost"
+              << "balance's own time\n";
+  for (int n : sizes) {
+    bench::BedSpec spec;
+    spec.n = n;
+    const System bed = bench::settled_bed(spec, cache, true);
+    const bench::WatchdogCost c = bench::measure_watchdog_cost(bed, threads, steps, rounds);
+    if (as_json) {
+      std::cout << c.to_json().dump() << '\n';
+    } else {
+      std::ostringstream cost, own;
+      cost << std::showpos << std::setprecision(2) << std::fixed << 100.0 * c.cost() << " %";
+      own << std::setprecision(3) << 100.0 * c.own_seconds / c.cpu_on << " % of the CPU time on (" << c.own_seconds
+          << " s)";
+      std::cout << std::left << std::setw(8) << c.n << std::setw(9) << c.threads << std::setw(8) << c.steps << std::setw(8)
+                << c.rounds << std::setw(15) << std::setprecision(4) << c.cpu_on << std::setw(15) << c.cpu_off
+                << std::setw(12) << cost.str() << own.str() << '\n';
+    }
+    std::cout.flush();
+  }
+  return 0;
+}
+
 }  // namespace
 
 int bench(const Args& args) {
@@ -96,9 +126,12 @@ int bench(const Args& args) {
   std::string shape;                          // empty: spheres; else a clump template
   bool stress_suite = false;
   std::string stress_case;
+  bool cost_of_watchdog = false;
+  long rounds = 5;
+  bool sizes_given = false;
   for (size_t k = 0; k < args.size(); ++k) {
     const std::string& a = args[k];
-    if (a == "--n") sizes = {int(parse_positive(args, k, a))};
+    if (a == "--n") sizes = {int(parse_positive(args, k, a))}, sizes_given = true;
     else if (a == "--threads") threads = {int(parse_positive(args, k, a))};
     else if (a == "--steps") steps = parse_positive(args, k, a), steps_given = true;
     else if (a == "--json") as_json = true;
@@ -108,10 +141,15 @@ int bench(const Args& args) {
     else if (a == "--shape" && k + 1 < args.size()) shape = args[++k];
     else if (a == "--stress") stress_suite = true;
     else if (a == "--case" && k + 1 < args.size()) stress_case = args[++k];
-    else throw InputError("unknown option '" + a + "'; known: --n N, --threads T, --steps S, --json, --cache DIR, --liggghts-dir DIR, --model NORMAL,TANGENTIAL,ADHESION,ROLLING, --shape TEMPLATE, --stress [--case NAME]");
+    else if (a == "--watchdog-cost") cost_of_watchdog = true;
+    else if (a == "--rounds") rounds = parse_positive(args, k, a);
+    else throw InputError("unknown option '" + a + "'; known: --n N, --threads T, --steps S, --json, --cache DIR, --liggghts-dir DIR, --model NORMAL,TANGENTIAL,ADHESION,ROLLING, --shape TEMPLATE, --stress [--case NAME], --watchdog-cost [--rounds R]");
   }
   if (!stress_case.empty() && !stress_suite) throw InputError("--case NAME selects a stress case: give --stress too");
   if (stress_suite) return stress(stress_case, as_json, cache, threads.size() == 1 ? threads[0] : 1, steps_given ? steps : 0);
+  if (cost_of_watchdog)
+    return watchdog_cost(sizes_given ? sizes : std::vector<int>{10000}, threads.size() == 1 ? threads[0] : 1, steps,
+                         int(rounds), as_json, cache);
   if (!shape.empty()) {
     const auto& known = clump_template_names();
     if (std::find(known.begin(), known.end(), shape) == known.end())

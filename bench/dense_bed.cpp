@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -31,6 +32,7 @@ nlohmann::json BenchResult::to_json() const {
           {"particle_steps_per_cpu_second", particle_steps_per_cpu_second},
           {"peak_rss_bytes", peak_rss_bytes},
           {"time_split_seconds", {{"neighbor", neighbor_seconds}, {"forces", force_seconds}, {"integration", integration_seconds}}},
+          {"energy_balance_seconds", energy_balance_seconds},
           {"neighbor_rebuilds", rebuilds},
           {"contacts_per_particle", contacts_per_particle}};
 }
@@ -177,6 +179,7 @@ BenchResult run_bench(const System& bed, int threads, std::int64_t steps) {
   System& s = sim.system();
   s.timers = StepTimers{};
   const int rebuilds_before = s.rebuilds;
+  const double balance_before = sim.energy_balance_seconds();
   {
     std::ofstream clear("/proc/self/clear_refs");
     clear << "5";  // resets the peak-RSS mark so each case reports its own
@@ -197,6 +200,7 @@ BenchResult run_bench(const System& bed, int threads, std::int64_t steps) {
   r.neighbor_seconds = s.timers.neighbor;
   r.force_seconds = s.timers.forces;
   r.integration_seconds = s.timers.integration;
+  r.energy_balance_seconds = sim.energy_balance_seconds() - balance_before;
   r.rebuilds = s.rebuilds - rebuilds_before;
   int contacts = 0;
   for (auto t : s.pairs.touching) contacts += t;
@@ -206,6 +210,38 @@ BenchResult run_bench(const System& bed, int threads, std::int64_t steps) {
     if (line.rfind("VmHWM:", 0) == 0) r.peak_rss_bytes = std::stoll(line.substr(6)) * 1024;
   if (!sim.status().stable) throw std::runtime_error("benchmark went unstable: " + sim.status().reason);
   return r;
+}
+
+nlohmann::json WatchdogCost::to_json() const {
+  return {{"n", n},           {"threads", threads},         {"steps", steps},
+          {"rounds", rounds}, {"cpu_seconds_on", cpu_on},   {"cpu_seconds_off", cpu_off},
+          {"cost", cost()},   {"energy_balance_seconds", own_seconds}};
+}
+
+WatchdogCost measure_watchdog_cost(const System& bed, int threads, std::int64_t steps, int rounds) {
+  System on = bed, off = bed;
+  if (on.settings.watchdog.max_energy_gain <= 0.0) on.settings.watchdog.max_energy_gain = WatchdogLimits{}.max_energy_gain;
+  off.settings.watchdog.max_energy_gain = 0.0;
+  WatchdogCost c;
+  c.threads = threads;
+  c.steps = steps;
+  c.rounds = rounds;
+  c.cpu_on = c.cpu_off = std::numeric_limits<double>::infinity();
+  auto run = [&](bool with_balance) {
+    const BenchResult r = run_bench(with_balance ? on : off, threads, steps);
+    c.n = r.n;
+    double& best = with_balance ? c.cpu_on : c.cpu_off;
+    if (r.cpu_seconds < best) {
+      best = r.cpu_seconds;
+      if (with_balance) c.own_seconds = r.energy_balance_seconds;
+    }
+  };
+  for (int k = 0; k < rounds; ++k) {
+    const bool on_first = k % 2 == 0;
+    run(on_first);
+    run(!on_first);
+  }
+  return c;
 }
 
 void write_liggghts_input(const System& bed, const BedSpec& spec, const std::string& dir, std::int64_t steps) {

@@ -35,6 +35,7 @@ struct BenchResult {
   double cpu_seconds = 0.0;
   double particle_steps_per_cpu_second = 0.0;
   double neighbor_seconds = 0.0, force_seconds = 0.0, integration_seconds = 0.0;
+  double energy_balance_seconds = 0.0;  // the watchdog's energy balance, part of integration_seconds
   std::int64_t peak_rss_bytes = 0;
   int rebuilds = 0;
   double contacts_per_particle = 0.0;
@@ -58,6 +59,19 @@ System with_model(const System& bed, const BedSpec& spec, const contact::ModelCh
 
 // Times `steps` steps after a short warm-up, on `threads` OpenMP threads.
 BenchResult run_bench(const System& bed, int threads, std::int64_t steps);
+
+// What the watchdog's energy balance (kernel/sim/energy_balance.hpp) costs on the bed: `rounds` pairs
+// of run_bench with it on and off, interleaved (on, off, off, on, on, off, ...: neither always runs
+// first), the best (least) CPU time of each, and the balance's own time in the best run with it on.
+struct WatchdogCost {
+  int n = 0, threads = 0, rounds = 0;
+  std::int64_t steps = 0;
+  double cpu_on = 0.0, cpu_off = 0.0;  // best CPU seconds over the steps [s]
+  double own_seconds = 0.0;            // in the energy balance, best run with it on [s]
+  double cost() const { return cpu_on / cpu_off - 1.0; }  // relative extra CPU time [-]
+  nlohmann::json to_json() const;
+};
+WatchdogCost measure_watchdog_cost(const System& bed, int threads, std::int64_t steps, int rounds);
 
 // Writes the bed as a LIGGGHTS data file and an input script for the same benchmark.
 void write_liggghts_input(const System& bed, const BedSpec& spec, const std::string& dir, std::int64_t steps);

@@ -29,7 +29,7 @@ std::vector<StressCase> stress_cases() {
       {"step_1.5_hertz", either, stress_step_1_5_hertz},
       {"step_0.9_linear", "stable, energy not rising (<= 0.1 %), no NaN", stress_step_0_9_linear},
       {"step_1.5_linear", either, stress_step_1_5_linear},
-      {"elastic_box_1e7", "stable, no NaN, max |E - E_0| / E_0 < 5 % over 10^7 steps, larger at twice the step", stress_elastic_box},
+      {"elastic_box_1e7", "stable, no NaN, max |E - E_0| / E_0 < 5 % over 10^7 steps; at twice the step stopped by the energy watchdog", stress_elastic_box},
   };
 }
 

@@ -6,7 +6,7 @@
 // only ever lowers H: contact damping, friction and plastic loading remove energy, nothing else
 // adds any. So H rising above its lowest value so far is energy the time integration made up (a step
 // too long for the stiffest contact, a collision that starts between two steps and misses its
-// energy: the elastic box at 0.4 x Rayleigh creates 4.8 times its energy over 5e6 steps, below
+// energy: the elastic box at 0.4 x Rayleigh gains 1.7 times its energy over 5e6 steps, below
 // any speed or overlap limit). The test:
 //   created = H - min over the run of H  >  max_energy_gain x (largest kinetic + elastic energy seen)
 // ends the run. Measured against the largest energy that was ever in motion or in the springs
