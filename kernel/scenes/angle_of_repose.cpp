@@ -179,8 +179,8 @@ json run_angle_of_repose(const AngleOfReposeScene& sc) {
     out["reason"] = sim.status().reason;
   } else if (!fit.ok) {
     out["status"] = "no_heap";
-    out["reason"] = "no flank to fit: fewer than " + std::to_string(sc.fit.min_bins_per_sector) +
-                    " surface bins in the fitted band of every sector (heap radius " + std::to_string(fit.heap_radius) +
+    out["reason"] = "no flank to fit: fewer than " + std::to_string(sc.fit.min_points_per_sector) +
+                    " surface particles in the fitted band of every sector (heap radius " + std::to_string(fit.heap_radius) +
                     " m, height " + std::to_string(fit.heap_height) + " m)";
   } else {
     out["status"] = "complete";

@@ -4,7 +4,8 @@
 // angle is fitted from its free surface (surface_fit.hpp).
 //
 // Geometry (d = mean particle diameter; every default is overridable in "cylinder" and "base"):
-//  - cylinder: inside diameter D = 20 d, bed fill height = D (aspect 1), wall height 1.5 x fill height;
+//  - cylinder: inside diameter D = 20 d, bed fill height = D (aspect 1; the settled bed is struck off
+//    or topped up to it, bed.hpp), wall height 1.5 x fill height;
 //  - rough base: a square lattice of fixed spheres of the bed's material and mean radius, touching,
 //    resting on a plane z = 0, over a disk of radius 1.5 D (a 20-degree heap of this volume spreads to
 //    about 1.3 D); the plane beyond catches what runs off. The base is rough by geometry, with the same
@@ -13,9 +14,9 @@
 //    diameter above the highest particle, then the heap runs until at rest: kinetic energy of the
 //    particles over the base below `rest.ke_fraction` (default 1e-4) of their potential energy above
 //    the base, or `rest.max_time` (default lift time + 3 s).
-// Measurement: particle tops binned by radius (bin = d) and azimuth (8 sectors), a line fitted per
-// sector over 25 %-75 % of the heap radius (heap radius: where the mean surface drops to one diameter
-// above the base). Reports repose_angle_deg (mean), repose_angle_std_deg (over sectors), heap_height,
+// Measurement: the particle tops seen from above (surface_fit.hpp), a line fitted per azimuth sector (8)
+// through those in 25 %-75 % of the heap radius (heap radius: where the mean surface drops to one
+// diameter above the base; profile bins of d). Reports repose_angle_deg (mean), repose_angle_std_deg (over sectors), heap_height,
 // heap_radius, and the bed's bulk density and porosity before the lift.
 #include <string>
 #include <vector>

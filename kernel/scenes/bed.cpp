@@ -40,6 +40,11 @@ namespace {
 
 json vec_json(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 
+// A bed filled to a height is struck off or topped up until its settled surface is within this many
+// mean particle diameters of it, in at most kMaxFillPasses passes (one usually suffices).
+constexpr double kFillTolerance = 0.5;
+constexpr int kMaxFillPasses = 3;
+
 std::string hex16(std::uint64_t h) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
@@ -66,12 +71,17 @@ void energies(const System& s, int first_mobile, int first_clump, double floor_z
 
 // Runs until the kinetic energy falls below ke_fraction of the potential (checked every check_every
 // once the simulated time passes `wait`) or the settle time is used up. True when settled.
-bool settle(Simulation& sim, const BedSpec& spec, int first_mobile, int first_clump, double wait) {
+bool settle(Simulation& sim, const BedSpec& spec, int first_mobile, int first_clump, double wait, double& peak_overlap) {
   const double dt = sim.system().settings.time_step;
   const std::int64_t check = std::max<std::int64_t>(1, std::llround(spec.settle.check_every / dt));
   const std::int64_t max_steps = sim.system().step + std::llround(std::ceil(spec.settle.max_time / dt));
   while (sim.system().step < max_steps) {
-    sim.run(std::min(check, max_steps - sim.system().step));
+    const std::int64_t end = std::min(sim.system().step + check, max_steps);
+    while (sim.system().step < end) {
+      const bool ok = sim.step();
+      peak_overlap = std::max(peak_overlap, sim.system().max_overlap_fraction_seen);
+      if (!ok) break;
+    }
     if (!sim.status().stable) return false;
     if (sim.system().time < wait) continue;
     double ke = 0.0, pe = 0.0;
@@ -81,11 +91,45 @@ bool settle(Simulation& sim, const BedSpec& spec, int first_mobile, int first_cl
   return false;
 }
 
+// Free-fall time from the top of the inserted bodies to the floor [s]: settling is not checked
+// before it (a column still in the air has little kinetic energy at the start).
+double fall_time(const System& base, const BedSpec& spec, const std::vector<BodyTemplate>& templates,
+                 const std::vector<BedBody>& bodies) {
+  double top = spec.region.floor_z();
+  for (const BedBody& b : bodies) top = std::max(top, body_top(b, templates));
+  const double g = std::max(1e-12, -base.settings.gravity.z());
+  return std::sqrt(2.0 * (top - spec.region.floor_z()) / g);
+}
+
+// The bodies whose centres lie at or below the cut height that leaves the bed's surface (BedMetrics)
+// closest to the fill height; the surface rises with the cut, so the cut is bisected.
+std::vector<BedBody> struck_off(const System& base, const BedSpec& spec, const std::vector<BodyTemplate>& templates,
+                                int first_mobile, const std::vector<BedBody>& bodies) {
+  const auto below = [&](double cut) {
+    std::vector<BedBody> kept;
+    for (const BedBody& b : bodies)
+      if (b.position.z() <= cut) kept.push_back(b);
+    return kept;
+  };
+  const auto surface = [&](const std::vector<BedBody>& kept) {
+    return measure_bed(with_bodies(base, spec, templates, kept), first_mobile, spec.region).surface_height -
+           spec.region.floor_z();
+  };
+  double lo = spec.region.floor_z(), hi = lo;
+  for (const BedBody& b : bodies) hi = std::max(hi, b.position.z());
+  for (int k = 0; k < 40; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (surface(below(mid)) > spec.particles.fill_height ? hi : lo) = mid;
+  }
+  const std::vector<BedBody> under = below(lo), over = below(hi);
+  return spec.particles.fill_height - surface(under) <= surface(over) - spec.particles.fill_height ? under : over;
+}
+
 }  // namespace
 
 std::string bed_key(const System& base, const BedSpec& spec) {
   json f;
-  f["format"] = 3;
+  f["format"] = 4;
   const MaterialTable& m = base.materials;
   for (int a = 0; a < m.size(); ++a) {
     const Material& mat = m.material(a);
@@ -225,21 +269,48 @@ Bed prepare_bed(const System& base, const BedSpec& spec) {
     bed.settled = true;
   } else {
     bodies = insert_bodies(spec, templates, base.walls);
-    double top = spec.region.floor_z();
-    for (const BedBody& b : bodies) top = std::max(top, body_top(b, templates));
-    const double g = std::max(1e-12, -base.settings.gravity.z());
-    const double t_fall = std::sqrt(2.0 * (top - spec.region.floor_z()) / g);
     auto sim = std::make_unique<Simulation>(with_bodies(base, spec, templates, bodies));
-    bed.settled = settle(*sim, spec, bed.first_mobile, first_clump, t_fall);
+    bed.settled = settle(*sim, spec, bed.first_mobile, first_clump, fall_time(base, spec, templates, bodies),
+                         bed.peak_overlap_fraction);
     bed.status = sim->status();
     bed.settle_time = sim->system().time;
     bed.settle_steps = sim->system().step;
+    // Bring a bed filled to a height to that height: the first pour is sized at an assumed packing
+    // fraction, but how densely a bed settles depends on its friction and shapes. A bed that stands
+    // too high is struck off level (the bodies whose centres are above the cut that leaves its surface
+    // at the fill height are removed); one too low is topped up with what its measured solid fraction
+    // says is missing, poured on top. Either way it settles again.
+    for (int pass = 1; pass <= kMaxFillPasses && bed.status.stable && spec.particles.count == 0; ++pass) {
+      read_back_bodies(sim->system(), bed.first_mobile, first_clump, templates, bodies);
+      const BedMetrics m = measure_bed(with_bodies(base, spec, templates, bodies), bed.first_mobile, spec.region);
+      const double off = m.surface_height - spec.region.floor_z() - spec.particles.fill_height;
+      if (std::abs(off) <= kFillTolerance * spec.particles.mean_diameter()) break;
+      double wait = 0.0;  // the struck-off bed is at rest already; a top-up must land first
+      if (off > 0.0) {
+        bodies = struck_off(base, spec, templates, bed.first_mobile, bodies);
+        ++bed.strike_offs;
+      } else {
+        BedSpec more = spec;
+        more.particles.count = std::max(1, int(std::lround((1.0 - m.porosity) * spec.region.footprint_area() * -off /
+                                                           mean_body_volume(spec.particles, templates))));
+        more.seed = spec.seed + 0x9E3779B97F4A7C15ull * std::uint64_t(pass);  // a stream of its own per pass
+        for (const BedBody& b : bodies) more.region.lo.z() = std::max(more.region.lo.z(), body_top(b, templates));
+        for (const BedBody& b : insert_bodies(more, templates, base.walls)) bodies.push_back(b);
+        wait = fall_time(base, spec, templates, bodies);
+        ++bed.top_ups;
+      }
+      sim = std::make_unique<Simulation>(with_bodies(base, spec, templates, bodies));
+      bed.settled = settle(*sim, spec, bed.first_mobile, first_clump, wait, bed.peak_overlap_fraction);
+      bed.status = sim->status();
+      bed.settle_time += sim->system().time;
+      bed.settle_steps += sim->system().step;
+    }
     if (bed.status.stable && spec.compaction.bulk_density > 0.0) {
       System released = compact_bed(sim->system(), spec, bed.first_mobile, bed.compaction, bed.status);
       bed.settle_steps += bed.compaction.steps;
       if (bed.status.stable) {
         sim = std::make_unique<Simulation>(std::move(released));
-        bed.settled = settle(*sim, spec, bed.first_mobile, first_clump, 0.0);
+        bed.settled = settle(*sim, spec, bed.first_mobile, first_clump, 0.0, bed.peak_overlap_fraction);
         bed.status = sim->status();
         bed.settle_time += sim->system().time;
         bed.settle_steps += sim->system().step;

@@ -8,12 +8,25 @@
 // proportional to mass fraction / mean body volume, so the bed's mass splits as stated.
 // Shapes: spheres, or clump templates (kernel/particles/clump.hpp: single, triangle3, chain4) with number
 // fractions; a clump's radius is its member radius, its orientation uniformly random.
-// Insertion: a cubic lattice of cells with side 2 R_max (1 + gap), R_max the largest body's bounding
-// radius, filling the region from the bottom up; each cell gets one body with its centre jittered inside
-// the cell, so no two bodies overlap whatever the draw. A body at most half the cell's size shares a
-// cell split k x k x k with bodies of its size, so wide size mixes pour densely. Slots outside a
-// cylindrical clip or overlapping a wall already in the region (a tool) are skipped. All draws come
-// from one mt19937_64 seeded with `seed`, so a seed fixes the bed.
+// Insertion of sphere beds: a cubic lattice of cells with side 2 R_max (1 + gap), R_max the largest
+// radius, filling the region from the bottom up; each cell gets one sphere with its centre jittered
+// inside the cell, so no two overlap whatever the draw. A sphere at most half the cell's size shares a
+// cell split k x k x k with spheres of its size, so wide size mixes pour densely. Slots outside a
+// cylindrical clip or overlapping a wall already in the region (a tool) are skipped.
+// Insertion of clump beds: random sequential insertion, member sphere by member sphere. A lattice
+// sized by a chain's bounding sphere holds it at a solid fraction of a few percent, so the column stood
+// 17 times the bed's height and its top landed at 9 m/s, overlapping by 30 % of a radius; each body is
+// instead tried at random positions in a horizontal band two bounding diameters high, kept where none
+// of its members comes within 5 % of another's, and the band moves up half its height after 40 failed
+// tries. The column is then a few times denser and a third as tall, and the landing speeds drop with it.
+// All draws come from one mt19937_64 seeded with `seed`, so a seed fixes the bed.
+// Fill height: with `fill_height` (not `count`) the first pour holds the bodies a solid fraction of 0.6
+// would need. How densely a bed settles depends on friction and shape (0.44-0.51 for spheres at
+// friction 0.3-0.9, so that pour stood 18-36 % too high), so the settled bed is then struck off level
+// (bodies whose centres are above the cut that leaves the surface at the fill height are removed) or,
+// when it stands too low (dense mixes), topped up with what its measured solid fraction says is
+// missing, poured on top; it settles again, and this repeats (at most three times) until the surface
+// (BedMetrics) is within half a mean diameter of the fill height.
 // Settling: run until the kinetic energy is below `ke_fraction` of the bed's potential energy above the
 // floor (sum m g (z - floor_z)), checked every `check_every` seconds after the free-fall time of the
 // inserted column, or until `max_time`. A bed that hits max_time is kept but reported as not settled.
@@ -54,7 +67,7 @@ struct BedParticles {
   std::vector<SizeFraction> sizes;   // empty: one fraction [r_lo, r_hi]
   std::vector<ShapeFraction> shapes; // empty: spheres
   int count = 0;                  // bodies to insert; 0: from fill_height
-  double fill_height = 0.0;       // [m] settled height aimed at, assuming a packing fraction of 0.6
+  double fill_height = 0.0;       // [m] settled surface height above the floor (see "Fill height" in bed.hpp)
   // Mean (member) sphere diameter by number over the size fractions [m]: the length scale scenes size
   // their containers and sampling intervals by.
   double mean_diameter() const;
@@ -129,6 +142,11 @@ struct Bed {
   std::string key;             // 16 hex digits
   double settle_time = 0.0;    // [s] simulated (0 on a cache hit)
   std::int64_t settle_steps = 0;
+  // Largest overlap / smaller radius of any contact in any step of the pour and settling (0 on a cache
+  // hit): the margin left to the watchdog's max_overlap_fraction.
+  double peak_overlap_fraction = 0.0;
+  int top_ups = 0;             // passes that added bodies on top to reach the fill height
+  int strike_offs = 0;         // passes that removed the bodies above it
   double wall_seconds = 0.0;   // preparation wall time
   RunStatus status;            // unstable settling is reported here, with the bed left empty
   CompactionResult compaction;

@@ -13,6 +13,9 @@ namespace demcal {
 
 namespace {
 
+// Random packing of settled frictional spheres: sizes the count for a fill height.
+constexpr double kAssumedPacking = 0.6;
+
 // Mean of r^3 for r uniform in [lo, hi].
 double mean_r3(double lo, double hi) {
   return hi > lo ? (std::pow(hi, 4) - std::pow(lo, 4)) / (4.0 * (hi - lo)) : lo * lo * lo;
@@ -116,15 +119,73 @@ bool touches_a_wall(const std::vector<WallState>& walls, const Vec3& c, double e
 
 }  // namespace
 
-std::vector<BedBody> insert_bodies(const BedSpec& spec, const std::vector<BodyTemplate>& templates,
-                                   const std::vector<WallState>& obstacles) {
+namespace {
+
+// Bodies to insert: `count`, or enough for the fill height at the packing fraction assumed for sizing.
+int bodies_to_insert(const BedSpec& spec, const std::vector<BodyTemplate>& templates) {
+  const BedParticles& p = spec.particles;
+  if (p.count > 0) return p.count;
+  return std::max(1, int(std::lround(kAssumedPacking * spec.region.footprint_area() * p.fill_height /
+                                     mean_body_volume(p, templates))));
+}
+
+// Draws one body's size, shape and orientation. Draw order: [fraction], radius, [shape], [orientation];
+// the optional draws are made only for mixes and clumps, so a plain sphere bed is the same for a given
+// seed as ever.
+class BodyDraw {
+ public:
+  BodyDraw(const BedParticles& p, const std::vector<BodyTemplate>& templates)
+      : templates_(templates), sizes_(p.size_list()), ps_(size_probabilities(p)), pt_(shape_probabilities(p)) {}
+
+  template <class Rng>
+  BedBody next(Rng& rng) {
+    const SizeFraction& f = sizes_[sizes_.size() > 1 ? pick(ps_, unit_(rng)) : 0];
+    BedBody b;
+    b.radius = f.r_lo + (f.r_hi - f.r_lo) * unit_(rng);
+    const int shape = templates_.size() > 1 ? pick(pt_, unit_(rng)) : 0;
+    if (!templates_[shape].sphere) {
+      b.shape = shape;
+      // Uniform random rotation (Shoemake 1992).
+      const double u1 = unit_(rng), u2 = 2.0 * M_PI * unit_(rng), u3 = 2.0 * M_PI * unit_(rng);
+      b.orientation = Eigen::Quaterniond(std::sqrt(u1) * std::cos(u3), std::sqrt(1.0 - u1) * std::sin(u2),
+                                         std::sqrt(1.0 - u1) * std::cos(u2), std::sqrt(u1) * std::sin(u3));
+    }
+    return b;
+  }
+  double extent(const BedBody& b) const {
+    return (b.shape < 0 ? 1.0 : templates_[b.shape].unit_bounding_radius) * b.radius;
+  }
+
+ private:
+  const std::vector<BodyTemplate>& templates_;
+  std::vector<SizeFraction> sizes_;
+  std::vector<double> ps_, pt_;
+  std::uniform_real_distribution<double> unit_{0.0, 1.0};
+};
+
+// Member spheres of a body at its position, in world coordinates.
+void members_of(const BedBody& b, const std::vector<BodyTemplate>& templates, std::vector<Vec3>& centres,
+                std::vector<double>& radii) {
+  centres.clear();
+  radii.clear();
+  if (b.shape < 0) {
+    centres.push_back(b.position);
+    radii.push_back(b.radius);
+    return;
+  }
+  const BodyTemplate& t = templates[b.shape];
+  const Mat3 rot = b.orientation.toRotationMatrix();
+  for (size_t m = 0; m < t.unit.centres.size(); ++m) {
+    centres.push_back(b.position + rot * ((t.unit.centres[m] - t.unit_mass.centroid) * b.radius));
+    radii.push_back(t.unit.radii[m] * b.radius);
+  }
+}
+
+// Jittered lattice (sphere beds): see bed.hpp.
+std::vector<BedBody> insert_on_lattice(const BedSpec& spec, const std::vector<BodyTemplate>& templates,
+                                       const std::vector<WallState>& obstacles, int n) {
   const BedParticles& p = spec.particles;
   const BedRegion& g = spec.region;
-  int n = p.count;
-  if (n <= 0) {
-    constexpr double packing = 0.6;  // random packing of settled frictional spheres, for sizing only
-    n = std::max(1, int(std::lround(packing * g.footprint_area() * p.fill_height / mean_body_volume(p, templates))));
-  }
   double bounding = 0.0;
   for (const BodyTemplate& t : templates) bounding = std::max(bounding, t.unit_bounding_radius);
   bounding *= p.r_hi;
@@ -133,10 +194,9 @@ std::vector<BedBody> insert_bodies(const BedSpec& spec, const std::vector<BodyTe
   if (nx < 1 || ny < 1) throw InputError("bed region is narrower than one particle cell (" + std::to_string(cell) + " m)");
   const double x0 = g.lo.x() + 0.5 * (g.hi.x() - g.lo.x() - nx * cell);
   const double y0 = g.lo.y() + 0.5 * (g.hi.y() - g.lo.y() - ny * cell);
-  const std::vector<double> ps = size_probabilities(p), pt = shape_probabilities(p);
-  const std::vector<SizeFraction> sizes = p.size_list();
   std::mt19937_64 rng(spec.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  BodyDraw draw(p, templates);
   // Cells are used in lattice order. A body at most half the cell's size does not take a cell of its
   // own: it goes into the next free sub-cell of a cell split k x k x k for bodies of its size, so a
   // 1:5 mix is poured as densely as either size alone (and so from a low height) while small and
@@ -147,25 +207,12 @@ std::vector<BedBody> insert_bodies(const BedSpec& spec, const std::vector<BodyTe
   const auto cell_corner = [&](int c) {
     return Vec3(x0 + (c % nx) * cell, y0 + ((c / nx) % ny) * cell, g.lo.z() + (c / (nx * ny)) * cell);
   };
-  // Draw order per body: [fraction], radius, [shape], [orientation], centre jitter. The optional draws
-  // are made only for mixes and clumps, so a plain sphere bed is the same for a given seed as ever.
   std::vector<BedBody> out;
   std::int64_t misses = 0;
   const std::int64_t max_misses = 3LL * nx * ny * kMaxSplit * kMaxSplit * kMaxSplit + 1000;
   while (int(out.size()) < n) {
-    const SizeFraction& f = sizes[sizes.size() > 1 ? pick(ps, unit(rng)) : 0];
-    BedBody b;
-    b.radius = f.r_lo + (f.r_hi - f.r_lo) * unit(rng);
-    const int shape = templates.size() > 1 ? pick(pt, unit(rng)) : 0;
-    const BodyTemplate& t = templates[shape];
-    if (!t.sphere) {
-      b.shape = shape;
-      // Uniform random rotation (Shoemake 1992).
-      const double u1 = unit(rng), u2 = 2.0 * M_PI * unit(rng), u3 = 2.0 * M_PI * unit(rng);
-      b.orientation = Eigen::Quaterniond(std::sqrt(u1) * std::cos(u3), std::sqrt(1.0 - u1) * std::sin(u2),
-                                         std::sqrt(1.0 - u1) * std::cos(u2), std::sqrt(u1) * std::sin(u3));
-    }
-    const double extent = t.unit_bounding_radius * b.radius;
+    BedBody b = draw.next(rng);
+    const double extent = draw.extent(b);
     const int k = std::clamp(int(cell / (2.0 * 1.05 * extent)), 1, kMaxSplit);
     Vec3 slot_centre;
     double slot = cell;
@@ -192,6 +239,109 @@ std::vector<BedBody> insert_bodies(const BedSpec& spec, const std::vector<BodyTe
     out.push_back(b);
   }
   return out;
+}
+
+// Random sequential insertion (clump beds): see bed.hpp. Member spheres are kept in a hash grid of
+// cells one largest member diameter (plus gap) wide, so a trial looks at 27 cells.
+class MemberGrid {
+ public:
+  explicit MemberGrid(double cell) : cell_(cell) {}
+  bool clear(const std::vector<Vec3>& centres, const std::vector<double>& radii, double gap) const {
+    for (size_t m = 0; m < centres.size(); ++m) {
+      const Vec3& c = centres[m];
+      const int ix = index(c.x()), iy = index(c.y()), iz = index(c.z());
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const auto it = cells_.find(key(ix + dx, iy + dy, iz + dz));
+            if (it == cells_.end()) continue;
+            for (int k : it->second) {
+              const double reach = gap * (radii[m] + radius_[k]);
+              if ((centre_[k] - c).squaredNorm() < reach * reach) return false;
+            }
+          }
+    }
+    return true;
+  }
+  void add(const std::vector<Vec3>& centres, const std::vector<double>& radii) {
+    for (size_t m = 0; m < centres.size(); ++m) {
+      cells_[key(index(centres[m].x()), index(centres[m].y()), index(centres[m].z()))].push_back(int(centre_.size()));
+      centre_.push_back(centres[m]);
+      radius_.push_back(radii[m]);
+    }
+  }
+
+ private:
+  int index(double x) const { return int(std::floor(x / cell_)); }
+  static std::int64_t key(int x, int y, int z) {
+    return (std::int64_t(x & 0x1FFFFF) << 42) | (std::int64_t(y & 0x1FFFFF) << 21) | std::int64_t(z & 0x1FFFFF);
+  }
+  double cell_;
+  std::unordered_map<std::int64_t, std::vector<int>> cells_;
+  std::vector<Vec3> centre_;
+  std::vector<double> radius_;
+};
+
+std::vector<BedBody> insert_sequentially(const BedSpec& spec, const std::vector<BodyTemplate>& templates,
+                                         const std::vector<WallState>& obstacles, int n) {
+  const BedParticles& p = spec.particles;
+  const BedRegion& g = spec.region;
+  constexpr double kGap = 1.05;          // members at least 5 % of their radius sum apart
+  constexpr int kTriesPerBand = 40;      // failed trials before the band moves up
+  double max_extent = 0.0;
+  for (const BodyTemplate& t : templates) max_extent = std::max(max_extent, t.unit_bounding_radius * p.r_hi);
+  const double band = 2.0 * kGap * max_extent;
+  if (g.hi.x() - g.lo.x() < band || g.hi.y() - g.lo.y() < band)
+    throw InputError("bed region is narrower than one particle cell (" + std::to_string(band) + " m)");
+  std::mt19937_64 rng(spec.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  BodyDraw draw(p, templates);
+  MemberGrid grid(2.0 * kGap * p.r_hi);
+  std::vector<Vec3> centres;
+  std::vector<double> radii;
+  // A member is inside the region when its sphere is within the box's sides (and the clip) and above
+  // the floor.
+  const auto inside = [&](const Vec3& c, double r) {
+    if (c.x() - r < g.lo.x() || c.x() + r > g.hi.x() || c.y() - r < g.lo.y() || c.y() + r > g.hi.y() ||
+        c.z() - r < g.lo.z())
+      return false;
+    return !(g.clip_radius > 0.0 &&
+             std::hypot(c.x() - g.clip_axis.x(), c.y() - g.clip_axis.y()) > g.clip_radius - 1.02 * r);
+  };
+  std::vector<BedBody> out;
+  double band_lo = g.lo.z();
+  int empty_bands = 0;
+  while (int(out.size()) < n) {
+    BedBody b = draw.next(rng);
+    const double extent = draw.extent(b);
+    for (int tries = 0;; ++tries) {
+      if (tries == kTriesPerBand) {
+        band_lo += 0.5 * band;
+        tries = 0;
+        if (++empty_bands > 1000) throw InputError("bed region holds no particle cell clear of the walls");
+      }
+      b.position = Vec3(g.lo.x() + (g.hi.x() - g.lo.x()) * unit(rng), g.lo.y() + (g.hi.y() - g.lo.y()) * unit(rng),
+                        band_lo + band * unit(rng));
+      members_of(b, templates, centres, radii);
+      bool ok = true;
+      for (size_t m = 0; m < centres.size() && ok; ++m) ok = inside(centres[m], radii[m]);
+      if (!ok || !grid.clear(centres, radii, kGap) || touches_a_wall(obstacles, b.position, extent)) continue;
+      grid.add(centres, radii);
+      empty_bands = 0;
+      break;
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<BedBody> insert_bodies(const BedSpec& spec, const std::vector<BodyTemplate>& templates,
+                                   const std::vector<WallState>& obstacles) {
+  const int n = bodies_to_insert(spec, templates);
+  if (spec.particles.has_clumps()) return insert_sequentially(spec, templates, obstacles, n);
+  return insert_on_lattice(spec, templates, obstacles, n);
 }
 
 double body_top(const BedBody& b, const std::vector<BodyTemplate>& templates) {

@@ -126,6 +126,9 @@ json bed_json(const Bed& bed) {
             {"settled", bed.settled},
             {"settle_time", bed.settle_time},
             {"settle_steps", bed.settle_steps},
+            {"peak_overlap_fraction", bed.peak_overlap_fraction},
+            {"top_ups", bed.top_ups},
+            {"strike_offs", bed.strike_offs},
             {"wall_seconds", bed.wall_seconds},
             {"key", bed.key}};
   j["bodies"] = bed.metrics.bodies;

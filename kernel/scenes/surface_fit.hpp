@@ -1,10 +1,12 @@
 #pragma once
-// The angle of a heap from its free surface. Surface points (a particle's centre plus its radius in z,
-// or any sampled surface) are binned by radius and azimuth about the heap axis; the highest point of each
-// bin is the surface there. Per azimuth sector, a straight line h(r) is fitted by least squares to the
-// bins whose radius lies in a band of the heap radius (default 25 %-75 %), which leaves out the rounded
-// apex and the toe where the heap runs out into single particles. The angle of a sector is atan(-slope);
-// the result is the mean and the spread of the sector angles. Pure function: no simulation state.
+// The angle of a heap from its free surface. Of the surface points given (a particle's centre plus its
+// radius in z, or any sampled surface), those no other point stands above by more than half a bin width
+// within half a bin width horizontally are the free surface (seen from above). Per azimuth sector, a straight line h(r) is
+// fitted by least squares to those surface points themselves whose radius lies in a band of the heap
+// radius (default 25 %-75 %), which leaves out the rounded apex and the toe where the heap runs out into
+// single particles: a sector's line rests on every surface particle of its flank (about 30 on a heap of
+// 1500 spheres), not on one highest point per radial bin. The angle of a sector is atan(-slope); the
+// result is the mean and the spread of the sector angles. Pure function: no simulation state.
 #include <vector>
 
 #include "kernel/common/vec.hpp"
@@ -14,13 +16,16 @@ namespace demcal {
 struct SurfaceFitOptions {
   Vec3 axis_point = Vec3::Zero();  // a point of the vertical heap axis [m] (its z is ignored)
   double base_z = 0.0;             // height of the surface the heap stands on [m]
-  double bin_width = 0.0;          // radial bin width [m], e.g. one particle diameter; > 0
+  // Radial bin of the height profile that finds the heap radius, and twice the horizontal reach and the
+  // height margin of "stands above" [m]: one particle diameter. > 0.
+  double bin_width = 0.0;
   int sectors = 8;                 // azimuth sectors, each fitted separately
   double band_lo = 0.25, band_hi = 0.75;  // fitted radial band, as fractions of the heap radius
-  // The heap radius is the outermost radial bin whose azimuth-mean surface height is above
-  // base_z + toe_height (e.g. one particle diameter: a lone particle on the base is not heap).
+  // The heap radius is where the azimuth-mean height profile (the highest surface point per radial bin
+  // and sector, empty bins as bare base) drops to base_z + toe_height (e.g. one particle diameter: a
+  // lone particle on the base is not heap), interpolated between the bins either side.
   double toe_height = 0.0;  // [m]
-  int min_bins_per_sector = 3;  // sectors with fewer bins in the band are skipped
+  int min_points_per_sector = 3;  // sectors with fewer surface points in the band are skipped
 };
 
 struct SurfaceFit {
@@ -30,6 +35,7 @@ struct SurfaceFit {
   std::vector<double> sector_angles_deg;  // per fitted sector
   double heap_height = 0.0;   // highest surface point above base_z [m]
   double heap_radius = 0.0;   // [m], see SurfaceFitOptions::toe_height
+  int surface_points = 0;     // points seen from above
   int sectors_fitted = 0;
 };
 

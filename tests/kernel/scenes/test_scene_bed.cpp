@@ -1,10 +1,14 @@
 // Bed preparation: deterministic by seed, cached on disk and reused bit for bit, and any parameter
 // that shapes the bed changes the cache key; size fractions split the mass as stated; clump beds settle
-// and cache like sphere beds; a compaction lid raises the bulk density; bad particle specs are named.
+// and cache like sphere beds; a compaction lid raises the bulk density; bad particle specs are named; a
+// bed filled to a height settles to that height whatever its friction; clumps are inserted without
+// overlap into a dense column and seed 000's clumps pour at the seed's own size under the default
+// overlap limit.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 #include "kernel/json/json_reader.hpp"
 
@@ -225,6 +229,95 @@ TEST(Bed, CompactionLidRaisesTheBulkDensity) {
   ASSERT_TRUE(capped.status.stable) << capped.status.reason;
   EXPECT_FALSE(capped.compaction.target_reached);
   EXPECT_GE(capped.compaction.lid_pressure, 2e3);
+}
+
+// A bed filled to a height stands at that height once settled, however loosely its friction lets it
+// pack: the first pour alone (sized at a solid fraction of 0.6) stood 18-36 % too high. One test per
+// friction, so each stays a few seconds.
+void expect_fill_height_reached(double friction) {
+  const System base = box_base(friction);
+  BedSpec b = spec("");
+  b.particles.count = 0;
+  b.particles.fill_height = 0.05;
+  const Bed bed = prepare_bed(base, b);
+  ASSERT_TRUE(bed.status.stable) << bed.status.reason;
+  EXPECT_TRUE(bed.settled);
+  // The preparation stops once within half a mean diameter (8 mm spheres), and only then.
+  const double d = b.particles.mean_diameter();
+  EXPECT_NEAR(bed.metrics.surface_height, 0.05, 0.5 * d) << "friction " << friction;
+  EXPECT_GE(bed.strike_offs + bed.top_ups, 1) << "the first pour alone should miss the height";
+}
+
+TEST(Bed, FillHeightIsReachedAtLowFriction) { expect_fill_height_reached(0.3); }
+TEST(Bed, FillHeightIsReachedAtHighFriction) { expect_fill_height_reached(0.9); }
+
+TEST(Bed, ClumpsAreInsertedWithoutOverlapIntoADenseColumn) {
+  BedSpec b = spec("");
+  b.particles.r_lo = b.particles.r_hi = 0.003;
+  b.particles.shapes = {{"chain4", 1.0}, {"triangle3", 1.0}, {"sphere", 1.0}};
+  b.particles.count = 400;
+  const auto templates = body_templates(b.particles);
+  const std::vector<BedBody> bodies = insert_bodies(b, templates);
+  ASSERT_EQ(bodies.size(), 400u);
+  System s = with_bodies(box_base(0.5), b, templates, bodies);
+  const ParticleStore& P = s.particles;
+  double top = 0.0, volume = 0.0;
+  for (int i = 0; i < P.size(); ++i) {
+    // Inside the box, members of different bodies at least 5 % of their radius sum apart.
+    EXPECT_GE(P.position(0, i) - P.radius[i], -1e-12);
+    EXPECT_LE(P.position(0, i) + P.radius[i], 0.06 + 1e-12);
+    EXPECT_GE(P.position(2, i) - P.radius[i], -1e-12);
+    top = std::max(top, P.position(2, i) + P.radius[i]);
+    for (int j = i + 1; j < P.size(); ++j) {
+      if (P.body[i] >= 0 && P.body[i] == P.body[j]) continue;
+      EXPECT_GE((P.position.col(i) - P.position.col(j)).norm(), 1.05 * (P.radius[i] + P.radius[j]) - 1e-12);
+    }
+  }
+  for (const BedBody& body : bodies)
+    volume += (body.shape < 0 ? 4.0 / 3.0 * M_PI : templates[body.shape].unit_volume) * std::pow(body.radius, 3);
+  // A lattice of cells sized by the chain's bounding sphere held this mix at 4 % solid: the column was
+  // 17 times the settled bed. Random sequential insertion reaches several times that.
+  EXPECT_GT(volume / (0.06 * 0.06 * top), 0.12);
+}
+
+// Seed 000's soil at the seed's own size (1 mm spheres, E = 30 MPa, 2600 kg/m^3, friction 0.5,
+// rolling resistance 0.9, k_t/k_n 0.8) in its three shapes, one third each, poured into a small box
+// under the default watchdog (overlap limit 0.25 of the smaller radius).
+TEST(Bed, SeedClumpsPourAtTheirOwnSizeUnderTheDefaultOverlapLimit) {
+  const Material soil{"soil", 2600.0, 30e6, 0.3};
+  Interaction in;
+  in.set(contact::param::restitution, 0.3);
+  in.set(contact::param::friction, 0.5);
+  in.set(contact::param::rolling_friction, 0.9);
+  in.set(contact::param::tangential_stiffness_ratio, 0.8);
+  System base = testing::one_material_system(soil, in, contact::combination<contact::normal::Hertz, contact::tangential::Mindlin, contact::adhesion::None,
+                                                                                contact::rolling::ConstantTorque>(), Vec3(0, 0, -9.81));
+  const double w = 0.01;  // [m], 10 diameters
+  base.walls.push_back(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ(), 0));
+  base.walls.push_back(plane_wall("x_low", Vec3::Zero(), Vec3::UnitX(), 0));
+  base.walls.push_back(plane_wall("x_high", Vec3(w, 0, 0), -Vec3::UnitX(), 0));
+  base.walls.push_back(plane_wall("y_low", Vec3::Zero(), Vec3::UnitY(), 0));
+  base.walls.push_back(plane_wall("y_high", Vec3(0, w, 0), -Vec3::UnitY(), 0));
+  base.particles.add_sphere(Vec3(0.5 * w, 0.5 * w, 0.05), Vec3::Zero(), Vec3::Zero(), 0.0005, 2600.0, 0, false);
+  testing::set_step(base, 0.2);
+  base.particles = ParticleStore{};
+  ASSERT_EQ(base.settings.watchdog.max_overlap_fraction, 0.25);
+  BedSpec b;
+  b.particles.r_lo = b.particles.r_hi = 0.0005;
+  b.particles.shapes = {{"sphere", 1.0}, {"triangle3", 1.0}, {"chain4", 1.0}};
+  b.particles.fill_height = 0.004;
+  b.region.lo = Vec3::Zero();
+  b.region.hi = Vec3(w, w, 0.1);
+  b.seed = 1;
+  b.cache_dir = "";
+  const Bed bed = prepare_bed(base, b);
+  ASSERT_TRUE(bed.status.stable) << bed.status.reason;
+  EXPECT_TRUE(bed.settled);
+  EXPECT_GT(bed.system.clumps.size(), 20);
+  EXPECT_LT(bed.peak_overlap_fraction, 0.25);
+  EXPECT_NEAR(bed.metrics.surface_height, 0.004, 0.5 * b.particles.mean_diameter());
+  std::cout << "seed 000 clumps at 1 mm: " << bed.metrics.bodies << " bodies, peak overlap "
+            << bed.peak_overlap_fraction << " of the smaller radius, " << bed.settle_steps << " steps\n";
 }
 
 std::string bed_spec_errors(const std::string& text) {
