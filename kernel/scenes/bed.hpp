@@ -15,10 +15,11 @@
 // cylindrical clip or overlapping a wall already in the region (a tool) are skipped.
 // Insertion of clump beds: random sequential insertion, member sphere by member sphere. A lattice
 // sized by a chain's bounding sphere holds it at a solid fraction of a few percent, so the column stood
-// 17 times the bed's height and its top landed at 9 m/s, overlapping by 30 % of a radius; each body is
+// 17 times the bed's height (5.3 m over a 0.31 m bed) and landed overlapping by 30 % of a radius; each body is
 // instead tried at random positions in a horizontal band two bounding diameters high, kept where none
 // of its members comes within 5 % of another's, and the band moves up half its height after 40 failed
-// tries. The column is then a few times denser and a third as tall, and the landing speeds drop with it.
+// tries. The column is then at least three times denser (over 12 % solid for that mix), so it stands
+// lower and lands slower: the peak overlap of that pour fell from 0.30 to 0.16 of the radius.
 // All draws come from one mt19937_64 seeded with `seed`, so a seed fixes the bed.
 // Fill height: with `fill_height` (not `count`) the first pour holds the bodies a solid fraction of 0.6
 // would need. How densely a bed settles depends on friction and shape (0.44-0.51 for spheres at
