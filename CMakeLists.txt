@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(demcal LANGUAGES CXX)
+project(demcal VERSION 0.1.0 LANGUAGES CXX)
 
 # Release by default: the kernel is useless at -O0 speed.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -1,4 +1,4 @@
-// Queries on a campaign's store: rank, show and export. They open the store read-only, so they
+// Queries on a campaign's store: rank, show, builds and export. They open the store read-only, so they
 // can run while a campaign is writing it (WAL).
 #include <algorithm>
 #include <iomanip>
@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "calibration/campaign/build_check.hpp"
 #include "db/store.hpp"
 #include "kernel/common/input_error.hpp"
 
@@ -137,10 +138,18 @@ int show(const Args& args) {
     std::cout << "trial " << t.trial.id << " rep " << t.trial.replicate << ": " << db::to_string(t.trial.status);
     if (t.trial.wall_seconds) std::cout << ' ' << num(*t.trial.wall_seconds, 3) << " s";
     std::cout << "  seed " << t.trial.seed << "  attempts " << t.trial.attempts;
+    if (!t.trial.build.results_key.empty())
+      std::cout << "  build " << t.trial.build.version << ' ' << t.trial.build.commit << " key " << t.trial.build.results_key;
     if (!t.trial.reason.empty()) std::cout << "  reason: " << t.trial.reason;
     std::cout << '\n';
     for (const auto& m : t.measurements) std::cout << "  " << m.name << " = " << opt_num(m.value, 9) << '\n';
   }
+  return 0;
+}
+
+int builds(const Args& args) {
+  if (args.size() != 1) throw InputError("usage: demcal builds DB");
+  for (const std::string& line : calibration::describe_builds(open_store(args[0]).builds())) std::cout << line << '\n';
   return 0;
 }
 

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include "app/build_info.hpp"
 #include "app/commands.hpp"
 #include "calibration/campaign/campaign.hpp"
 #include "calibration/study/study.hpp"
@@ -43,17 +44,20 @@ int positive_flag(const Args& args, std::size_t& k, const std::string& flag) {
 int run(const Args& args) {
   std::string file, db_path;
   int jobs = 0;
+  bool allow_version_change = false;
   for (std::size_t k = 0; k < args.size(); ++k) {
     if (args[k] == "--db" && k + 1 < args.size())
       db_path = args[++k];
     else if (args[k] == "--jobs")
       jobs = positive_flag(args, k, "--jobs");
+    else if (args[k] == "--allow-version-change")
+      allow_version_change = true;
     else if (file.empty() && !args[k].starts_with("--"))
       file = args[k];
     else
-      throw InputError("usage: demcal run STUDY.json [--db FILE] [--jobs N]; unexpected '" + args[k] + "'");
+      throw InputError("usage: demcal run STUDY.json [--db FILE] [--jobs N] [--allow-version-change]; unexpected '" + args[k] + "'");
   }
-  if (file.empty()) throw InputError("usage: demcal run STUDY.json [--db FILE] [--jobs N]");
+  if (file.empty()) throw InputError("usage: demcal run STUDY.json [--db FILE] [--jobs N] [--allow-version-change]");
   const calibration::Study study = calibration::load_study(file);
   for (const auto& skipped : study.skipped_combinations) std::cerr << "demcal run: skipped " << skipped << '\n';
   if (db_path.empty()) db_path = std::filesystem::path(file).stem().string() + ".sqlite";
@@ -70,6 +74,8 @@ int run(const Args& args) {
   opt.stop = &g_stop;
   opt.log = &std::cerr;
   opt.progress_bar = isatty(STDERR_FILENO) != 0;  // a log file or a test gets plain lines
+  opt.build = {build::version(), build::commit(), build::results_key()};
+  opt.allow_version_change = allow_version_change;
   const calibration::CampaignReport report = calibration::run_campaign(study, opt);
   std::cerr << "demcal run: " << report.message << '\n';
   const db::Store store = db::Store::open(db_path, db::OpenMode::read_only);

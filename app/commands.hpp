@@ -18,9 +18,11 @@ int validate(const Args& args);
 int run(const Args& args);
 int rank(const Args& args);
 int show(const Args& args);
+int builds(const Args& args);
 int export_results(const Args& args);
 int analyze(const Args& args);
 int report(const Args& args);
+int version(const Args& args);  // `demcal --version`
 
 // The ranking as an aligned table for people (run and rank print it).
 void print_ranking_table(std::ostream& out, const std::vector<db::RankingRow>& rows);

@@ -12,14 +12,18 @@ namespace {
 
 void usage() {
   std::cerr << "usage: demcal <command> [options]\n"
+               "  --version                  version, git commit, build, SIMD level, results key\n"
                "  simulate SCENE.json        run one scene, print its result as JSON\n"
                "  models [--json] [--combinations]   list the contact sub-models and their parameters\n"
                "  bench [--n N] [--threads T] [--steps S] [--json]   kernel benchmark on a settled bed\n"
                "  bench --stress [--case NAME] [--json]              the hard-case stress suite (PASS/FAIL per case)\n"
                "  validate STUDY.json        check a study, print its size\n"
-               "  run STUDY.json [--db FILE] [--jobs N]   run (or resume) a campaign, print the ranking\n"
+               "  run STUDY.json [--db FILE] [--jobs N] [--allow-version-change]\n"
+               "                             run (or resume) a campaign, print the ranking; a store holding\n"
+               "                             trials of a build with another results key is refused without the flag\n"
                "  rank DB [--top N] [--csv|--json]        the ranking of a campaign's design points\n"
-               "  show DB POINT              all trials, measurements and scores of one point\n"
+               "  show DB POINT              all trials (and the build that ran each), measurements and scores of one point\n"
+               "  builds DB                  which builds stored which trials\n"
                "  export DB --csv DIR        every table of a campaign's store as CSV\n"
                "  analyze DB [--json]        main effects, response surfaces and Sobol indices per measurement\n"
                "  report DB --html FILE      the campaign as one self-contained HTML page\n";
@@ -42,9 +46,11 @@ int main(int argc, char** argv) {
     if (verb == "run") return demcal::app::run(args);
     if (verb == "rank") return demcal::app::rank(args);
     if (verb == "show") return demcal::app::show(args);
+    if (verb == "builds") return demcal::app::builds(args);
     if (verb == "export") return demcal::app::export_results(args);
     if (verb == "analyze") return demcal::app::analyze(args);
     if (verb == "report") return demcal::app::report(args);
+    if (verb == "--version" || verb == "version") return demcal::app::version(args);
     if (verb == "--help" || verb == "-h" || verb == "help") {
       usage();
       return 0;

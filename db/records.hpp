@@ -40,6 +40,13 @@ struct PointRow {
   double created_at = 0;
 };
 
+// Which demcal ran a trial: stored with every finished trial (schema version 4).
+struct BuildStamp {
+  std::string version;      // "0.1.0"
+  std::string commit;       // git commit, "-dirty" with uncommitted changes
+  std::string results_key;  // hash of what makes a trial's numbers: equal keys, equal results
+};
+
 struct TrialRecord {
   std::int64_t id = 0;
   std::int64_t point_id = 0;
@@ -59,6 +66,7 @@ struct TrialRecord {
   nlohmann::json resolved_parameters;  // null when NULL
   std::string scene;                   // empty when NULL
   int attempts = 0;                    // how many times the trial was claimed
+  BuildStamp build;                    // empty fields when NULL (unfinished, or stored before version 4)
 };
 
 struct Measurement {
@@ -91,6 +99,7 @@ struct TrialResult {
   std::string scene;                   // empty: leave the column NULL
   std::vector<Measurement> measurements;
   std::vector<SeriesRecord> series;
+  BuildStamp build;  // empty fields are stored as NULL
 };
 
 // One criterion of one point: the mean over replicates and whether it lies in [low, high].
@@ -146,6 +155,14 @@ struct TrialCounts {
   std::int64_t failed = 0;
   std::int64_t unstable = 0;
   std::int64_t total() const { return pending + running + complete + failed + unstable; }
+};
+
+// A row of the `builds` view: the finished trials one build stored.
+struct BuildRow {
+  BuildStamp build;  // empty fields where NULL (trials stored before version 4)
+  std::int64_t trials = 0;
+  std::int64_t first_trial_id = 0;
+  std::int64_t last_trial_id = 0;
 };
 
 // Measurement means over a point's complete trials, as a surrogate model or sensitivity

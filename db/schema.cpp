@@ -212,17 +212,42 @@ JOIN stats AS r
 JOIN costs AS c ON c.point_id = s.point_id;
 )sql";
 
+// Version 4: provenance. Each finished trial names the demcal that ran it (version, git commit) and
+// that build's results key (a hash of the sources and flags that make a trial's numbers, see
+// cmake/build_info.cmake): added columns, NULL in trials stored before and in unfinished ones. The
+// `builds` view says which trials came from which build; a resumed campaign compares its own key with
+// the stored ones there.
+constexpr const char* kVersion4 = R"sql(
+ALTER TABLE trials ADD COLUMN demcal_version TEXT;
+ALTER TABLE trials ADD COLUMN demcal_commit TEXT;
+ALTER TABLE trials ADD COLUMN results_key TEXT;
+
+CREATE VIEW builds AS
+SELECT results_key, demcal_version, demcal_commit,
+       COUNT(*) AS trials,
+       MIN(id) AS first_trial_id,
+       MAX(id) AS last_trial_id,
+       MIN(finished_at) AS first_finished_at,
+       MAX(finished_at) AS last_finished_at
+FROM trials
+WHERE status IN ('complete', 'failed', 'unstable')
+GROUP BY results_key, demcal_version, demcal_commit
+ORDER BY MIN(id);
+)sql";
+
 #undef DEMCAL_NOW
 
 void migrate_0_to_1(Connection& connection) { connection.exec(kVersion1); }
 void migrate_1_to_2(Connection& connection) { connection.exec(kVersion2); }
 void migrate_2_to_3(Connection& connection) { connection.exec(kVersion3); }
+void migrate_3_to_4(Connection& connection) { connection.exec(kVersion4); }
 
 using Migration = void (*)(Connection&);
 
 // Entry i takes a store from version i to version i + 1. Version 2 is one more entry here and
 // never an edit of an existing one: files written by older builds must migrate the same way.
-constexpr std::array<Migration, 3> kMigrations = {&migrate_0_to_1, &migrate_1_to_2, &migrate_2_to_3};
+constexpr std::array<Migration, 4> kMigrations = {&migrate_0_to_1, &migrate_1_to_2, &migrate_2_to_3,
+                                                  &migrate_3_to_4};
 static_assert(kMigrations.size() == kSchemaVersion, "one migration per schema version");
 
 std::int64_t read_pragma_int(Connection& connection, const char* pragma) {

@@ -15,7 +15,7 @@ inline constexpr std::int32_t kApplicationId = 0x444D434C;
 
 // The schema version this build writes. Each version has exactly one migration (see schema.cpp)
 // that takes a store from the previous version to it; version 0 is an empty file.
-inline constexpr std::int64_t kSchemaVersion = 3;
+inline constexpr std::int64_t kSchemaVersion = 4;
 
 // Tables every demcal store has had since version 1; their absence means a foreign file.
 const std::vector<std::string>& required_tables();

@@ -97,11 +97,14 @@ class Store {
   // Per point with complete trials: parameters and measurement means, by point id.
   std::vector<PointMeasurements> point_measurement_means() const;
   std::vector<SeriesRecord> series_of(std::int64_t trial_id) const;
+  // The `builds` view: per build (results key, version, commit) the finished trials it stored, in
+  // the order the builds first stored one. Trials stored before version 4 form one row of empty build.
+  std::vector<BuildRow> builds() const;
   // Every optimizer_runs row, by id.
   std::vector<OptimizerRunRecord> optimizer_runs() const;
   // Writes ranking.csv, study.csv, points.csv, trials.csv, measurements.csv, series.csv,
-  // scores.csv, point_scores.csv, optimizer_runs.csv and fidelity_errors.csv (when the store has it:
-  // version 3 on) into `directory` (created if missing), from one snapshot.
+  // scores.csv, point_scores.csv, optimizer_runs.csv, fidelity_errors.csv (when the store has it:
+  // version 3 on) and builds.csv (version 4 on) into `directory` (created if missing), from one snapshot.
   void export_csv(const std::string& directory) const;
 
   // The underlying connection, for tools and tests that need plain SQL.

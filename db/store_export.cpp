@@ -16,7 +16,7 @@ struct ExportedRelation {
   const char* order_by;  // fixed row order, so two exports of one store are identical files
 };
 
-constexpr std::array<ExportedRelation, 10> kExported = {{
+constexpr std::array<ExportedRelation, 11> kExported = {{
     {"ranking", "rank"},
     {"study", "id"},
     {"points", "id"},
@@ -27,6 +27,7 @@ constexpr std::array<ExportedRelation, 10> kExported = {{
     {"point_scores", "point_id"},
     {"optimizer_runs", "id"},
     {"fidelity_errors", "point_id, name"},
+    {"builds", "first_trial_id"},
 }};
 
 }  // namespace

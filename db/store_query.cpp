@@ -180,4 +180,20 @@ std::vector<SeriesRecord> Store::series_of(std::int64_t trial_id) const {
   return series;
 }
 
+std::vector<BuildRow> Store::builds() const {
+  auto select = connection_.cached(
+      "SELECT results_key, demcal_version, demcal_commit, trials, first_trial_id, last_trial_id "
+      "FROM builds");
+  std::vector<BuildRow> rows;
+  while (select->step()) {
+    BuildRow row;
+    row.build = {select->column_text(1), select->column_text(2), select->column_text(0)};
+    row.trials = select->column_int64(3);
+    row.first_trial_id = select->column_int64(4);
+    row.last_trial_id = select->column_int64(5);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 }  // namespace demcal::db

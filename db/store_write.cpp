@@ -202,7 +202,7 @@ std::int64_t Store::finish_in_transaction(const TrialResult& result) {
     auto update = connection_.cached(
         "UPDATE trials SET status = ?, reason = ?, wall_seconds = ?, particles = ?, steps = ?, "
         "finished_at = ?, resolved_parameters = ?, scene = ?, lease_until = NULL, cpu_seconds = ?, "
-        "particle_steps = ? WHERE id = ?");
+        "particle_steps = ?, demcal_version = ?, demcal_commit = ?, results_key = ? WHERE id = ?");
     update->bind_text(1, to_string(result.status));
     bind_text_or_null(*update, 2, result.reason);
     bind_finite_or_null(*update, 3, result.wall_seconds);
@@ -212,7 +212,10 @@ std::int64_t Store::finish_in_transaction(const TrialResult& result) {
     bind_text_or_null(*update, 8, result.scene);
     bind_finite_or_null(*update, 9, result.cpu_seconds);
     update->bind_optional_int64(10, result.particle_steps);
-    update->bind_int64(11, result.trial_id);
+    bind_text_or_null(*update, 11, result.build.version);
+    bind_text_or_null(*update, 12, result.build.commit);
+    bind_text_or_null(*update, 13, result.build.results_key);
+    update->bind_int64(14, result.trial_id);
     update->run();
   }
   for (const Measurement& m : result.measurements) {

@@ -25,6 +25,9 @@ TrialRecord read_trial_row(const Statement& s, int first) {
   t.resolved_parameters = column_json(s, c++);
   t.scene = s.column_text(c++);
   t.attempts = static_cast<int>(s.column_int64(c++));
+  t.build.version = s.column_text(c++);
+  t.build.commit = s.column_text(c++);
+  t.build.results_key = s.column_text(c++);
   return t;
 }
 

@@ -9,9 +9,10 @@ namespace demcal::db {
 // The column list read_trial_row() expects, in order, for "SELECT <kTrialColumns> FROM trials".
 inline constexpr const char* kTrialColumns =
     "id, point_id, replicate, fidelity, status, reason, seed, hash, wall_seconds, particles, "
-    "steps, worker, lease_until, started_at, finished_at, resolved_parameters, scene, attempts";
+    "steps, worker, lease_until, started_at, finished_at, resolved_parameters, scene, attempts, "
+    "demcal_version, demcal_commit, results_key";
 
-// Reads columns first .. first+17 of the current row.
+// Reads columns first .. first+20 of the current row.
 TrialRecord read_trial_row(const Statement& statement, int first = 0);
 
 }  // namespace demcal::db

@@ -21,6 +21,11 @@ struct CampaignOptions {
   const std::atomic<bool>* stop = nullptr;  // when set, stop claiming and finish running trials
   std::ostream* log = nullptr;              // progress lines; nullptr: none
   bool progress_bar = false;                // log is a terminal: one line redrawn in place
+  // The build that runs the trials, stored with each (`demcal run` sets it from build_info). Its
+  // results_key is compared with the stored trials' on every start (build_check.hpp); empty: unknown,
+  // nothing is stored or checked.
+  db::BuildStamp build;
+  bool allow_version_change = false;  // resume a store of another results key anyway
 };
 
 enum class CampaignEnd { finished, interrupted, budget };
@@ -33,8 +38,8 @@ struct CampaignReport {
 };
 
 // An optimizer study runs its optimiser once per model combination (optimizer_campaign.hpp).
-// Throws InputError for a store holding a different study, db::DbError for
-// a file that is not a demcal store.
+// Throws InputError for a store holding a different study or trials of a build with another
+// results key (unless allow_version_change), db::DbError for a file that is not a demcal store.
 CampaignReport run_campaign(const Study& study, const CampaignOptions& options);
 
 // "host:pid", the worker name stored with claimed trials.

@@ -47,7 +47,7 @@ std::string scene_label(const Study& study) {
 }  // namespace
 
 void write_outcome(db::Store& store, const Study& study, const PlannedPoint& point, const db::TrialRecord& trial,
-                   const TrialOutcome& outcome) {
+                   const TrialOutcome& outcome, const db::BuildStamp& build) {
   std::vector<TrialMeasurements> finished;
   for (const db::TrialDetail& d : store.show_point(trial.point_id).trials) {
     const db::TrialStatus s = d.trial.status;
@@ -79,6 +79,7 @@ void write_outcome(db::Store& store, const Study& study, const PlannedPoint& poi
   r.scene = scene_label(study);
   for (const auto& [name, v] : outcome.measurements) r.measurements.push_back({name, v});
   r.series = outcome.series;
+  r.build = build;
   store.finish_trial_with_scores(r, scores.scores, scores.summary);
 }
 

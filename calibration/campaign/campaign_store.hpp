@@ -17,8 +17,8 @@ namespace demcal::calibration {
 std::map<std::int64_t, std::size_t> enqueue_plan(db::Store& store, const Study& study, const Plan& plan);
 
 // finish_trial_with_scores for one outcome, the point's scores recomputed over all its finished
-// trials (those already stored and this one).
+// trials (those already stored and this one), stamped with the build that ran it.
 void write_outcome(db::Store& store, const Study& study, const PlannedPoint& point, const db::TrialRecord& trial,
-                   const TrialOutcome& outcome);
+                   const TrialOutcome& outcome, const db::BuildStamp& build);
 
 }  // namespace demcal::calibration

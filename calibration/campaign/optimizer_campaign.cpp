@@ -7,6 +7,7 @@
 #include <sstream>
 #include <thread>
 
+#include "calibration/campaign/build_check.hpp"
 #include "calibration/campaign/campaign_budget.hpp"
 #include "calibration/campaign/campaign_progress.hpp"
 #include "calibration/campaign/campaign_store.hpp"
@@ -121,7 +122,7 @@ class StoreEvaluator : public Evaluator {
       auto done = c_.pool.done.pop_for(std::chrono::milliseconds(200));
       if (!done) continue;
       --left;
-      write_outcome(c_.store, c_.study, done->task.point, done->task.trial, done->outcome);
+      write_outcome(c_.store, c_.study, done->task.point, done->task.trial, done->outcome, c_.options.build);
       ++c_.finished;
       ++c_.ran;
       const auto best = c_.store.ranking(1);
@@ -299,6 +300,7 @@ std::vector<std::string> summary_lines(const Study& study, const ModelCombinatio
 CampaignReport run_optimizer_campaign(const Study& study, const CampaignOptions& opt) {
   const OptimizerSpec& spec = *study.optimizer;
   db::Store store = db::Store::open(opt.db_path, db::OpenMode::create_or_open);
+  check_resume_build(store, opt.build, opt.allow_version_change, opt.log);
   enqueue_plan(store, study, Plan{});  // refuses a store of another study, records this one
   const std::int64_t study_id = store.ensure_study(study.name, study.json, study.hash);
   const std::int64_t reset = store.reset_running_trials();

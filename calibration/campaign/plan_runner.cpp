@@ -5,6 +5,7 @@
 #include <ostream>
 #include <thread>
 
+#include "calibration/campaign/build_check.hpp"
 #include "calibration/campaign/campaign_budget.hpp"
 #include "calibration/campaign/campaign_progress.hpp"
 #include "calibration/campaign/campaign_store.hpp"
@@ -15,6 +16,7 @@ namespace demcal::calibration {
 
 CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOptions& opt, const std::string& phase) {
   db::Store store = db::Store::open(opt.db_path, db::OpenMode::create_or_open);
+  check_resume_build(store, opt.build, opt.allow_version_change, opt.log);
   const auto point_index = enqueue_plan(store, study, plan);
   const std::int64_t reset = store.reset_running_trials();
 
@@ -64,7 +66,7 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
       auto done = pool.done.pop_for(std::chrono::milliseconds(200));
       if (!done) continue;
       --in_flight;
-      write_outcome(store, study, done->task.point, done->task.trial, done->outcome);
+      write_outcome(store, study, done->task.point, done->task.trial, done->outcome, opt.build);
       ++finished;
       ++report.ran;
       const auto best = store.ranking(1);
