@@ -94,11 +94,20 @@ StoreFileInfo inspect_store_file(const std::string& file) {
       throw DbError(file, kForeignSqliteMessage);
     }
     info.schema_version = read_user_version(connection);
+    // A truncated or overwritten store can still have an intact first page (header and schema): only
+    // reading every page finds the damage. quick_check reads each page once (about 0.1 s per 100 MB)
+    // and checks the b-trees' structure; refusing here keeps a write from damaging the file further.
+    Statement check = connection.prepare("PRAGMA quick_check(1)");
+    const std::string verdict = check.step() ? check.column_text(0) : std::string("no answer");
+    if (verdict != "ok") throw DbError(file, kCorruptStoreMessage, verdict);
   } catch (const DbError& error) {
     if (!error.sqlite_message().empty()) {
       const int primary = error.sqlite_code() & 0xff;
       if (primary == SQLITE_NOTADB || primary == SQLITE_CORRUPT) {
-        throw DbError(file, kNotSqliteMessage, error.sqlite_message(), error.sqlite_code());
+        // With demcal's application id in its header the file was a store: it is damaged, not foreign.
+        const bool ours = header.application_id == static_cast<std::uint32_t>(kApplicationId);
+        throw DbError(file, ours ? kCorruptStoreMessage : kNotSqliteMessage, error.sqlite_message(),
+                      error.sqlite_code());
       }
     }
     throw;

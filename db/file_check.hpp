@@ -15,13 +15,17 @@ struct StoreFileInfo {
 };
 
 // Throws DbError, naming the file, when it is a directory, not an SQLite database, an SQLite
-// database of some other application, or a store newer than this build. Reads through a
+// database of some other application, a damaged store (truncated, overwritten: PRAGMA quick_check),
+// or a store newer than this build. Reads through a
 // read-only connection only.
 StoreFileInfo inspect_store_file(const std::string& file);
 
 // Refusal messages, exactly as they follow "FILE: " in DbError::what().
 inline constexpr const char* kNotSqliteMessage =
     "not a demcal results database (file is not an SQLite database)";
+inline constexpr const char* kCorruptStoreMessage =
+    "damaged demcal results database (truncated or overwritten; SQLite's quick_check failed); "
+    "restore it from a copy, or give a new --db FILE";
 inline constexpr const char* kForeignSqliteMessage =
     "not a demcal results database (file is an SQLite database but not a demcal results store)";
 

@@ -6,9 +6,10 @@
 namespace demcal::contact::param {
 
 inline constexpr ModelParameter restitution{
-    "restitution", "-", 0.5, "", {0.0, 1.0, true, false, false},
-    "normal coefficient of restitution e in (0, 1]; sets the dashpot (the unloading stiffness of "
-    "hysteretic_linear_spring)"};
+    "restitution", "-", 0.5, "", {1e-4, 1.0, false, false, false},
+    "normal coefficient of restitution e in [1e-4, 1]; sets the dashpot (the unloading stiffness of "
+    "hysteretic_linear_spring). Below 1e-4 a contact is plastic in effect, the Hertz damping solve "
+    "takes minutes to resolve it and hysteretic_linear_spring's unloading stiffness k1 / e^2 overflows the step"};
 inline constexpr ModelParameter friction{"friction", "-", 0.5, "", at_least_zero(1e6),
                                     "sliding (static) friction coefficient mu; |F_t| <= mu F_n"};
 inline constexpr ModelParameter normal_stiffness{

@@ -1,6 +1,7 @@
 #include "kernel/json/json_reader.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -29,6 +30,9 @@ json JsonReader::parse_file(const std::string& path) {
     return json::parse(buffer.str());
   } catch (const json::parse_error& e) {
     // nlohmann's message carries the line and column: "syntax error while parsing ... at line 3, column 7".
+    throw InputError(path + ": malformed JSON: " + e.what());
+  } catch (const json::out_of_range& e) {
+    // A number beyond the range of a double (1e400): "number overflow parsing '1e400'".
     throw InputError(path + ": malformed JSON: " + e.what());
   }
 }
@@ -59,6 +63,13 @@ std::optional<double> JsonReader::number(const json& obj, const std::string& pat
     error(at, "expected a number, got " + json_type_name(v));
     return fallback;
   }
+  // Parsed files cannot hold one, but a scene patched in memory (a study's parameter values) can.
+  if (!std::isfinite(v.get<double>())) {
+    std::ostringstream o;
+    o << "expected a finite number, got " << v.get<double>();
+    error(at, o.str());
+    return fallback;
+  }
   return v.get<double>();
 }
 
@@ -79,11 +90,20 @@ double JsonReader::in_range(const json& obj, const std::string& path, const std:
                             bool lo_open, bool hi_open, std::optional<double> fallback) {
   const auto v = number(obj, path, key, fallback);
   if (!v) return lo;
-  const bool below = lo_open ? !(*v > lo) : !(*v >= lo);
-  const bool above = hi_open ? !(*v < hi) : !(*v <= hi);
+  // An end at or beyond +-kUnbounded is no end: it says "any finite number" (number() refused the rest)
+  // and the message gives the one end there is ("must be >= 0"), not the sentinel.
+  const bool lo_bound = lo > -kUnbounded, hi_bound = hi < kUnbounded;
+  const bool below = lo_bound && (lo_open ? !(*v > lo) : !(*v >= lo));
+  const bool above = hi_bound && (hi_open ? !(*v < hi) : !(*v <= hi));
   if (below || above) {
     std::ostringstream o;
-    o << "must be in " << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]") << ", got " << *v;
+    if (lo_bound && hi_bound)
+      o << "must be in " << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
+    else if (lo_bound)
+      o << "must be " << (lo_open ? "> " : ">= ") << lo;
+    else
+      o << "must be " << (hi_open ? "< " : "<= ") << hi;
+    o << ", got " << *v;
     error(path + "/" + key, o.str());
     return fallback.value_or(lo);
   }

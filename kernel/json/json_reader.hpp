@@ -12,6 +12,10 @@
 
 namespace demcal {
 
+// An end of an in_range() range at or beyond this magnitude is open-ended: ranges declared as [0, 1e300)
+// mean "at least 0", and the message says so.
+inline constexpr double kUnbounded = 1e300;
+
 class JsonReader {
  public:
   explicit JsonReader(std::string file) : file_(std::move(file)) {}
@@ -26,7 +30,8 @@ class JsonReader {
   const std::string& file() const { return file_; }
 
   // Typed getters: `path` is the JSON pointer of `key` inside `obj` ("/particles/3" + "/radius").
-  // Missing required keys and wrong types are recorded; the fallback is returned so reading goes on.
+  // Missing required keys, wrong types and non-finite numbers are recorded; the fallback is returned so
+  // reading goes on.
   std::optional<double> number(const nlohmann::json& obj, const std::string& path, const std::string& key,
                                std::optional<double> fallback = std::nullopt, bool required = true);
   double positive(const nlohmann::json& obj, const std::string& path, const std::string& key,

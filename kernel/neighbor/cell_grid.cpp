@@ -5,6 +5,22 @@
 
 namespace demcal {
 
+namespace {
+
+// Cells along an edge of length `extent` [m], in double: a box of 1e19 m over millimetre cells has
+// more cells than any integer type holds, and converting such a count to one is undefined.
+double cells_along(double extent, double cell) { return std::floor(extent / cell) + 1.0; }
+
+// Cell index of offset `d` (in cells) clamped to [0, n - 1]; NaN goes to 0. Clamped as a double first,
+// because converting an out-of-range double to int is undefined.
+int clamp_cell(double d, int n) {
+  if (!(d >= 0.0)) return 0;
+  if (d >= double(n - 1)) return n - 1;
+  return int(d);
+}
+
+}  // namespace
+
 void CellGrid::build(const Eigen::Matrix3Xd& x, double min_cell, std::int64_t max_cells) {
   const int n = static_cast<int>(x.cols());
   Vec3 lo = Vec3::Constant(0.0), hi = Vec3::Constant(0.0);
@@ -12,17 +28,22 @@ void CellGrid::build(const Eigen::Matrix3Xd& x, double min_cell, std::int64_t ma
     lo = x.rowwise().minCoeff();
     hi = x.rowwise().maxCoeff();
   }
-  cell_ = min_cell;
-  const Vec3 extent = (hi - lo).cwiseMax(0.0);
-  auto count = [&](double c) {
-    return (std::int64_t(extent.x() / c) + 1) * (std::int64_t(extent.y() / c) + 1) *
-           (std::int64_t(extent.z() / c) + 1);
-  };
-  while (count(cell_) > std::max<std::int64_t>(max_cells, 1)) cell_ *= 1.5;
+  // A non-finite bound (a particle the watchdog has not stopped yet) spans no cells: every particle
+  // then falls in the clamped edge cells, which is slow but neither crashes nor allocates.
+  Vec3 extent = (hi - lo).cwiseMax(0.0);
+  for (int d = 0; d < 3; ++d)
+    if (!std::isfinite(extent[d]) || !std::isfinite(lo[d])) {
+      extent[d] = 0.0;
+      lo[d] = std::isfinite(lo[d]) ? lo[d] : 0.0;
+    }
+  cell_ = std::isfinite(min_cell) && min_cell > 0.0 ? min_cell : 1.0;
+  auto count = [&](double c) { return cells_along(extent.x(), c) * cells_along(extent.y(), c) * cells_along(extent.z(), c); };
+  const double limit = double(std::max<std::int64_t>(max_cells, 1));
+  while (count(cell_) > limit) cell_ *= 1.5;
   origin_ = lo;
-  nx_ = int(extent.x() / cell_) + 1;
-  ny_ = int(extent.y() / cell_) + 1;
-  nz_ = int(extent.z() / cell_) + 1;
+  nx_ = int(cells_along(extent.x(), cell_));
+  ny_ = int(cells_along(extent.y(), cell_));
+  nz_ = int(cells_along(extent.z(), cell_));
   const int cells = nx_ * ny_ * nz_;
   start_.assign(cells + 1, 0);
   particle_cell_.resize(n);
@@ -38,9 +59,9 @@ void CellGrid::build(const Eigen::Matrix3Xd& x, double min_cell, std::int64_t ma
 }
 
 void CellGrid::cell_coords(const Vec3& p, int& cx, int& cy, int& cz) const {
-  cx = std::clamp(int((p.x() - origin_.x()) / cell_), 0, nx_ - 1);
-  cy = std::clamp(int((p.y() - origin_.y()) / cell_), 0, ny_ - 1);
-  cz = std::clamp(int((p.z() - origin_.z()) / cell_), 0, nz_ - 1);
+  cx = clamp_cell((p.x() - origin_.x()) / cell_, nx_);
+  cy = clamp_cell((p.y() - origin_.y()) / cell_, ny_);
+  cz = clamp_cell((p.z() - origin_.z()) / cell_, nz_);
 }
 
 int CellGrid::cell_of(const Vec3& p) const {

@@ -156,5 +156,62 @@ TEST(StoreRefuse, NewerSchemaVersion) {
   EXPECT_EQ(read_bytes(path), before);
 }
 
+// A real store of a few pages, checkpointed into its main file and closed (no -wal left beside it).
+std::string make_store_bytes(const std::string& path) {
+  {
+    Store store = Store::open(path, OpenMode::create_or_open);
+    const std::int64_t study = store.ensure_study("s", {{"name", "s"}}, "h");
+    const std::int64_t point = store.ensure_point(study, testing::make_point("p1", 1.0));
+    for (int k = 0; k < 200; ++k) store.ensure_trial(point, k, 0, k, "trial-hash-" + std::to_string(k));
+    store.connection().exec("PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode = DELETE");
+  }
+  return read_bytes(path);
+}
+
+// The refusal every damaged store gets, after which the file is byte for byte what it was.
+void expect_damaged_refused(const std::string& path) {
+  const std::string expected_head = path + ": " + kCorruptStoreMessage + ": ";
+  for (OpenMode mode : {OpenMode::create_or_open, OpenMode::read_only}) {
+    const std::string before = read_bytes(path);
+    try {
+      Store::open(path, mode);
+      ADD_FAILURE() << "opened a damaged store";
+    } catch (const DbError& error) {
+      EXPECT_EQ(std::string(error.what()).substr(0, expected_head.size()), expected_head) << error.what();
+    }
+    EXPECT_EQ(read_bytes(path), before) << "file was modified";
+    for (const char* suffix : {"-journal", "-wal", "-shm"}) EXPECT_FALSE(std::filesystem::exists(path + suffix));
+  }
+}
+
+TEST(StoreRefuse, TruncatedStore) {
+  TempDir dir;
+  const std::string path = dir.file("results.sqlite");
+  const std::string whole = make_store_bytes(path);
+  ASSERT_GT(whole.size(), 8 * 4096u);  // several pages, so half of it cuts b-trees
+  write_bytes(path, whole.substr(0, whole.size() / 2));
+  expect_damaged_refused(path);
+}
+
+TEST(StoreRefuse, OverwrittenPagesOfAStore) {
+  TempDir dir;
+  const std::string path = dir.file("results.sqlite");
+  std::string bytes = make_store_bytes(path);
+  // Random bytes over everything after the first page: the header and schema still read as a store.
+  std::mt19937 random(2026);
+  for (std::size_t i = 4096; i < bytes.size(); ++i) bytes[i] = static_cast<char>(random() & 0xff);
+  write_bytes(path, bytes);
+  expect_damaged_refused(path);
+}
+
+TEST(StoreRefuse, ZeroLengthFileIsNoStoreToRead) {
+  // Read-only (rank, show, analyze): refused and left as it was. A run creates a store in it, as it
+  // would at a new path (SQLite treats a zero-length file as an empty database).
+  TempDir dir;
+  const std::string path = dir.file("results.sqlite");
+  write_bytes(path, "");
+  expect_refused(path, OpenMode::read_only, path + ": no demcal results store here (missing or empty file)");
+}
+
 }  // namespace
 }  // namespace demcal::db

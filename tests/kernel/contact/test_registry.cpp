@@ -109,7 +109,7 @@ TEST(Registry, ParsesAnInteractionBlockFromTheDeclaredParameters) {
 
 TEST(Registry, RefusesAnOutOfRangeOrMisspeltInteractionKey) {
   for (const auto& [block, message] : std::vector<std::pair<nlohmann::json, std::string>>{
-           {{{"restitution", 0.0}}, "scene.json: /interactions/0/restitution: must be in (0, 1], got 0"},
+           {{{"restitution", 0.0}}, "scene.json: /interactions/0/restitution: must be in [0.0001, 1], got 0"},
            {{{"bond_normal_stiffness", -1.0}}, "scene.json: /interactions/0/bond_normal_stiffness: must be > 0, got -1"},
            {{{"damping_ratio", 1.0}}, "scene.json: /interactions/0/damping_ratio: must be in [0, 1), got 1"}}) {
     JsonReader r("scene.json");
