@@ -2,13 +2,30 @@
 
 #include "app/commands.hpp"
 #include "calibration/study/plan.hpp"
+#include "calibration/study/scene_runner.hpp"
 #include "calibration/study/study.hpp"
 #include "kernel/common/input_error.hpp"
+#include "kernel/json/json_reader.hpp"
 
 namespace demcal::app {
 
+namespace {
+
+// A scene file has a top-level "test" (the scene it is) and no "tests" (the scenes of a study).
+bool is_scene_file(const nlohmann::json& root) {
+  return root.is_object() && root.contains("test") && !root.contains("tests");
+}
+
+}  // namespace
+
 int validate(const Args& args) {
-  if (args.size() != 1) throw InputError("usage: demcal validate STUDY.json");
+  if (args.size() != 1) throw InputError("usage: demcal validate STUDY.json | SCENE.json");
+  const nlohmann::json root = JsonReader::parse_file(args[0]);
+  if (is_scene_file(root)) {
+    calibration::check_scene(root, args[0]);
+    std::cout << args[0] << ": scene '" << root["test"].get<std::string>() << "' reads as valid\n";
+    return 0;
+  }
   const calibration::Study study = calibration::load_study(args[0]);
   std::cout << study.name << ": " << study.tests.size() << " test scene(s), " << study.combinations.size()
             << " model combination(s), " << study.parameters.size() << " parameter(s) ("

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "kernel/io/vtk_writer.hpp"
+#include "kernel/scenes/particle_budget.hpp"
 
 namespace demcal {
 
@@ -100,6 +101,8 @@ AngleOfReposeScene read_angle_of_repose(const json& root, const std::string& fil
   require_interactions(r, sc.base.materials, mat, {cyl_mat});
   r.throw_if_errors();
 
+  // The base's fixed spheres: about pi (R / 2r)^2 of them, within the memory budget.
+  spheres_within_budget(M_PI * std::pow(sc.base_radius / (2.0 * r_mean), 2), r.file(), "/base");
   add_rough_base(sc.base, mat, r_mean, sc.base_radius);
   // The cylinder starts at the top of the base spheres, so the fixed spheres never touch it.
   sc.base_z = 2.0 * r_mean;

@@ -390,7 +390,7 @@ void read_bed_particles(JsonReader& rd, const json& p, const MaterialTable& mate
     }
   }
   if (p.contains("count") && p.contains("fill_height")) rd.error("/particles", "give either 'count' or 'fill_height' [m], not both");
-  if (p.contains("count")) out.count = int(rd.positive(p, "/particles", "count", 1));
+  if (p.contains("count")) out.count = int(rd.in_range(p, "/particles", "count", 1.0, 1e9, false, false, 1));
   if (p.contains("fill_height")) out.fill_height = rd.positive(p, "/particles", "fill_height", 0.01);
 }
 
@@ -430,6 +430,7 @@ void read_cache(JsonReader& rd, const json& c, std::string& cache_dir) {
 
 BedSpec read_bed_spec(JsonReader& rd, const json& root, const MaterialTable& materials) {
   BedSpec spec;
+  spec.source_file = rd.file();
   if (const json* p = rd.member(root, "", "particles", json::value_t::object, true))
     read_bed_particles(rd, *p, materials, spec.particles);
   spec.seed = std::uint64_t(rd.in_range(root, "", "seed", 0.0, 9.0e15, false, false, 1.0));

@@ -100,6 +100,7 @@ struct BedSpec {
   CompactionSpec compaction;
   std::uint64_t seed = 1;
   std::string cache_dir = ".demcal-cache/beds";  // empty: no cache
+  std::string source_file;  // the scene file it was read from, for messages
 };
 
 struct BedMetrics {

@@ -8,6 +8,7 @@
 #include "kernel/geometry/mesh_contacts.hpp"
 
 #include "kernel/common/input_error.hpp"
+#include "kernel/scenes/particle_budget.hpp"
 
 namespace demcal {
 
@@ -121,9 +122,15 @@ std::vector<BedBody> insert_bodies(const BedSpec& spec, const std::vector<BodyTe
   const BedParticles& p = spec.particles;
   const BedRegion& g = spec.region;
   int n = p.count;
+  double spheres_per_body = 1.0;
+  for (const BodyTemplate& t : templates) spheres_per_body = std::max(spheres_per_body, double(t.unit.radii.size()));
   if (n <= 0) {
     constexpr double packing = 0.6;  // random packing of settled frictional spheres, for sizing only
-    n = std::max(1, int(std::lround(packing * g.footprint_area() * p.fill_height / mean_body_volume(p, templates))));
+    const double bodies = packing * g.footprint_area() * p.fill_height / mean_body_volume(p, templates);
+    n = int(std::max<std::int64_t>(1, spheres_within_budget(bodies * spheres_per_body, spec.source_file, "/particles") /
+                                          std::int64_t(spheres_per_body)));
+  } else {
+    spheres_within_budget(double(n) * spheres_per_body, spec.source_file, "/particles/count");
   }
   double bounding = 0.0;
   for (const BodyTemplate& t : templates) bounding = std::max(bounding, t.unit_bounding_radius);

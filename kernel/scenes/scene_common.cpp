@@ -132,7 +132,7 @@ SceneCommon read_common(JsonReader& r, const json& root) {
     if (w->contains("max_speed")) c.watchdog.max_speed = r.positive(*w, "/watchdog", "max_speed");
   }
   if (root.contains("neighbor_skin")) c.skin = r.positive(root, "", "neighbor_skin");
-  if (root.contains("threads")) c.threads = int(r.positive(root, "", "threads"));
+  if (root.contains("threads")) c.threads = int(r.in_range(root, "", "threads", 1.0, 4096.0, false, false, 1));
   return c;
 }
 

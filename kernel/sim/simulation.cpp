@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include "kernel/common/parallel.hpp"
+#include "kernel/sim/step_cap.hpp"
 
 namespace demcal {
 
@@ -316,6 +317,11 @@ bool Simulation::check_state() {
 
 bool Simulation::step() {
   if (!status_.stable) return false;
+  if (const std::int64_t cap = step_cap(); cap > 0 && s_.step >= cap) {
+    note_step_cap_reached();
+    stop("stopped at the step cap of " + std::to_string(cap) + " steps (--max-steps)");
+    return false;
+  }
   ParticleStore& P = s_.particles;
   const int n = P.size();
   const double dt = s_.settings.time_step;
