@@ -8,6 +8,7 @@
 #include "kernel/geometry/mesh_contacts.hpp"
 
 #include "kernel/common/input_error.hpp"
+#include "kernel/scenes/particle_budget.hpp"
 
 namespace demcal {
 
@@ -122,11 +123,18 @@ bool touches_a_wall(const std::vector<WallState>& walls, const Vec3& c, double e
 namespace {
 
 // Bodies to insert: `count`, or enough for the fill height at the packing fraction assumed for sizing.
+// Refused before anything is built when the spheres would not fit the memory budget.
 int bodies_to_insert(const BedSpec& spec, const std::vector<BodyTemplate>& templates) {
   const BedParticles& p = spec.particles;
-  if (p.count > 0) return p.count;
-  return std::max(1, int(std::lround(kAssumedPacking * spec.region.footprint_area() * p.fill_height /
-                                     mean_body_volume(p, templates))));
+  double spheres_per_body = 1.0;
+  for (const BodyTemplate& t : templates) spheres_per_body = std::max(spheres_per_body, double(t.unit.radii.size()));
+  if (p.count > 0) {
+    spheres_within_budget(double(p.count) * spheres_per_body, spec.source_file, "/particles/count");
+    return p.count;
+  }
+  const double bodies = kAssumedPacking * spec.region.footprint_area() * p.fill_height / mean_body_volume(p, templates);
+  spheres_within_budget(bodies * spheres_per_body, spec.source_file, "/particles");
+  return std::max(1, int(std::lround(bodies)));
 }
 
 // Draws one body's size, shape and orientation. Draw order: [fraction], radius, [shape], [orientation];

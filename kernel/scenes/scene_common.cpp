@@ -135,7 +135,7 @@ SceneCommon read_common(JsonReader& r, const json& root) {
         r.in_range(*w, "/watchdog", "max_energy_gain", 0.0, 1e3, false, false, c.watchdog.max_energy_gain);
   }
   if (root.contains("neighbor_skin")) c.skin = r.positive(root, "", "neighbor_skin");
-  if (root.contains("threads")) c.threads = int(r.positive(root, "", "threads"));
+  if (root.contains("threads")) c.threads = int(r.in_range(root, "", "threads", 1.0, 4096.0, false, false, 1));
   return c;
 }
 
