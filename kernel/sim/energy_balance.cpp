@@ -5,18 +5,10 @@
 #include <limits>
 #include <sstream>
 
+#include "kernel/common/format.hpp"
 #include "kernel/contact/models.hpp"
 
 namespace demcal {
-
-namespace {
-std::string format_g(double v) {
-  std::ostringstream o;
-  o.precision(4);
-  o << v;
-  return o.str();
-}
-}  // namespace
 
 bool EnergyBalance::applies(const System& s) {
   return s.settings.watchdog.max_energy_gain > 0.0 && contact::uses<contact::adhesion::None>(s.model);

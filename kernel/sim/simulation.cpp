@@ -6,19 +6,11 @@
 
 #include <omp.h>
 
+#include "kernel/common/format.hpp"
 #include "kernel/common/parallel.hpp"
 #include "kernel/sim/step_cap.hpp"
 
 namespace demcal {
-
-namespace {
-std::string format_g(double v) {
-  std::ostringstream o;
-  o.precision(4);
-  o << v;
-  return o.str();
-}
-}  // namespace
 
 Simulation::Simulation(System system) : s_(std::move(system)) {
   ParticleStore& P = s_.particles;
