@@ -1,10 +1,15 @@
 #pragma once
 // Hertz spring-dashpot (the normal part of the Hertz-Mindlin no-slip model).
-//   F_n = 4/3 E* sqrt(R*) delta^{3/2} - c_e sqrt(m* S_n) v_n,   S_n = 2 E* sqrt(R* delta)
+//   F_n = max(4/3 E* sqrt(R*) delta^{3/2} - c_e sqrt(m* S_n) v_n, 0),   S_n = 2 E* sqrt(R* delta)
 // The dashpot has the Hertz-Mindlin (Tsuji) form, so the restitution does not depend on the impact
-// speed. Its coefficient c_e is found from e by solving the dimensionless damped Hertz oscillator
-// (hertz_damping.hpp) instead of the linear-oscillator formula 2 sqrt(5/6) ln e / sqrt(ln^2 e + pi^2),
-// which misses the requested e by several percent.
+// speed. The force is clipped at zero: near the end of an impact the separating dashpot would
+// otherwise pull the surfaces together (for e = 0.5 over the last ~20 % of the contact time), a
+// tension a dry contact cannot carry, and friction, capped by the repulsive force, would then get a
+// larger impulse than mu times the normal one (3 % more in a sliding impact at e = 0.5).
+// Without the clip the linear-oscillator formula c_e = 2 sqrt(5/6) (-ln e) / sqrt(ln^2 e + pi^2)
+// gives e exactly (the solved oscillator agrees with it to 1e-6); with the clip it gives too high a
+// restitution (0.55 for 0.5, 0.25 for 0.1), so c_e is solved from e on the clipped dimensionless
+// oscillator (hertz_damping.hpp).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -25,14 +30,14 @@ inline double rayleigh_time(double radius, double density, double shear_modulus,
 struct Hertz : SubModel<Slot::Normal> {
   static constexpr std::string_view kName = "hertz";
   static constexpr std::string_view kSummary =
-      "Hertz spring-dashpot: F = 4/3 E* sqrt(R*) d^1.5 - c_e sqrt(m* S_n) v_n, S_n = 2 E* sqrt(R* d); "
-      "c_e solved from e exactly for this dashpot form";
+      "Hertz spring-dashpot: F = max(4/3 E* sqrt(R*) d^1.5 - c_e sqrt(m* S_n) v_n, 0), S_n = 2 E* sqrt(R* d); "
+      "c_e solved from e exactly for this clipped dashpot form";
   static constexpr std::array kParameters{&param::restitution};
   static constexpr bool kHertzian = true;
   static constexpr bool kValidIn2d = false;  // Hertzian contact of spheres
   struct Params {
     double e_star;               // [Pa]
-    double damping_coefficient;  // c_e [-], from the restitution
+    double damping_coefficient;  // c_e [-], solved from the restitution
   };
   static Params resolve(const PairProperties& p) {
     return {p.e_star, hertz_damping_coefficient(p.interaction[param::restitution])};
@@ -49,7 +54,7 @@ struct Hertz : SubModel<Slot::Normal> {
     const double s_n = 2.0 * p.e_star * a;
     const double elastic = (2.0 / 3.0) * s_n * in.overlap;
     const double damping = -p.damping_coefficient * std::sqrt(in.m_eff * s_n) * in.v_n;
-    return {elastic + damping, elastic, s_n, a};
+    return {std::max(elastic + damping, 0.0), elastic, s_n, a};
   }
 };
 

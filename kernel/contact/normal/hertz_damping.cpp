@@ -1,19 +1,22 @@
 #include "kernel/contact/normal/hertz_damping.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <map>
 #include <mutex>
 #include <stdexcept>
 
 namespace demcal::contact::normal {
 
-double hertz_restitution(double c) {
+double hertz_restitution(double c, bool force_may_pull) {
   // State (s, u = s'). Step 1e-4 of a dimensionless contact lasting ~3.2: error far below 1e-6.
   const double h = 1e-4;
   const double k = c * std::sqrt(1.5);
-  auto accel = [k](double s, double u) {
+  auto accel = [k, force_may_pull](double s, double u) {
     const double sp = s > 0.0 ? s : 0.0;
-    return -sp * std::sqrt(sp) - k * std::sqrt(std::sqrt(sp)) * u;
+    const double pull = -sp * std::sqrt(sp) - k * std::sqrt(std::sqrt(sp)) * u;
+    return force_may_pull ? pull : std::min(pull, 0.0);
   };
   double s = 0.0, u = 1.0;
   for (int step = 0; step < 10'000'000; ++step) {
@@ -33,6 +36,12 @@ double hertz_restitution(double c) {
     if (u >= 0.0 && s < 1e-12 && step > 10) return 0.0;  // fully absorbed: never leaves
   }
   return 0.0;
+}
+
+double tsuji_damping_coefficient(double e) {
+  if (!(e > 0.0 && e <= 1.0)) throw std::invalid_argument("restitution must be in (0, 1]");
+  const double l = std::log(e);
+  return 2.0 * std::sqrt(5.0 / 6.0) * -l / std::sqrt(l * l + std::numbers::pi * std::numbers::pi);
 }
 
 double hertz_damping_coefficient(double e) {

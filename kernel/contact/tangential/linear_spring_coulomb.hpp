@@ -4,6 +4,10 @@
 //   else F_s = mu F_n F_s^trial / |F_s^trial|.
 // k_s = tangential_stiffness_ratio * k_n, with k_n the normal model's tangent stiffness.
 // History is the tangential force itself (3 doubles), rotated with the contact plane.
+// The spring starts from zero at first contact while a dashpot normal force starts at once (the linear
+// dashpot) or grows as delta^{1/4} (Hertz), so in an impact the contact sticks until the spring has
+// loaded to mu F_n and a sliding impact gets less than mu times the normal impulse: up to 8 % less at
+// k_t = 2/7 k_n with Hertz, e = 0.5, and the less, the stiffer the spring (docs/validation.md).
 #include <cmath>
 #include <string_view>
 

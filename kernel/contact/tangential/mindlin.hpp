@@ -2,9 +2,15 @@
 // Mindlin no-slip tangential spring with Coulomb cap (the tangential part of Hertz-Mindlin no-slip).
 //   k_t = 8 G* sqrt(R* delta),  F_t = -k_t xi - c_e sqrt(m* k_t) v_t,  |F_t| <= mu F_n
 // xi is the accumulated tangential displacement (history, 3 doubles), kept in the contact plane.
-// When the cap is hit, xi is reset so that the spring plus dashpot equals the capped force, so
-// sliding resumes smoothly (as LIGGGHTS does). The damping coefficient c_e is the normal model's,
-// derived from the restitution.
+// When the cap is hit, the force is mu F_n along the trial force and xi is reset so that the spring
+// alone carries it (k_t xi = -F_t): the dashpot, which opposes the slip as the friction does, then
+// keeps the next trial force above the cap while the contact slides, and the spring unloads smoothly
+// when the slip stops. (Resetting xi so that spring plus dashpot equal the cap, as LAMMPS does, leaves
+// the spring stretched against the slip by the dashpot's excess; when k_t grows with the overlap the
+// next trial force then falls below the cap, and a sliding impact lost 8 to 14 % of its friction
+// impulse.) The dashpot's coefficient c_e is the Tsuji formula's for the restitution
+// (hertz_damping.hpp): the tangential spring-dashpot gets the damping ratio the normal one has before
+// the normal force's clip at zero, which the tangential spring does not have.
 #include <cmath>
 #include <string_view>
 
@@ -27,11 +33,11 @@ struct Mindlin : SubModel<Slot::Tangential> {
   struct Params {
     double g_star;               // [Pa]
     double friction;             // mu [-]
-    double damping_coefficient;  // c_e [-]
+    double damping_coefficient;  // c_e [-], Tsuji's formula of the restitution
   };
   static Params resolve(const PairProperties& p) {
     return {p.g_star, p.interaction[param::friction],
-            normal::hertz_damping_coefficient(p.interaction[param::restitution])};
+            normal::tsuji_damping_coefficient(p.interaction[param::restitution])};
   }
   DEMCAL_FORCE_INLINE static double stiffness(const Params& p, const TangentialInput& in) {
     return 8.0 * p.g_star * in.contact_radius;
@@ -47,7 +53,7 @@ struct Mindlin : SubModel<Slot::Tangential> {
     const double f2 = f.squaredNorm();
     const bool slides = f2 > cap * cap;
     const PlainVec3 capped = f * (slides ? cap / std::sqrt(f2) : 1.0);
-    const PlainVec3 reset = select(k_t > 0.0, (damping - capped) / k_t, PlainVec3::Zero());
+    const PlainVec3 reset = select(k_t > 0.0, capped * (-1.0 / k_t), PlainVec3::Zero());  // k_t xi = -F_t
     select(slides, reset, x).store(history);
     return select(slides, capped, f);
   }

@@ -11,6 +11,9 @@
 // reloading. Omitted from Thornton's form: the terms in the normal-force increment dN (our contacts'
 // N changes slowly against T in the scenes we model); |F_t| <= mu N is enforced directly, which covers
 // unloading in N. No tangential dashpot: the micro-slip itself dissipates (the Hertz dashpot stays).
+// As for linear_spring_coulomb, the spring starts from zero while the damped Hertz force grows as
+// delta^{1/4} at first contact, so a sliding impact sticks at first and gets up to 3 % less than mu
+// times the normal impulse (e = 0.5; docs/validation.md).
 // History (9 doubles): F_t (3), u (3), the turning force, the virgin peak, and the state.
 #include <algorithm>
 #include <cmath>

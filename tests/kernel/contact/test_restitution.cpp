@@ -49,5 +49,18 @@ TEST(HertzDamping, RoundTripsRestitution) {
   EXPECT_THROW(contact::normal::hertz_damping_coefficient(0.0), std::invalid_argument);
 }
 
+// What hertz.hpp says of the damping: if the damped force could pull, Tsuji's formula would give e
+// (to 1e-5: the integration is accurate to ~1e-6), so no solve would be needed; the contact's force is
+// clipped at zero, with which the formula gives too high a restitution, and the solved coefficient is
+// larger than the formula's.
+TEST(HertzDamping, TsujiFormulaIsExactOnlyWhenTheForceMayPull) {
+  for (double e : {0.1, 0.3, 0.5, 0.8}) {
+    const double tsuji = contact::normal::tsuji_damping_coefficient(e);
+    EXPECT_NEAR(contact::normal::hertz_restitution(tsuji, /*force_may_pull=*/true), e, 1e-5) << "e " << e;
+    EXPECT_GT(contact::normal::hertz_restitution(tsuji), e + 0.005) << "e " << e;
+    EXPECT_GT(contact::normal::hertz_damping_coefficient(e), 1.01 * tsuji) << "e " << e;
+  }
+}
+
 }  // namespace
 }  // namespace demcal

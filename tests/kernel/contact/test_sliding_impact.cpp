@@ -1,0 +1,160 @@
+// A spinning sphere dropped onto a plane (Chung & Ooi 2011, Granular Matter 13:643, the sliding-impact
+// benchmark): aluminium alloy, R = 0.1 m, E = 70 GPa, nu = 0.33, rho = 2700 kg/m^3, falling at
+// Vn = 0.2 m/s with no tangential velocity and spin omega0 about +y onto a plane 1000 times stiffer,
+// mu = 0.4, e = 0.5, no gravity (gravity would add its own impulse m g t_c, 2 % of the normal one).
+//
+// Kinematics (z up, the plane's normal +z): the contact point is r = (0, 0, -R) from the centre, so its
+// velocity is V + omega x r = (Vx - omega R, 0, Vz): the initial slip is -omega0 R along x. Friction on
+// the sphere points +x (against the slip), so Vx grows; its torque r x F = (0, -R F, 0) slows the spin.
+// With the normal impulse J_n = m (1 + e) Vn, rigid-body theory (a sphere, I = 2/5 m R^2) gives:
+//   sliding throughout, J_t = mu J_n:  V'x = mu (1 + e) Vn,  omega' = omega0 - 5/2 mu (1 + e) Vn / R;
+//     this holds while the final slip V'x - omega' R = 7/2 mu (1 + e) Vn - omega0 R stays negative,
+//     i.e. chi = 7/2 mu (1 + e) Vn / (omega0 R) < 1;
+//   chi >= 1, the slip stops (no tangential compliance): V'x = omega' R = omega0 R / (7/2).
+// The tangential rebound beta = (V'x - omega' R) / (omega0 R) is minus the ratio of the contact point's
+// final to initial slip: chi - 1 while the sphere slides throughout; 0 when it ends rolling; > 0 when
+// the slip has reversed, which tangential elasticity does for 1 < chi < 2.5 (the spring stretched while
+// the contact stuck gives its energy back: Maw, Barber & Fawcett 1976).
+//
+// Tolerances. The step is 5 % of the Rayleigh time, ~400 steps per contact; the measured restitution
+// is e to 2e-4 and coulomb's and mindlin's sliding impulses are theory's to 1e-4 at this step, so the
+// 1 % bar (the benchmark's) is loose for them and tight against the errors it guards against (a friction
+// cap taken from a tensile dashpot force gave 3 % too much; mindlin's spring reset with the dashpot in
+// it lost 8 to 14 %). beta to 0.01 where the sphere slides throughout: 1 % of omega0 R. The elastic
+// models without a tangential dashpot (linear_spring_coulomb, mindlin_deresiewicz) do not reach
+// mu F_n at once: the Hertz dashpot makes F_n grow as delta^(1/4) at first contact while their springs
+// grow as delta^(3/2), so they stick for the first part of the impact and lose up to 8 % of the
+// sliding impulse (a stiffer spring shortens that stage: tested below). For them the sliding regime
+// checks that friction never exceeds the Coulomb impulse (0.2 %, the step's error), and the rebound
+// that the slip reverses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "kernel/contact/models.hpp"
+#include "tests/kernel/kernel_test_support.hpp"
+
+namespace demcal {
+namespace {
+
+const Material kAlloy{"aluminium_alloy", 2700.0, 70e9, 0.33};
+const Material kPlate{"stiff_plate", 7800.0, 70e12, 0.3};  // 1000 times stiffer: a rigid plane to 1e-3
+constexpr double kR = 0.1, kVn = 0.2, kMu = 0.4, kE = 0.5;
+
+// The spin that gives chi [rad/s].
+double omega_of(double chi) { return 3.5 * kMu * (1.0 + kE) * kVn / (chi * kR); }
+
+struct Rebound {
+  double vx, omega, vz;  // after the impact [m/s, rad/s, m/s]
+  double worst_cap_ratio;  // largest |F_t| / (mu F_n) seen during the contact
+  double least_normal;     // smallest normal force during the contact [N]
+  double beta(double omega0) const { return (vx - omega * kR) / (omega0 * kR); }
+};
+
+struct Law {
+  contact::TangentialChoice tangential;
+  const char* name;
+  bool elastic;  // a tangential spring
+  bool at_cap_at_once;  // reaches mu F_n from the first contact (no spring, or one with a dashpot)
+};
+
+const Law kLaws[] = {
+    {contact::choice_of<contact::tangential::Coulomb>(), "coulomb", false, true},
+    {contact::choice_of<contact::tangential::LinearSpringCoulomb>(), "linear_spring_coulomb", true, false},
+    {contact::choice_of<contact::tangential::Mindlin>(), "mindlin", true, true},
+    {contact::choice_of<contact::tangential::MindlinDeresiewicz>(), "mindlin_deresiewicz", true, false},
+};
+
+Rebound sliding_impact(contact::TangentialChoice tangential, double omega0, double stiffness_ratio = 2.0 / 7.0) {
+  Interaction in;
+  in.set(contact::param::restitution, kE);
+  in.set(contact::param::friction, kMu);
+  in.set(contact::param::tangential_stiffness_ratio, stiffness_ratio);
+  System s = testing::one_material_system(kAlloy, in, {contact::choice_of<contact::normal::Hertz>(), tangential});
+  const int plate = s.materials.add_material(kPlate);
+  s.materials.set_interaction(0, plate, in);
+  testing::add_plane(s, Vec3::Zero(), Vec3::UnitZ());
+  s.walls.back().wall.material = plate;
+  s.particles.add_sphere(Vec3(0, 0, kR + 1e-7), Vec3(0, 0, -kVn), Vec3(0, omega0, 0), kR, kAlloy.density, 0, false);
+  testing::set_step(s, 0.05);
+  Simulation sim(std::move(s));
+  Rebound out{0, 0, 0, 0, 1e300};
+  bool touched = false;
+  for (int k = 0; k < 100000; ++k) {
+    EXPECT_TRUE(sim.step()) << sim.status().reason;
+    const auto& P = sim.system().particles;
+    const double gap = P.position(2, 0) - kR;
+    if (gap < 0.0) {
+      touched = true;
+      // No gravity: the force on the sphere is the contact's, normal along z, tangential in x-y.
+      const double f_n = P.force(2, 0), f_t = std::hypot(P.force(0, 0), P.force(1, 0));
+      out.least_normal = std::min(out.least_normal, f_n);
+      if (f_n > 0.0) out.worst_cap_ratio = std::max(out.worst_cap_ratio, f_t / (kMu * f_n));
+      else if (f_t > 0.0) out.worst_cap_ratio = 1e300;  // friction without a repulsive normal force
+    }
+    if (touched && gap > 1e-6) break;
+  }
+  const auto& P = sim.system().particles;
+  out.vx = P.velocity(0, 0), out.vz = P.velocity(2, 0), out.omega = P.angular_velocity(1, 0);
+  return out;
+}
+
+// chi from 0.2 to 20: 12 values, 5 where the sphere slides throughout.
+const double kChis[] = {0.2, 0.35, 0.5, 0.8, 0.95, 1.2, 1.5, 2.0, 2.4, 4.0, 10.0, 20.0};
+
+class SlidingImpact : public ::testing::TestWithParam<Law> {};
+
+TEST_P(SlidingImpact, MatchesRigidBodyTheoryWhereItSlidesAndReversesTheSlipWhereElastic) {
+  const Law law = GetParam();
+  const double j_t = kMu * (1.0 + kE) * kVn;  // Coulomb's tangential impulse per unit mass [m/s]
+  const bool print = std::getenv("DEMCAL_PRINT_SLIDING_IMPACT") != nullptr;
+  for (double chi : kChis) {
+    const double omega0 = omega_of(chi);
+    const Rebound r = sliding_impact(law.tangential, omega0);
+    const double beta = r.beta(omega0);
+    if (print)
+      std::printf("%-22s chi %5.2f  beta %+.4f  omega' %+9.4f  V'x %.5f  e %.5f\n", law.name, chi, beta, r.omega, r.vx,
+                  r.vz / kVn);
+    SCOPED_TRACE(::testing::Message() << law.name << " chi " << chi);
+    EXPECT_NEAR(r.vz / kVn, kE, 0.01 * kE);         // restitution unchanged by friction
+    EXPECT_GE(r.least_normal, 0.0);                  // the damped Hertz force never pulls
+    EXPECT_LE(r.worst_cap_ratio, 1.0 + 1e-9);        // |F_t| <= mu F_n at every step
+    if (chi < 1.0) {
+      if (law.at_cap_at_once) {
+        EXPECT_NEAR(r.vx / j_t, 1.0, 0.01);
+        EXPECT_NEAR(r.omega / (omega0 - 2.5 * j_t / kR), 1.0, 0.01);
+        EXPECT_NEAR(beta, chi - 1.0, 0.01);
+      } else {
+        EXPECT_LE(r.vx / j_t, 1.002);  // never more than Coulomb's impulse
+      }
+    } else if (!law.elastic) {
+      // Rigid-body rolling: the slip stops and stays stopped.
+      EXPECT_NEAR(r.vx / (omega0 * kR / 3.5), 1.0, 0.01);
+      EXPECT_NEAR(beta, 0.0, 0.01);
+    } else if (chi < 2.5) {
+      EXPECT_GT(beta, 0.0);  // the slip reverses
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryTangentialModel, SlidingImpact, ::testing::ValuesIn(kLaws),
+                         [](const ::testing::TestParamInfo<Law>& info) { return std::string(info.param.name); });
+
+// The spring of linear_spring_coulomb loads for a while before it carries mu F_n; the stiffer the
+// spring, the sooner, so with k_t = 20 k_n the sliding impulse is Coulomb's to 1 %.
+TEST(SlidingImpact, StifferSpringReachesTheCoulombImpulse) {
+  const double j_t = kMu * (1.0 + kE) * kVn;
+  for (double chi : {0.35, 0.8}) {
+    const double omega0 = omega_of(chi);
+    const double soft = sliding_impact(contact::choice_of<contact::tangential::LinearSpringCoulomb>(), omega0).vx;
+    const double stiff =
+        sliding_impact(contact::choice_of<contact::tangential::LinearSpringCoulomb>(), omega0, 20.0).vx;
+    EXPECT_LT(soft, stiff) << "chi " << chi;
+    EXPECT_NEAR(stiff / j_t, 1.0, 0.01) << "chi " << chi;
+  }
+}
+
+}  // namespace
+}  // namespace demcal
