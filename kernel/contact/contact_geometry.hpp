@@ -42,6 +42,9 @@ struct TangentialInput {
   double normal_stiffness;  // tangent normal stiffness from the normal model [N/m]
   double contact_radius;    // sqrt(R* delta) [m]
   double dt;          // [s]
+  // c of a tangential dashpot -c sqrt(m* k_t) v_t in the normal model's form, for a spring whose stiffness
+  // follows the normal model's (the normal model's tangential_damping()) [-]
+  double damping_coefficient;
 };
 
 struct AdhesionInput {

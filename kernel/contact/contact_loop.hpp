@@ -133,7 +133,8 @@ class ContactLoop final : public ForceEngine {
       normal_force += ar.force;
       load = ar.friction_load;
     }
-    const TangentialInput tin{v_t, n, pressed, r_eff, m_eff, load, nr.stiffness, nr.contact_radius, dt};
+    const TangentialInput tin{v_t, n, pressed, r_eff, m_eff, load, nr.stiffness, nr.contact_radius, dt,
+                              Normal::tangential_damping(k.normal)};
     const PlainVec3 f_t = Tangential::force(k.tangential, tin, history + kTangentialAt);
     const PlainVec3 lever = n.cross(f_t);
     Outcome out{normal_force * n + f_t, -r_ci * lever, -r_cj * lever, normal_force, false};

@@ -9,6 +9,9 @@
 //   its law            force() (normal, tangential, adhesion) or torque() (rolling)
 //   critical_step()     normal models: the stiffest contact's step limit for a pair of materials;
 //                       any other model with a spring of its own (a bond) may add one
+//   tangential_damping() normal models: the coefficient c of the dashpot -c sqrt(m* k_t) v_t that a
+//                       tangential spring whose stiffness follows the normal one (linear_spring_coulomb)
+//                       takes, so that its damping is the normal dashpot's
 // and is listed once in its slot's list in kernel/contact/models.hpp. The registry, the parsing of
 // interaction blocks, the combination and 2D rules, the compiled loops, the critical step and
 // `demcal models` all follow from those declarations.

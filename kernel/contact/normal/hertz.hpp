@@ -10,6 +10,9 @@
 // gives e exactly (the solved oscillator agrees with it to 1e-6); with the clip it gives too high a
 // restitution (0.55 for 0.5, 0.25 for 0.1), so c_e is solved from e on the clipped dimensionless
 // oscillator (hertz_damping.hpp).
+// A tangential spring whose stiffness follows S_n (linear_spring_coulomb) gets the dashpot
+// -c sqrt(m* k_t) v_t with Tsuji's c, as mindlin's does: the formula's damping ratio is the one the
+// normal dashpot has before the clip, which a tangential spring does not have (tangential_damping()).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -38,10 +41,13 @@ struct Hertz : SubModel<Slot::Normal> {
   struct Params {
     double e_star;               // [Pa]
     double damping_coefficient;  // c_e [-], solved from the restitution
+    double tangential_damping;   // [-], Tsuji's formula of the restitution (tangential_damping())
   };
   static Params resolve(const PairProperties& p) {
-    return {p.e_star, hertz_damping_coefficient(p.interaction[param::restitution])};
+    const double e = p.interaction[param::restitution];
+    return {p.e_star, hertz_damping_coefficient(e), tsuji_damping_coefficient(e)};
   }
+  DEMCAL_FORCE_INLINE static double tangential_damping(const Params& p) { return p.tangential_damping; }
   // The Rayleigh time of the smallest sphere of either material: the Hertz contact is stiffest for the
   // smallest, and the Rayleigh wave bounds the step whatever the pair (walls included).
   static StepLimit critical_step(const StepPair& p) {

@@ -5,6 +5,9 @@
 //   F >= 0 always (this part is never attractive); k2 = k1 / e^2, so the restitution is sqrt(k1/k2) = e.
 // k1 is the interaction's `normal_stiffness` or the series rule of linear_spring_dashpot.
 // History: the largest overlap of the contact so far (1 double). No dashpot: the energy is lost plastically.
+// Nor does a tangential spring that follows k1 (linear_spring_coulomb) get one (tangential_damping() = 0):
+// the normal force starts from zero at first contact as the spring does, so the spring has no dashpot
+// onset to keep up with, and the law has no viscous damping ratio to hand on.
 #include <algorithm>
 #include <cmath>
 #include <string_view>
@@ -31,6 +34,7 @@ struct HystereticLinearSpring : SubModel<Slot::Normal> {
     const double e = p.interaction[param::restitution];
     return {p.interaction.given(param::normal_stiffness).value_or(0.0), p.a.young, p.b.young, 1.0 / (e * e), p.dimension == 2};
   }
+  DEMCAL_FORCE_INLINE static double tangential_damping(const Params&) { return 0.0; }
   // The unloading spring k2 = k1 / e^2 is the stiffest.
   static StepLimit critical_step(const StepPair& p) {
     if (!p.interaction) return {};

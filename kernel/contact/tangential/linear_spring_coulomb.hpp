@@ -1,13 +1,23 @@
 #pragma once
-// Incremental linear tangential spring with a Coulomb cap (seed 002, eq. 6-12):
-//   F_s^trial = F_s^{n-1} - k_s v_t dt,   F_s = F_s^trial if |F_s^trial| <= mu F_n,
-//   else F_s = mu F_n F_s^trial / |F_s^trial|.
-// k_s = tangential_stiffness_ratio * k_n, with k_n the normal model's tangent stiffness.
-// History is the tangential force itself (3 doubles), rotated with the contact plane.
-// The spring starts from zero at first contact while a dashpot normal force starts at once (the linear
-// dashpot) or grows as delta^{1/4} (Hertz), so in an impact the contact sticks until the spring has
-// loaded to mu F_n and a sliding impact gets less than mu times the normal impulse: up to 8 % less at
-// k_t = 2/7 k_n with Hertz, e = 0.5, and the less, the stiffer the spring (docs/validation.md).
+// Incremental linear tangential spring with a dashpot and a Coulomb cap (the spring is seed 002's,
+// eq. 6-12):
+//   F_s^trial = F_s^{n-1} - k_s v_t dt,   F^trial = F_s^trial - c sqrt(m* k_s) v_t,
+//   F_t = F^trial if |F^trial| <= mu F_n, else F_t = mu F_n F^trial / |F^trial| and F_s = F_t.
+// k_s = tangential_stiffness_ratio * k_n, with k_n the normal model's tangent stiffness; c is the
+// normal model's dashpot coefficient for a spring of its stiffness form (tangential_damping(): 2 zeta
+// for linear_spring_dashpot, Tsuji's for hertz, none for hysteretic_linear_spring).
+// History is the spring force F_s (3 doubles), rotated with the contact plane.
+// Why the dashpot: the spring starts from zero at first contact, while a normal dashpot's force starts
+// at once (linear) or grows as delta^{1/4} (Hertz), faster than the spring (delta^{3/2} for Hertz). A
+// spring alone therefore sticks in an impact until it has loaded to mu F_n, and a sphere that should
+// slide throughout gets up to 8 % less than mu times the normal impulse (k_s = 2/7 k_n, Hertz, e = 0.5;
+// docs/validation.md).
+// The tangential dashpot grows as the normal one does, so the trial force reaches the cap from the
+// first step wherever the slip is fast enough to slide; in sticking it damps the spring's oscillation
+// with the normal dashpot's damping ratio.
+// When the cap is hit the spring alone is set to the capped force (not spring plus dashpot): the
+// dashpot, which opposes the slip as the friction does, then keeps the trial force above the cap while
+// the contact slides, and the spring unloads smoothly when the slip stops (as in mindlin.hpp).
 #include <cmath>
 #include <string_view>
 
@@ -20,7 +30,8 @@ namespace demcal::contact::tangential {
 struct LinearSpringCoulomb : SubModel<Slot::Tangential> {
   static constexpr std::string_view kName = "linear_spring_coulomb";
   static constexpr std::string_view kSummary =
-      "incremental linear spring k_t = ratio k_n with Coulomb cap (seed 002, eq. 6-12)";
+      "incremental linear spring k_t = ratio k_n (seed 002, eq. 6-12) with the normal model's dashpot and "
+      "a Coulomb cap";
   static constexpr std::array kParameters{&param::friction, &param::tangential_stiffness_ratio};
   static constexpr int kHistory = 3;
   struct Params {
@@ -34,15 +45,17 @@ struct LinearSpringCoulomb : SubModel<Slot::Tangential> {
     return p.stiffness_ratio * in.normal_stiffness;
   }
   DEMCAL_FORCE_INLINE static PlainVec3 force(const Params& p, const TangentialInput& in, double* history) {
-    PlainVec3 f = PlainVec3::load(history);
-    rotate_onto_plane(f, in.n);
-    f -= p.stiffness_ratio * in.normal_stiffness * in.dt * in.v_t;
+    PlainVec3 spring = PlainVec3::load(history);
+    rotate_onto_plane(spring, in.n);
+    const double k_t = p.stiffness_ratio * in.normal_stiffness;
+    spring -= k_t * in.dt * in.v_t;
+    const PlainVec3 f = spring - in.damping_coefficient * std::sqrt(in.m_eff * k_t) * in.v_t;
     const double cap = p.friction * in.normal_force;
     const double f2 = f.squaredNorm();
     const bool slides = f2 > cap * cap;
-    f = select(slides, f * (cap / std::sqrt(f2)), f);
-    f.store(history);
-    return f;
+    const PlainVec3 capped = f * (slides ? cap / std::sqrt(f2) : 1.0);
+    select(slides, capped, spring).store(history);  // capped: the spring alone holds the force
+    return capped;
   }
 };
 

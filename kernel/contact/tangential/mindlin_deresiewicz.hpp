@@ -9,17 +9,26 @@
 // pass through zero to the other side); reloading that reaches the previous T* rejoins virgin loading.
 // The tangential stiffness thus softens as |F_t| nears mu N and differs on loading, unloading and
 // reloading. Omitted from Thornton's form: the terms in the normal-force increment dN (our contacts'
-// N changes slowly against T in the scenes we model); |F_t| <= mu N is enforced directly, which covers
-// unloading in N. No tangential dashpot: the micro-slip itself dissipates (the Hertz dashpot stays).
-// As for linear_spring_coulomb, the spring starts from zero while the damped Hertz force grows as
-// delta^{1/4} at first contact, so a sliding impact sticks at first and gets up to 3 % less than mu
-// times the normal impulse (e = 0.5; docs/validation.md).
-// History (9 doubles): F_t (3), u (3), the turning force, the virgin peak, and the state.
+// N changes slowly against T in the scenes we model).
+// A dashpot acts beside the spring: F_t = F_s - c_e sqrt(m* k_t0) v_t, with the no-slip stiffness
+// k_t0 = 8 G* a and Tsuji's c_e of the restitution, mindlin's dashpot, so that the two models differ
+// in the spring alone. Why: the spring starts from zero at first contact while the damped Hertz force
+// grows as delta^{1/4}, faster than the spring (delta^{3/2}); a spring alone therefore sticks in an
+// impact until it has loaded to mu N, and a sphere that should slide throughout gets up to 2.5 % less
+// than mu times the normal impulse (e = 0.5; docs/validation.md). The dashpot grows as the normal one does, so the force
+// reaches the cap from the first step where the slip is fast enough to slide. (The micro-slip is a
+// statement on the interface and does not change the bulk's viscous damping: hence k_t0, not k_t.)
+// |F_t| <= mu N is enforced on the total force, which covers unloading in N; when capped, the spring
+// force F_s is set to the capped total, so that the spring alone holds it (as in mindlin.hpp: the
+// dashpot then keeps the next trial force at the cap while the contact slides). The load history
+// (turning points, virgin peak, state) is that of the spring force F_s: the dashpot is no part of it.
+// History (9 doubles): the spring force F_s (3), u (3), the turning force, the virgin peak, and the state.
 #include <algorithm>
 #include <cmath>
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
+#include "kernel/contact/normal/hertz_damping.hpp"
 #include "kernel/contact/parameters.hpp"
 #include "kernel/contact/sub_model.hpp"
 
@@ -29,8 +38,8 @@ struct MindlinDeresiewicz : SubModel<Slot::Tangential> {
   static constexpr std::string_view kName = "mindlin_deresiewicz";
   static constexpr std::string_view kSummary =
       "Mindlin-Deresiewicz micro-slip (Thornton & Yin 1991, constant-N form): k_t = 8 G* a theta, theta from "
-      "the loading, unloading or reloading branch, |F_t| <= mu F_n; hertz normal only";
-  static constexpr std::array kParameters{&param::friction};
+      "the loading, unloading or reloading branch, mindlin's dashpot, |F_t| <= mu F_n; hertz normal only";
+  static constexpr std::array kParameters{&param::friction, &param::restitution};
   static constexpr int kHistory = 9;
   static constexpr bool kNeedsHertz = true;
   static constexpr std::string_view kNeedsHertzBecause = "needs the Hertz contact radius";
@@ -39,10 +48,14 @@ struct MindlinDeresiewicz : SubModel<Slot::Tangential> {
   static constexpr bool kVectorLaw = false;
   enum State { kLoading = 0, kUnloading = 1, kReloading = 2 };
   struct Params {
-    double g_star;    // [Pa]
-    double friction;  // mu [-]
+    double g_star;               // [Pa]
+    double friction;             // mu [-]
+    double damping_coefficient;  // c_e [-], Tsuji's formula of the restitution (as mindlin's)
   };
-  static Params resolve(const PairProperties& p) { return {p.g_star, p.interaction[param::friction]}; }
+  static Params resolve(const PairProperties& p) {
+    return {p.g_star, p.interaction[param::friction],
+            normal::tsuji_damping_coefficient(p.interaction[param::restitution])};
+  }
 
   // theta^3 of the state at force t (signed along u), clamped to [0, 1].
   static double theta3(int state, double t, double turn, double mu_n) {
@@ -90,15 +103,19 @@ struct MindlinDeresiewicz : SubModel<Slot::Tangential> {
       t = -t;
       state = kLoading;
     }
-    const double k_t = 8.0 * p.g_star * in.contact_radius * std::cbrt(theta3(state, t, turn, mu_n));
-    f -= k_t * d;
-    const double f2 = f.squaredNorm();
-    if (f2 > mu_n * mu_n) f *= mu_n / std::sqrt(f2);
+    const double k_t0 = 8.0 * p.g_star * in.contact_radius;
+    f -= k_t0 * std::cbrt(theta3(state, t, turn, mu_n)) * d;  // the spring
+    PlainVec3 total = f - p.damping_coefficient * std::sqrt(in.m_eff * k_t0) * in.v_t;
+    const double f2 = total.squaredNorm();
+    if (f2 > mu_n * mu_n) {
+      total *= mu_n / std::sqrt(f2);
+      f = total;  // the spring alone holds the capped force
+    }
     if (state == kLoading) peak = std::max(peak, f.dot(u));
     f.store(h);
     u.store(h + 3);
     state_d = state;
-    return f;
+    return total;
   }
 };
 

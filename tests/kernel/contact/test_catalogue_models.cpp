@@ -268,14 +268,14 @@ namespace {
 // dissipates energy (positive loop area).
 TEST(MindlinDeresiewicz, MonotonicLoadingFollowsMindlinAndLoopsDissipate) {
   using contact::tangential::MindlinDeresiewicz;
-  const MindlinDeresiewicz::Params p{1e9, 0.4};
+  const MindlinDeresiewicz::Params p{1e9, 0.4, 0.0};  // no dashpot: the spring's own law
   const double N = 10.0, a = 1e-4, mu_n = p.friction * N;
   const double slip = 3.0 * mu_n / (16.0 * p.g_star * a);
   double h[MindlinDeresiewicz::kHistory] = {};
   const int steps = 20000;
   const double dt = 1e-6, v = slip / (steps * dt);
   auto push = [&](double velocity) {
-    const contact::TangentialInput in{{velocity, 0, 0}, {0, 0, 1}, 1e-6, 1e-3, 1e-3, N, 0.0, a, dt};
+    const contact::TangentialInput in{{velocity, 0, 0}, {0, 0, 1}, 1e-6, 1e-3, 1e-3, N, 0.0, a, dt, 0.0};
     return -MindlinDeresiewicz::force(p, in, h).x();  // force opposes the displacement
   };
   double d = 0.0, worst = 0.0;
@@ -305,11 +305,11 @@ TEST(MindlinDeresiewicz, MonotonicLoadingFollowsMindlinAndLoopsDissipate) {
 // just before (theta = (1 - T*/(mu N))^(1/3)), which is what makes the loop hysteretic.
 TEST(MindlinDeresiewicz, UnloadingStartsStifferThanLoadingEnded) {
   using contact::tangential::MindlinDeresiewicz;
-  const MindlinDeresiewicz::Params p{1e9, 0.4};
+  const MindlinDeresiewicz::Params p{1e9, 0.4, 0.0};  // no dashpot: the spring's own law
   const double N = 10.0, a = 1e-4, dt = 1e-6, v = 1e-3;
   double h[MindlinDeresiewicz::kHistory] = {};
   auto push = [&](double velocity) {
-    const contact::TangentialInput in{{velocity, 0, 0}, {0, 0, 1}, 1e-6, 1e-3, 1e-3, N, 0.0, a, dt};
+    const contact::TangentialInput in{{velocity, 0, 0}, {0, 0, 1}, 1e-6, 1e-3, 1e-3, N, 0.0, a, dt, 0.0};
     return -MindlinDeresiewicz::force(p, in, h).x();
   };
   double before = 0.0, t = 0.0;

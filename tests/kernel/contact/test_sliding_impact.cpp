@@ -17,21 +17,19 @@
 // the contact stuck gives its energy back: Maw, Barber & Fawcett 1976).
 //
 // Tolerances. The step is 5 % of the Rayleigh time, ~400 steps per contact; the measured restitution
-// is e to 2e-4 and coulomb's and mindlin's sliding impulses are theory's to 1e-4 at this step, so the
-// 1 % bar (the benchmark's) is loose for them and tight against the errors it guards against (a friction
-// cap taken from a tensile dashpot force gave 3 % too much; mindlin's spring reset with the dashpot in
-// it lost 8 to 14 %). beta to 0.01 where the sphere slides throughout: 1 % of omega0 R. The elastic
-// models without a tangential dashpot (linear_spring_coulomb, mindlin_deresiewicz) do not reach
-// mu F_n at once: the Hertz dashpot makes F_n grow as delta^(1/4) at first contact while their springs
-// grow as delta^(3/2), so they stick for the first part of the impact and lose up to 8 % of the
-// sliding impulse (a stiffer spring shortens that stage: tested below). For them the sliding regime
-// checks that friction never exceeds the Coulomb impulse (0.2 %, the step's error), and the rebound
-// that the slip reverses.
+// is e to 2e-4 and the sliding impulses are theory's to 1e-3 at this step, so the 1 % bar (the
+// benchmark's) is loose for the step's error and tight against the errors it guards against: a
+// friction cap taken from a tensile dashpot force gave 3 % too much; mindlin's spring reset with the
+// dashpot in it lost 8 to 14 %; a tangential spring without a dashpot (it starts from zero while the
+// damped normal force grows as delta^(1/4) at first contact, so the contact sticks at first) lost up
+// to 8 % (linear_spring_coulomb) and 2.5 % (mindlin_deresiewicz). beta to 0.01 where the sphere
+// slides throughout: 1 % of omega0 R.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 
 #include "kernel/contact/models.hpp"
 #include "tests/kernel/kernel_test_support.hpp"
@@ -50,6 +48,7 @@ struct Rebound {
   double vx, omega, vz;  // after the impact [m/s, rad/s, m/s]
   double worst_cap_ratio;  // largest |F_t| / (mu F_n) seen during the contact
   double least_normal;     // smallest normal force during the contact [N]
+  double repulsive_impulse;  // impulse of the repulsive part of the normal force, sum of max(F_n, 0) dt [N s]
   double beta(double omega0) const { return (vx - omega * kR) / (omega0 * kR); }
 };
 
@@ -57,22 +56,21 @@ struct Law {
   contact::TangentialChoice tangential;
   const char* name;
   bool elastic;  // a tangential spring
-  bool at_cap_at_once;  // reaches mu F_n from the first contact (no spring, or one with a dashpot)
 };
 
 const Law kLaws[] = {
-    {contact::choice_of<contact::tangential::Coulomb>(), "coulomb", false, true},
-    {contact::choice_of<contact::tangential::LinearSpringCoulomb>(), "linear_spring_coulomb", true, false},
-    {contact::choice_of<contact::tangential::Mindlin>(), "mindlin", true, true},
-    {contact::choice_of<contact::tangential::MindlinDeresiewicz>(), "mindlin_deresiewicz", true, false},
+    {contact::choice_of<contact::tangential::Coulomb>(), "coulomb", false},
+    {contact::choice_of<contact::tangential::LinearSpringCoulomb>(), "linear_spring_coulomb", true},
+    {contact::choice_of<contact::tangential::Mindlin>(), "mindlin", true},
+    {contact::choice_of<contact::tangential::MindlinDeresiewicz>(), "mindlin_deresiewicz", true},
 };
 
-Rebound sliding_impact(contact::TangentialChoice tangential, double omega0, double stiffness_ratio = 2.0 / 7.0) {
+Rebound sliding_impact(contact::TangentialChoice tangential, double omega0,
+                       contact::NormalChoice normal = contact::choice_of<contact::normal::Hertz>()) {
   Interaction in;
   in.set(contact::param::restitution, kE);
   in.set(contact::param::friction, kMu);
-  in.set(contact::param::tangential_stiffness_ratio, stiffness_ratio);
-  System s = testing::one_material_system(kAlloy, in, {contact::choice_of<contact::normal::Hertz>(), tangential});
+  System s = testing::one_material_system(kAlloy, in, {normal, tangential});
   const int plate = s.materials.add_material(kPlate);
   s.materials.set_interaction(0, plate, in);
   testing::add_plane(s, Vec3::Zero(), Vec3::UnitZ());
@@ -80,7 +78,7 @@ Rebound sliding_impact(contact::TangentialChoice tangential, double omega0, doub
   s.particles.add_sphere(Vec3(0, 0, kR + 1e-7), Vec3(0, 0, -kVn), Vec3(0, omega0, 0), kR, kAlloy.density, 0, false);
   testing::set_step(s, 0.05);
   Simulation sim(std::move(s));
-  Rebound out{0, 0, 0, 0, 1e300};
+  Rebound out{0, 0, 0, 0, 1e300, 0};
   bool touched = false;
   for (int k = 0; k < 100000; ++k) {
     EXPECT_TRUE(sim.step()) << sim.status().reason;
@@ -91,6 +89,7 @@ Rebound sliding_impact(contact::TangentialChoice tangential, double omega0, doub
       // No gravity: the force on the sphere is the contact's, normal along z, tangential in x-y.
       const double f_n = P.force(2, 0), f_t = std::hypot(P.force(0, 0), P.force(1, 0));
       out.least_normal = std::min(out.least_normal, f_n);
+      out.repulsive_impulse += std::max(f_n, 0.0) * sim.system().settings.time_step;
       if (f_n > 0.0) out.worst_cap_ratio = std::max(out.worst_cap_ratio, f_t / (kMu * f_n));
       else if (f_t > 0.0) out.worst_cap_ratio = 1e300;  // friction without a repulsive normal force
     }
@@ -122,13 +121,9 @@ TEST_P(SlidingImpact, MatchesRigidBodyTheoryWhereItSlidesAndReversesTheSlipWhere
     EXPECT_GE(r.least_normal, 0.0);                  // the damped Hertz force never pulls
     EXPECT_LE(r.worst_cap_ratio, 1.0 + 1e-9);        // |F_t| <= mu F_n at every step
     if (chi < 1.0) {
-      if (law.at_cap_at_once) {
-        EXPECT_NEAR(r.vx / j_t, 1.0, 0.01);
-        EXPECT_NEAR(r.omega / (omega0 - 2.5 * j_t / kR), 1.0, 0.01);
-        EXPECT_NEAR(beta, chi - 1.0, 0.01);
-      } else {
-        EXPECT_LE(r.vx / j_t, 1.002);  // never more than Coulomb's impulse
-      }
+      EXPECT_NEAR(r.vx / j_t, 1.0, 0.01);
+      EXPECT_NEAR(r.omega / (omega0 - 2.5 * j_t / kR), 1.0, 0.01);
+      EXPECT_NEAR(beta, chi - 1.0, 0.01);
     } else if (!law.elastic) {
       // Rigid-body rolling: the slip stops and stays stopped.
       EXPECT_NEAR(r.vx / (omega0 * kR / 3.5), 1.0, 0.01);
@@ -142,18 +137,30 @@ TEST_P(SlidingImpact, MatchesRigidBodyTheoryWhereItSlidesAndReversesTheSlipWhere
 INSTANTIATE_TEST_SUITE_P(EveryTangentialModel, SlidingImpact, ::testing::ValuesIn(kLaws),
                          [](const ::testing::TestParamInfo<Law>& info) { return std::string(info.param.name); });
 
-// The spring of linear_spring_coulomb loads for a while before it carries mu F_n; the stiffer the
-// spring, the sooner, so with k_t = 20 k_n the sliding impulse is Coulomb's to 1 %.
-TEST(SlidingImpact, StifferSpringReachesTheCoulombImpulse) {
-  const double j_t = kMu * (1.0 + kE) * kVn;
-  for (double chi : {0.35, 0.8}) {
-    const double omega0 = omega_of(chi);
-    const double soft = sliding_impact(contact::choice_of<contact::tangential::LinearSpringCoulomb>(), omega0).vx;
-    const double stiff =
-        sliding_impact(contact::choice_of<contact::tangential::LinearSpringCoulomb>(), omega0, 20.0).vx;
-    EXPECT_LT(soft, stiff) << "chi " << chi;
-    EXPECT_NEAR(stiff / j_t, 1.0, 0.01) << "chi " << chi;
-  }
+// linear_spring_coulomb with the linear normal models: its dashpot is the normal model's (2 zeta for
+// linear_spring_dashpot, none for hysteretic_linear_spring, whose force starts from zero as the spring
+// does), so where the sphere slides throughout friction gets mu times the repulsive normal impulse from
+// the first step. That impulse, not m (1 + e) Vn: linear_spring_dashpot's force is not clipped and pulls
+// at the end of the impact, where friction has no load (so the sphere slides throughout only below a
+// chi somewhat under 1: 0.35 and 0.8 here). 1 %, as above. (Without a tangential dashpot the contact
+// with linear_spring_dashpot would stick at first: its force jumps to 2 zeta sqrt(m* k_n) |v_n| at
+// first contact while the spring starts from zero.)
+TEST(SlidingImpact, LinearSpringCoulombTakesTheLinearNormalModelsDashpot) {
+  const contact::NormalChoice normals[] = {contact::choice_of<contact::normal::LinearSpringDashpot>(),
+                                           contact::choice_of<contact::normal::HystereticLinearSpring>()};
+  const double mass = kAlloy.density * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;  // [kg]
+  for (const contact::NormalChoice normal : normals)
+    for (double chi : {0.35, 0.8}) {
+      const double omega0 = omega_of(chi);
+      const Rebound r = sliding_impact(contact::choice_of<contact::tangential::LinearSpringCoulomb>(), omega0, normal);
+      if (std::getenv("DEMCAL_PRINT_SLIDING_IMPACT"))
+        std::printf("linear_spring_coulomb, normal %d  chi %4.2f  V'x %.5f  mu J_rep / m %.5f  e %.5f\n", normal.index,
+                    chi, r.vx, kMu * r.repulsive_impulse / mass, r.vz / kVn);
+      SCOPED_TRACE(::testing::Message() << "normal " << normal.index << " chi " << chi);
+      EXPECT_NEAR(r.vz / kVn, kE, 0.01 * kE);
+      EXPECT_NEAR(r.vx / (kMu * r.repulsive_impulse / mass), 1.0, 0.01);
+      EXPECT_LT(r.vx - r.omega * kR, 0.0);  // still sliding at the end
+    }
 }
 
 }  // namespace
