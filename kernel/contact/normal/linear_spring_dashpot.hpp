@@ -6,8 +6,12 @@
 // material with the particle's radius.
 // zeta = -ln e / sqrt(pi^2 + ln^2 e) gives restitution e exactly for the linear oscillator; the
 // interaction's `damping_ratio` (seed 002's alpha_c) sets zeta directly instead.
-// A tangential spring whose stiffness follows k_n (linear_spring_coulomb) gets the same damping ratio:
-// the dashpot -2 zeta sqrt(m* k_t) v_t (tangential_damping()).
+// A tangential spring whose stiffness follows k_n (linear_spring_coulomb) gets no dashpot
+// (tangential_damping() = 0): this pair is seed 002's model, whose tangential law is a spring with a
+// Coulomb cap and nothing else, kept as published. Its price: the dashpot gives the normal force a
+// value at first touch while the tangential spring starts from zero, so a sliding impact sticks
+// briefly and gets a little less than mu times the normal impulse (tests/kernel/contact/
+// test_sliding_impact.cpp measures how much).
 #include <cmath>
 #include <numbers>
 #include <string_view>
@@ -49,7 +53,7 @@ struct LinearSpringDashpot : SubModel<Slot::Normal> {
     return {given > 0.0 ? given : p.dimension == 2 ? plane : 0.0, p.a.young, p.b.young,
             p.interaction.given(param::damping_ratio).value_or(linear_damping_ratio(p.interaction[param::restitution]))};
   }
-  DEMCAL_FORCE_INLINE static double tangential_damping(const Params& p) { return 2.0 * p.damping_ratio; }
+  DEMCAL_FORCE_INLINE static double tangential_damping(const Params&) { return 0.0; }
   // A select, not a branch: the contact loop runs this law vectorised.
   DEMCAL_FORCE_INLINE static double stiffness(const Params& p, double r_i, double r_j) {
     const double derived = series_stiffness(p.young_i, r_i, p.young_j, r_j);

@@ -4,8 +4,9 @@
 //   F_s^trial = F_s^{n-1} - k_s v_t dt,   F^trial = F_s^trial - c sqrt(m* k_s) v_t,
 //   F_t = F^trial if |F^trial| <= mu F_n, else F_t = mu F_n F^trial / |F^trial| and F_s = F_t.
 // k_s = tangential_stiffness_ratio * k_n, with k_n the normal model's tangent stiffness; c is the
-// normal model's dashpot coefficient for a spring of its stiffness form (tangential_damping(): 2 zeta
-// for linear_spring_dashpot, Tsuji's for hertz, none for hysteretic_linear_spring).
+// normal model's dashpot coefficient for a spring of its stiffness form (tangential_damping(): Tsuji's
+// for hertz; none for linear_spring_dashpot, which with this spring is seed 002's model as published,
+// nor for hysteretic_linear_spring, whose force starts from zero as the spring's does).
 // History is the spring force F_s (3 doubles), rotated with the contact plane.
 // Why the dashpot: the spring starts from zero at first contact, while a normal dashpot's force starts
 // at once (linear) or grows as delta^{1/4} (Hertz), faster than the spring (delta^{3/2} for Hertz). A

@@ -137,30 +137,38 @@ TEST_P(SlidingImpact, MatchesRigidBodyTheoryWhereItSlidesAndReversesTheSlipWhere
 INSTANTIATE_TEST_SUITE_P(EveryTangentialModel, SlidingImpact, ::testing::ValuesIn(kLaws),
                          [](const ::testing::TestParamInfo<Law>& info) { return std::string(info.param.name); });
 
-// linear_spring_coulomb with the linear normal models: its dashpot is the normal model's (2 zeta for
-// linear_spring_dashpot, none for hysteretic_linear_spring, whose force starts from zero as the spring
-// does), so where the sphere slides throughout friction gets mu times the repulsive normal impulse from
-// the first step. That impulse, not m (1 + e) Vn: linear_spring_dashpot's force is not clipped and pulls
-// at the end of the impact, where friction has no load (so the sphere slides throughout only below a
-// chi somewhat under 1: 0.35 and 0.8 here). 1 %, as above. (Without a tangential dashpot the contact
-// with linear_spring_dashpot would stick at first: its force jumps to 2 zeta sqrt(m* k_n) |v_n| at
-// first contact while the spring starts from zero.)
-TEST(SlidingImpact, LinearSpringCoulombTakesTheLinearNormalModelsDashpot) {
-  const contact::NormalChoice normals[] = {contact::choice_of<contact::normal::LinearSpringDashpot>(),
-                                           contact::choice_of<contact::normal::HystereticLinearSpring>()};
+// linear_spring_coulomb with the linear normal models. With hysteretic_linear_spring (no dashpot: its
+// force starts from zero as the spring's does) friction gets mu times the repulsive normal impulse from
+// the first step where the sphere slides throughout: 1 %, as above. With linear_spring_dashpot the pair
+// is seed 002's model, kept as published: no tangential dashpot. Its normal force jumps to
+// 2 zeta sqrt(m* k_n) |v_n| at first touch while the spring starts from zero, so the contact sticks
+// until the spring has loaded to the cap, and friction falls short of mu J_rep, the more the slower
+// the slip (larger chi): measured 1.1 % at chi = 0.35 and 4.5 % at 0.8. The test holds what is true of
+// that law: never more than mu J_rep (to 1e-3, the step's error), short by more at 0.8 than at 0.35,
+// and by under 10 % at 0.8 (a law that lost the cap or stuck throughout would be far outside).
+// mu J_rep, not m (1 + e) Vn: linear_spring_dashpot's force is not clipped and pulls at the end of the
+// impact, where friction has no load (so the sphere slides throughout only below a chi somewhat under
+// 1: 0.35 and 0.8 here).
+TEST(SlidingImpact, LinearSpringCoulombUnderTheLinearNormalModels) {
   const double mass = kAlloy.density * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;  // [kg]
-  for (const contact::NormalChoice normal : normals)
-    for (double chi : {0.35, 0.8}) {
-      const double omega0 = omega_of(chi);
-      const Rebound r = sliding_impact(contact::choice_of<contact::tangential::LinearSpringCoulomb>(), omega0, normal);
-      if (std::getenv("DEMCAL_PRINT_SLIDING_IMPACT"))
-        std::printf("linear_spring_coulomb, normal %d  chi %4.2f  V'x %.5f  mu J_rep / m %.5f  e %.5f\n", normal.index,
-                    chi, r.vx, kMu * r.repulsive_impulse / mass, r.vz / kVn);
-      SCOPED_TRACE(::testing::Message() << "normal " << normal.index << " chi " << chi);
-      EXPECT_NEAR(r.vz / kVn, kE, 0.01 * kE);
-      EXPECT_NEAR(r.vx / (kMu * r.repulsive_impulse / mass), 1.0, 0.01);
-      EXPECT_LT(r.vx - r.omega * kR, 0.0);  // still sliding at the end
-    }
+  const auto share_of_coulomb = [&](contact::NormalChoice normal, double chi) {
+    const Rebound r = sliding_impact(contact::choice_of<contact::tangential::LinearSpringCoulomb>(), omega_of(chi), normal);
+    if (std::getenv("DEMCAL_PRINT_SLIDING_IMPACT"))
+      std::printf("linear_spring_coulomb, normal %d  chi %4.2f  V'x %.5f  mu J_rep / m %.5f  e %.5f\n", normal.index,
+                  chi, r.vx, kMu * r.repulsive_impulse / mass, r.vz / kVn);
+    SCOPED_TRACE(::testing::Message() << "normal " << normal.index << " chi " << chi);
+    EXPECT_NEAR(r.vz / kVn, kE, 0.01 * kE);
+    EXPECT_LT(r.vx - r.omega * kR, 0.0);  // still sliding at the end
+    return r.vx / (kMu * r.repulsive_impulse / mass);
+  };
+  const auto hysteretic = contact::choice_of<contact::normal::HystereticLinearSpring>();
+  for (double chi : {0.35, 0.8}) EXPECT_NEAR(share_of_coulomb(hysteretic, chi), 1.0, 0.01) << "chi " << chi;
+
+  const auto seed_two = contact::choice_of<contact::normal::LinearSpringDashpot>();
+  const double at_035 = share_of_coulomb(seed_two, 0.35), at_08 = share_of_coulomb(seed_two, 0.8);
+  EXPECT_LE(at_035, 1.0 + 1e-3);
+  EXPECT_LT(at_08, at_035);
+  EXPECT_GT(at_08, 0.9);
 }
 
 }  // namespace
