@@ -14,7 +14,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -47,8 +49,14 @@ struct Outcome {
 
 // Runs demcal with `args` in a child: one OpenMP thread, an address-space limit, killed after the timeout.
 Outcome run_child(const std::vector<std::string>& args) {
+  // The child's output goes to a fresh temporary file: mkstemp replaces the trailing six X's with a
+  // unique suffix and opens it; the file is removed below once read.
   char log_template[] = "/tmp/demcal_fuzz_log_XXXXXX";
   const int log = mkstemp(log_template);
+  if (log < 0) {
+    ADD_FAILURE() << "cannot create a temporary file for the child's output: " << std::strerror(errno);
+    return {};
+  }
   const pid_t pid = fork();
   if (pid == 0) {
     dup2(log, 1);
@@ -157,7 +165,7 @@ std::string mutate(json doc, std::mt19937& rng, std::string& text) {
 
 std::vector<fs::path> example_files(const fs::path& studies) {
   std::vector<fs::path> files;
-  for (const fs::path dir : {studies, studies / "scenes"})
+  for (const fs::path& dir : {studies, studies / "scenes"})
     for (const fs::directory_entry& e : fs::directory_iterator(dir))
       if (e.is_regular_file() && e.path().extension() == ".json" && e.path().filename() != "schema.json")
         files.push_back(e.path());
