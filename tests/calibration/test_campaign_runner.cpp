@@ -56,7 +56,9 @@ TEST(CampaignRunner, RunsEveryTrialOnceThenResumesWithNothingToDo) {
     EXPECT_TRUE(r.objective);
   }
   for (std::size_t i = 1; i < rows.size(); ++i)
-    if (rows[i].criteria_passed == rows[i - 1].criteria_passed) EXPECT_LE(*rows[i - 1].objective, *rows[i].objective);
+    if (rows[i].criteria_passed == rows[i - 1].criteria_passed) {
+      EXPECT_LE(*rows[i - 1].objective, *rows[i].objective);
+    }
   const db::PointDetail d = store.show_point(rows[0].point_id);
   ASSERT_EQ(d.trials.size(), 2u);
   EXPECT_EQ(d.trials[0].trial.attempts, 1);
