@@ -1,5 +1,6 @@
 #include "kernel/scenes/draft_force.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -183,6 +184,9 @@ namespace {
 struct DraftTrace {
   std::vector<double> travel_of;  // mid-sample travel [m]
   std::vector<double> series[6];  // Rx Ry Rz Mx My Mz per sample (kComponents)
+  std::vector<double> peak_overlap;  // largest overlap / smaller radius within each sample [-]
+  double peak_overlap_all = 0.0;     // over the whole travel, the step that stopped it included [-]
+  double peak_overlap_travel = 0.0;  // where that was [m]
   std::int64_t steps = 0;
   double time_offset = 0.0;       // simulated time before the last prune's clock rebase [s]
   double particle_steps = 0.0;
@@ -238,6 +242,7 @@ DraftTrace pull_tool(std::unique_ptr<Simulation>& sim, const DraftForceScene& sc
   const std::int64_t per_check = std::max<std::int64_t>(1, std::llround(sc.check_every / sc.sample_travel));
   const std::int64_t total = std::llround(std::ceil(sc.max_travel / (sc.speed * dt)));
   Vec3 f_sum = Vec3::Zero(), t_sum = Vec3::Zero();
+  double overlap_peak = 0.0;
   std::int64_t in_sample = 0;
   double next_prune = sc.prune_every;
   while (tr.steps < total && sim->step()) {
@@ -245,6 +250,7 @@ DraftTrace pull_tool(std::unique_ptr<Simulation>& sim, const DraftForceScene& sc
     const WallState& w = sim->system().walls[tool];
     f_sum += w.force;
     t_sum += w.torque;
+    overlap_peak = std::max(overlap_peak, sim->system().max_overlap_fraction_seen);
     tr.particle_steps += sim->system().particles.size();
     if (vtk && sim->system().step % sc.output.vtk_every == 0) vtk->write_frame(sim->system());
     if (++in_sample < per_sample && tr.steps < total) continue;
@@ -253,6 +259,8 @@ DraftTrace pull_tool(std::unique_ptr<Simulation>& sim, const DraftForceScene& sc
     const Vec3 f = f_sum / double(in_sample), t = t_sum / double(in_sample);
     const double values[6] = {-f.x(), f.y(), f.z(), t.x(), t.y(), t.z()};
     for (int c = 0; c < 6; ++c) tr.series[c].push_back(values[c]);
+    tr.peak_overlap.push_back(overlap_peak);
+    overlap_peak = 0.0;
     f_sum.setZero();
     t_sum.setZero();
     in_sample = 0;
@@ -272,6 +280,15 @@ DraftTrace pull_tool(std::unique_ptr<Simulation>& sim, const DraftForceScene& sc
     }
   }
   if (!tr.converged) tr.window = steady_window(tr.series[0], kBatch);
+  // The step that ended the travel (a watchdog stop among them) is in no sample.
+  const double last = std::max(overlap_peak, sim->system().max_overlap_fraction_seen);
+  tr.peak_overlap_travel = sc.speed * (tr.time_offset + sim->system().time);
+  tr.peak_overlap_all = last;
+  for (size_t k = 0; k < tr.peak_overlap.size(); ++k)
+    if (tr.peak_overlap[k] > tr.peak_overlap_all) {
+      tr.peak_overlap_all = tr.peak_overlap[k];
+      tr.peak_overlap_travel = tr.travel_of[k];
+    }
   return tr;
 }
 
@@ -309,11 +326,11 @@ void write_trace_csv(const std::string& path, const DraftTrace& tr) {
   std::ofstream csv(path);
   if (!csv) throw InputError(path + ": cannot write the draft force trace");
   csv.precision(10);
-  csv << "travel_m,Rx_N,Ry_N,Rz_N,Mx_Nm,My_Nm,Mz_Nm\n";
+  csv << "travel_m,Rx_N,Ry_N,Rz_N,Mx_Nm,My_Nm,Mz_Nm,peak_overlap_fraction\n";
   for (size_t k = 0; k < tr.travel_of.size(); ++k) {
     csv << tr.travel_of[k];
     for (int c = 0; c < 6; ++c) csv << ',' << tr.series[c][k];
-    csv << '\n';
+    csv << ',' << tr.peak_overlap[k] << '\n';
   }
 }
 
@@ -369,6 +386,10 @@ json run_draft_force(const DraftForceScene& sc) {
   if (!no_prune.empty()) out["prune"]["why_not"] = no_prune;
   // The force trace, for campaigns to store with the trial (calibration/campaign/trial_runner.hpp: "series").
   out["series"]["force_trace"] = {{"travel", tr.travel_of}, {"Rx", tr.series[0]}, {"Ry", tr.series[1]}, {"Rz", tr.series[2]}};
+  // The margin to the watchdog's overlap limit while the tool moves (the bed's own is under "bed").
+  out["travel_overlap"] = {{"peak_fraction", tr.peak_overlap_all},
+                           {"at_travel", tr.peak_overlap_travel},
+                           {"limit", sim->system().settings.watchdog.max_overlap_fraction}};
   if (!sc.output.csv.empty()) write_trace_csv(sc.output.csv, tr);
   set_draft_status(out, sc, *sim, tr, travel);
   if (vtk) out["vtk"] = {{"dir", vtk->directory()}, {"frames", vtk->frames()}};

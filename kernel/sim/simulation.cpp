@@ -282,7 +282,9 @@ bool Simulation::check_state() {
   if (s_.max_overlap_fraction_seen > limit) {
     // Name the worst contact: scan pairs, then walls.
     const PairList& L = s_.pairs;
-    double worst = 0.0;
+    // Where it is and how hard it is pressed, so a user can tell a jam against a tool from a pour.
+    double worst = 0.0, force = 0.0;
+    Vec3 at = Vec3::Zero();
     std::string who;
     for (int i = 0; i < n; ++i)
       for (int k = L.offsets[i]; k < L.offsets[i + 1]; ++k) {
@@ -290,6 +292,8 @@ bool Simulation::check_state() {
         const double f = L.overlap[k] / std::min(P.radius[i], P.radius[j]);
         if (L.touching[k] && f > worst) {
           worst = f;
+          force = L.normal_force[k];
+          at = 0.5 * (P.position.col(i) + P.position.col(j));
           who = "particles " + std::to_string(P.id[i]) + " and " + std::to_string(P.id[j]);
         }
       }
@@ -297,14 +301,19 @@ bool Simulation::check_state() {
       for (int c = 0; c < static_cast<int>(w.candidates.particle.size()); ++c)
         for (int q = 0; q < w.candidates.active[c]; ++q) {
           const int i = w.candidates.particle[c];
-          const double f = w.candidates.overlap[size_t(c) * w.candidates.slots + q] / P.radius[i];
+          const size_t slot = size_t(c) * w.candidates.slots + q;
+          const double f = w.candidates.overlap[slot] / P.radius[i];
           if (f > worst) {
             worst = f;
+            force = w.candidates.normal_force[slot];
+            at = P.position.col(i);
             who = "particle " + std::to_string(P.id[i]) + " and wall '" + w.wall.name + "'";
           }
         }
     stop("excessive overlap: " + who + where + " overlap by " + format_g(100.0 * worst) +
-         " % of the smaller radius, above the watchdog limit " + format_g(100.0 * limit) + " %");
+         " % of the smaller radius, above the watchdog limit " + format_g(100.0 * limit) + " % (normal force " +
+         format_g(force) + " N, near (" + format_g(at.x()) + ", " + format_g(at.y()) + ", " + format_g(at.z()) +
+         ") m)");
     return false;
   }
   return true;

@@ -74,6 +74,19 @@ TEST_F(DraftForce, RunsCoverTheTravelAndShareOneBed) {
   EXPECT_GT(slow["measurements"]["particles_removed"].get<int>(), 0);
 }
 
+TEST_F(DraftForce, ReportsTheLargestOverlapOfTheTravel) {
+  // The margin to the watchdog's limit while the tool moves: some contact is pressed (above zero),
+  // the runs stayed stable (within the default limit), and the peak lies within the travel.
+  for (const auto* run : {&shallow, &deep, &slow}) {
+    const auto& o = (*run)["travel_overlap"];
+    EXPECT_GT(o["peak_fraction"].get<double>(), 0.0);
+    EXPECT_LE(o["peak_fraction"].get<double>(), o["limit"].get<double>());
+    EXPECT_EQ(o["limit"].get<double>(), 0.25);
+    EXPECT_GT(o["at_travel"].get<double>(), 0.0);
+    EXPECT_LE(o["at_travel"].get<double>(), (*run)["measurements"]["travel"].get<double>() + 1e-9);
+  }
+}
+
 TEST_F(DraftForce, RxIsPositiveAndGrowsWithDepth) {
   // Passive earth pressure on a blade grows roughly with the square of its depth; going from 0.03 to
   // 0.05 m must at least raise the mean by half (a loose bound: the coarse bed has 2.5 to 5 grains over the
