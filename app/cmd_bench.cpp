@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/bench_noise.hpp"
 #include "app/commands.hpp"
 #include "bench/dense_bed.hpp"
 #include "bench/stress_case.hpp"
@@ -127,7 +128,9 @@ int bench(const Args& args) {
   bool stress_suite = false;
   std::string stress_case;
   bool cost_of_watchdog = false;
+  bool noise = false;
   long rounds = 5;
+  bool rounds_given = false;
   bool sizes_given = false;
   for (size_t k = 0; k < args.size(); ++k) {
     const std::string& a = args[k];
@@ -142,11 +145,14 @@ int bench(const Args& args) {
     else if (a == "--stress") stress_suite = true;
     else if (a == "--case" && k + 1 < args.size()) stress_case = args[++k];
     else if (a == "--watchdog-cost") cost_of_watchdog = true;
-    else if (a == "--rounds") rounds = parse_positive(args, k, a);
-    else throw InputError("unknown option '" + a + "'; known: --n N, --threads T, --steps S, --json, --cache DIR, --liggghts-dir DIR, --model NORMAL,TANGENTIAL,ADHESION,ROLLING, --shape TEMPLATE, --stress [--case NAME], --watchdog-cost [--rounds R]");
+    else if (a == "--rounds") rounds = parse_positive(args, k, a), rounds_given = true;
+    else if (a == "--noise") noise = true;
+    else throw InputError("unknown option '" + a + "'; known: --n N, --threads T, --steps S, --json, --cache DIR, --liggghts-dir DIR, --model NORMAL,TANGENTIAL,ADHESION,ROLLING, --shape TEMPLATE, --stress [--case NAME], --watchdog-cost [--rounds R], --noise [--rounds R]");
   }
   if (!stress_case.empty() && !stress_suite) throw InputError("--case NAME selects a stress case: give --stress too");
   if (stress_suite) return stress(stress_case, as_json, cache, threads.size() == 1 ? threads[0] : 1, steps_given ? steps : 0);
+  if (noise)
+    return bench_noise(sizes_given ? sizes : std::vector<int>{10000}, steps, rounds_given ? int(rounds) : 3, as_json, cache);
   if (cost_of_watchdog)
     return watchdog_cost(sizes_given ? sizes : std::vector<int>{10000}, threads.size() == 1 ? threads[0] : 1, steps,
                          int(rounds), as_json, cache);

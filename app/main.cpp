@@ -19,6 +19,8 @@ void usage() {
                "  bench [--n N] [--threads T] [--steps S] [--json] [--cache DIR]   kernel benchmark on a settled bed\n"
                "        [--model NORMAL,TANGENTIAL,ADHESION,ROLLING] [--shape TEMPLATE] [--liggghts-dir DIR]\n"
                "  bench --stress [--case NAME] [--json]              the hard-case stress suite (PASS/FAIL per case)\n"
+               "  bench --noise [--n N] [--rounds R]                 quiet and beside a process spinning on one core:\n"
+               "                             1 thread, a fixed team of all cores, the default (thread governor)\n"
                "  bench --watchdog-cost [--rounds R]                 the energy watchdog's CPU cost on the bed\n"
                "  validate STUDY.json        check a study, print its size (or SCENE.json: check a scene)\n"
                "  run STUDY.json [--db FILE] [--jobs N] [--allow-version-change]\n"

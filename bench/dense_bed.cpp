@@ -31,6 +31,8 @@ nlohmann::json BenchResult::to_json() const {
           {"cpu_seconds", cpu_seconds},
           {"particle_steps_per_cpu_second", particle_steps_per_cpu_second},
           {"peak_rss_bytes", peak_rss_bytes},
+          {"team", team},
+          {"team_switches", team_switches},
           {"time_split_seconds", {{"neighbor", neighbor_seconds}, {"forces", force_seconds}, {"integration", integration_seconds}}},
           {"energy_balance_seconds", energy_balance_seconds},
           {"neighbor_rebuilds", rebuilds},
@@ -172,9 +174,11 @@ System with_model(const System& bed, const BedSpec& spec, const contact::ModelCh
   return s;
 }
 
-BenchResult run_bench(const System& bed, int threads, std::int64_t steps) {
+BenchResult run_bench(const System& bed, int threads, std::int64_t steps, bool governed) {
   omp_set_num_threads(threads);
-  Simulation sim(bed);
+  System start = bed;
+  start.settings.govern_threads = governed;
+  Simulation sim(std::move(start));
   sim.run(50);  // warm-up: first rebuilds, caches, page faults
   System& s = sim.system();
   s.timers = StepTimers{};
@@ -202,6 +206,8 @@ BenchResult run_bench(const System& bed, int threads, std::int64_t steps) {
   r.integration_seconds = s.timers.integration;
   r.energy_balance_seconds = sim.energy_balance_seconds() - balance_before;
   r.rebuilds = s.rebuilds - rebuilds_before;
+  r.team = sim.governor().team();
+  r.team_switches = sim.governor().switches();
   int contacts = 0;
   for (auto t : s.pairs.touching) contacts += t;
   r.contacts_per_particle = 2.0 * contacts / std::max(1, r.n);

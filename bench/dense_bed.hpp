@@ -39,6 +39,9 @@ struct BenchResult {
   std::int64_t peak_rss_bytes = 0;
   int rebuilds = 0;
   double contacts_per_particle = 0.0;
+  int team = 0;          // threads the loops used at the end (the governor's last choice)
+  int team_switches = 0;  // how often the governor changed the team
+
   nlohmann::json to_json() const;
 };
 
@@ -58,7 +61,9 @@ System settled_clump_bed(const BedSpec& spec, const std::string& shape, const st
 System with_model(const System& bed, const BedSpec& spec, const contact::ModelChoice& model);
 
 // Times `steps` steps after a short warm-up, on `threads` OpenMP threads.
-BenchResult run_bench(const System& bed, int threads, std::int64_t steps);
+// `threads` configured; `governed`: the thread governor may run fewer of them (demcal's default for
+// scenes), else the team is fixed at `threads` (scaling figures).
+BenchResult run_bench(const System& bed, int threads, std::int64_t steps, bool governed = false);
 
 // What the watchdog's energy balance (kernel/sim/energy_balance.hpp) costs on the bed: `rounds` pairs
 // of run_bench with it on and off, interleaved (on, off, off, on, on, off, ...: neither always runs

@@ -1,31 +1,61 @@
 #pragma once
-// How many OpenMP threads a loop over `n` items should use. Small systems (validation scenes, a few
-// spheres) run serially: a parallel region costs microseconds of start-up and barrier, far more
-// than the work, and much more when the cores are shared.
+// How the kernel's loops are split over OpenMP threads.
+//
+// A loop over n items is cut into partitions_for(n) parts: the configured thread count (the scene's
+// "threads", OMP_NUM_THREADS, or the cores), fewer for small n. Whatever a loop sums across parts (the
+// forces a part adds to particles owned by a later part, a wall's force) is added in part order, so a
+// run's results depend on that count and never on how many threads run the parts. That lets the thread
+// governor (kernel/sim/thread_governor.hpp) shrink the team while another process holds cores, and
+// grow it back, without changing a single bit of the run.
 #include <omp.h>
 
 namespace demcal {
 
 constexpr int kMinItemsPerThread = 1000;
 
-inline int threads_for(int n) {
+// The team limit the thread governor set for loops started from this thread; 0 = none. Per thread:
+// a campaign's worker threads each run their own simulations.
+inline thread_local int governed_team_limit = 0;
+
+// Small systems (validation scenes, a few spheres) are one part: a parallel region costs microseconds
+// of start-up and barrier, far more than the work, and much more when the cores are shared.
+inline int partitions_for(int n) {
   const int most = omp_get_max_threads();
   const int useful = n / kMinItemsPerThread;
   return useful < 1 ? 1 : (useful < most ? useful : most);
 }
 
-// body(i) for every i in [0, n), statically split over threads_for(n) threads. With one thread the
-// loop runs here, outside OpenMP: entering a region costs ~3 us even for a team of one (measured),
-// which is most of a step of a 64-sphere scene. Same order of i as a one-thread region: bit-identical.
+// How many threads run the parts of a loop over n items now.
+inline int team_for(int n) {
+  const int parts = partitions_for(n);
+  const int limit = governed_team_limit;
+  return limit > 0 && limit < parts ? limit : parts;
+}
+
+// body(i) for every i in [0, n), statically split over team_for(n) threads. Each i is independent, so
+// the split does not change the results. With one thread the loop runs here, outside OpenMP: entering a
+// region costs ~3 us even for a team of one (measured), which is most of a step of a 64-sphere scene.
 template <class Body>
 inline void parallel_for(int n, Body&& body) {
-  const int threads = threads_for(n);
+  const int threads = team_for(n);
   if (threads == 1) {
     for (int i = 0; i < n; ++i) body(i);
     return;
   }
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (int i = 0; i < n; ++i) body(i);
+}
+
+// body(part) for every part in [0, parts), over `threads` threads (part p on thread p % threads).
+// Parts write only their own outputs, so the team size does not change the results.
+template <class Body>
+inline void for_each_part(int parts, int threads, Body&& body) {
+  if (threads <= 1) {
+    for (int p = 0; p < parts; ++p) body(p);
+    return;
+  }
+#pragma omp parallel for schedule(static, 1) num_threads(threads)
+  for (int p = 0; p < parts; ++p) body(p);
 }
 
 }  // namespace demcal

@@ -396,8 +396,8 @@ class ContactLoop final : public ForceEngine {
     const int n = P.size();
     const double dt = s.settings.time_step;
     const int fast = s.settings.substeps > 1 ? s.settings.substep_material : -1;
-    const int threads = threads_for(n);
-    if (threads == 1) {
+    const int parts = partitions_for(n);
+    if (parts == 1) {
       // No OpenMP region (see parallel_for) and no foreign contributions: one range holds every row.
       double worst_t = 0.0;
       std::int64_t broken_t = 0;
@@ -409,14 +409,14 @@ class ContactLoop final : public ForceEngine {
       worst_out = std::max(worst_out, worst_t);
       return;
     }
-    foreign_.resize(threads);
-    batches_.resize(threads);
-    std::vector<double> worst(threads, 0.0);
-    std::vector<std::int64_t> broken(threads, 0);
-#pragma omp parallel num_threads(threads)
-    {
-      const int t = omp_get_thread_num();
-      const int begin = int(std::int64_t(n) * t / threads), end = int(std::int64_t(n) * (t + 1) / threads);
+    foreign_.resize(parts);
+    batches_.resize(parts);
+    std::vector<double> worst(parts, 0.0);
+    std::vector<std::int64_t> broken(parts, 0);
+    // Part t owns rows [begin, end) and adds directly only to them; what it adds to later rows is kept
+    // as foreign and added after all parts, in part order (parallel.hpp: the team size changes nothing).
+    for_each_part(parts, team_for(n), [&](int t) {
+      const int begin = int(std::int64_t(n) * t / parts), end = int(std::int64_t(n) * (t + 1) / parts);
       std::vector<Foreign>& foreign = foreign_[t];
       foreign.clear();
       double worst_t = 0.0;
@@ -424,9 +424,8 @@ class ContactLoop final : public ForceEngine {
       pairs_range(P, L, begin, end, fast, dt, foreign, worst_t, broken_t, batches_[t]);
       worst[t] = worst_t;
       broken[t] = broken_t;
-    }
+    });
     for (auto b : broken) s.broken_bonds += b;
-    // Contributions to particles owned by a later thread, added in thread order: deterministic.
     for (const auto& list : foreign_)
       for (const Foreign& c : list) {
         P.force.col(c.j) += c.f;
@@ -627,7 +626,7 @@ class ContactLoop final : public ForceEngine {
     ParticleStore& P = s.particles;
     const int candidates = static_cast<int>(ws.candidates.particle.size());
     const double dt = s.settings.time_step;
-    const int threads = threads_for(candidates);
+    const int parts = partitions_for(candidates);
     const bool is_mesh = ws.wall.kind == WallKind::Mesh;
     const Wall& wall = ws.wall;
     const PlaneNow plane_now{ws.pose.centre + ws.pose.rotation * (wall.point - wall.motion.pivot),
@@ -635,7 +634,7 @@ class ContactLoop final : public ForceEngine {
     const PlaneNow* plane = wall.kind == WallKind::Plane ? &plane_now : nullptr;
     ws.force.setZero();
     ws.torque.setZero();
-    if (threads == 1) {
+    if (parts == 1) {
       // No OpenMP region (see parallel_for); the buffers are kept, so no allocation per step either.
       WallScratch& w = wall_scratch_;
       w.f_wall.setZero();
@@ -647,20 +646,18 @@ class ContactLoop final : public ForceEngine {
       worst_out = std::max(worst_out, w.worst);
       return;
     }
-    std::vector<Vec3> force_t(threads, Vec3::Zero()), torque_t(threads, Vec3::Zero());
-    std::vector<double> worst(threads, 0.0);
-#pragma omp parallel num_threads(threads)
-    {
-      const int t = omp_get_thread_num();
+    // A sphere is one candidate, so parts touch disjoint spheres; the wall's sums are added in part order.
+    std::vector<Vec3> force_t(parts, Vec3::Zero()), torque_t(parts, Vec3::Zero());
+    std::vector<double> worst(parts, 0.0);
+    for_each_part(parts, team_for(candidates), [&](int t) {
       WallScratch w;
-      // The static schedule's split, by hand: each thread's candidates go through its own batches.
-      const int begin = int(std::int64_t(candidates) * t / threads), end = int(std::int64_t(candidates) * (t + 1) / threads);
+      const int begin = int(std::int64_t(candidates) * t / parts), end = int(std::int64_t(candidates) * (t + 1) / parts);
       wall_candidates(P, ws, begin, end, is_mesh, plane, dt, w);
       force_t[t] = w.f_wall;
       torque_t[t] = w.t_wall;
       worst[t] = w.worst;
-    }
-    for (int t = 0; t < threads; ++t) {
+    });
+    for (int t = 0; t < parts; ++t) {
       ws.force += force_t[t];
       ws.torque += torque_t[t];
       worst_out = std::max(worst_out, worst[t]);

@@ -12,7 +12,7 @@ void build_pair_list(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, d
   const int n = static_cast<int>(x.cols());
   const auto& start = grid.start();
   const auto& sorted = grid.sorted();
-  const int threads = threads_for(n);
+  const int threads = team_for(n);  // rows are built alike by any split
   std::vector<std::vector<int>> rows_of_thread(threads);
   std::vector<int> count(n + 1, 0);
   std::vector<int> chunk_begin(threads + 1);

@@ -12,7 +12,8 @@
 
 namespace demcal {
 
-Simulation::Simulation(System system) : s_(std::move(system)) {
+Simulation::Simulation(System system)
+    : s_(std::move(system)), governor_(omp_get_max_threads(), s_.settings.govern_threads) {
   ParticleStore& P = s_.particles;
   if (s_.settings.skin <= 0.0) {
     const double r_min = P.size() > 0 ? P.radius.minCoeff() : 1.0;
@@ -134,10 +135,10 @@ bool Simulation::needs_rebuild() const {
   double max2 = 0.0;
   const auto moved2 = [&](int i) { return (P.position.col(i) - s_.position_at_build.col(i)).squaredNorm(); };
   // One thread: no OpenMP region (see parallel_for); a max is exact in any order.
-  if (threads_for(n) == 1) {
+  if (team_for(n) == 1) {
     for (int i = 0; i < n; ++i) max2 = std::max(max2, moved2(i));
   } else {
-#pragma omp parallel for schedule(static) reduction(max : max2) num_threads(threads_for(n))
+#pragma omp parallel for schedule(static) reduction(max : max2) num_threads(team_for(n))
     for (int i = 0; i < n; ++i) max2 = std::max(max2, moved2(i));
   }
   const double half = 0.5 * s_.settings.skin;
@@ -254,11 +255,11 @@ bool Simulation::check_state() {
     return !(v2 <= limit2) || !P.position.col(i).allFinite() || !P.angular_velocity.col(i).allFinite();
   };
   // One thread: no OpenMP region (see parallel_for); the first bad index is found either way.
-  if (threads_for(n) == 1) {
+  if (team_for(n) == 1) {
     for (int i = 0; i < n && bad == n; ++i)
       if (is_bad(i)) bad = i;
   } else {
-#pragma omp parallel for schedule(static) reduction(min : bad) num_threads(threads_for(n))
+#pragma omp parallel for schedule(static) reduction(min : bad) num_threads(team_for(n))
     for (int i = 0; i < n; ++i)
       if (is_bad(i)) bad = std::min(bad, i);
   }
@@ -380,6 +381,7 @@ bool Simulation::step() {
   const double t5 = omp_get_wtime();
   balance_seconds_ += t5 - t4;
   s_.timers.integration += t5 - t3;
+  governor_.after_step(t5 - t0, partitions_for(n) > 1);
   return ok;
 }
 

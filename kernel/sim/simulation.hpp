@@ -10,6 +10,7 @@
 #include "kernel/contact/force_engine.hpp"
 #include "kernel/sim/energy_balance.hpp"
 #include "kernel/sim/system.hpp"
+#include "kernel/sim/thread_governor.hpp"
 
 namespace demcal {
 
@@ -37,6 +38,8 @@ class Simulation {
   const EnergyBalance& energy_balance() const { return balance_; }
   // CPU-thread seconds spent in the energy balance so far (its share of the watchdog's cost) [s].
   double energy_balance_seconds() const { return balance_seconds_; }
+  // The team of threads the loops use now, of the configured omp_get_max_threads().
+  const ThreadGovernor& governor() const { return governor_; }
   // Index of the particle whose input id is `id` (particles are re-sorted in memory).
   int index_of(int id) const;
 
@@ -66,6 +69,7 @@ class Simulation {
   double fast_worst_overlap_ = 0.0;
   EnergyBalance balance_;
   double balance_seconds_ = 0.0;
+  ThreadGovernor governor_;
 };
 
 }  // namespace demcal

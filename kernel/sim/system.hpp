@@ -31,6 +31,10 @@ struct SimulationSettings {
   double skin = 0.0;                     // Verlet skin [m]; 0: 10 % of the smallest diameter
   int sort_every = 20;                   // re-sort particles in memory every this many list rebuilds
   int dimension = 3;                     // 2: discs in the x-y plane, plane strain, unit thickness
+  // Let the thread governor (thread_governor.hpp) run fewer of the configured threads while that is
+  // faster (another process on the cores). Results are the same either way; benchmarks of scaling
+  // switch it off to time a fixed team.
+  bool govern_threads = true;
   WatchdogLimits watchdog;
   // Multi-rate integration of one stiff material (r-RESPA: Tuckerman, Berne & Martyna 1992). The forces
   // among particles of `substep_material` (a bonded lining, say, whose bonds need a step 100 times
