@@ -5,6 +5,7 @@
 #include "kernel/scenes/angle_of_repose.hpp"
 #include "kernel/scenes/custom_measurements.hpp"
 #include "kernel/scenes/custom_scene.hpp"
+#include "kernel/scenes/direct_shear.hpp"
 #include "kernel/scenes/draft_force.hpp"
 #include "kernel/scenes/lining.hpp"
 #include "kernel/scenes/penetration.hpp"
@@ -40,6 +41,9 @@ const std::vector<SceneEntry>& scene_table() {
       {"lining", [](const json& s, const std::string& f) { read_lining(s, f); },
        [](const json& s, const std::string& f) { return run_lining(read_lining(s, f)); },
        [](const json&) { return lining_measurement_names(); }, reported_measurements},
+      {"direct_shear", [](const json& s, const std::string& f) { read_direct_shear(s, f); },
+       [](const json& s, const std::string& f) { return run_direct_shear(read_direct_shear(s, f)); },
+       direct_shear_measurement_names, reported_measurements},
   };
   return table;
 }

@@ -1,0 +1,360 @@
+#include "kernel/scenes/direct_shear.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "kernel/common/input_error.hpp"
+#include "kernel/io/vtk_writer.hpp"
+#include "kernel/scenes/lid_servo.hpp"
+#include "kernel/scenes/mohr_coulomb_fit.hpp"
+#include "kernel/scenes/shear_curve.hpp"
+#include "kernel/scenes/split_box.hpp"
+
+namespace demcal {
+
+using nlohmann::json;
+
+namespace {
+constexpr int kSmooth = 5;                      // samples in the peak's running mean
+const std::vector<double> kDefaultStresses{10e3, 25e3, 50e3};  // [Pa]
+constexpr int kSideWalls = 4;                   // base walls 1..4: the box's sides while the bed is prepared
+}  // namespace
+
+double shear_inertial_number(double speed, double particle_density, double sigma) {
+  return 0.1 * speed * std::sqrt(particle_density / sigma);
+}
+
+DirectShearScene read_direct_shear(const json& root, const std::string& file) {
+  JsonReader r(file);
+  DirectShearScene sc;
+  sc.file = file;
+  BedSceneInput in = read_bed_scene(r, root, true, {"box", "normal_stresses", "speed", "max_inertial_number",
+                                                    "max_displacement", "residual_from", "sample_displacement",
+                                                    "servo", "output"});
+  const SceneCommon& common = in.common;
+  sc.threads = common.threads;
+  sc.base = std::move(in.base);
+  sc.bed = std::move(in.bed);
+  const int mat = sc.bed.particles.material;
+  const double d = sc.bed.particles.mean_diameter();
+  sc.particle_density = sc.base.materials.material(mat).density;
+  const json empty = json::object();
+
+  const json* box = r.member(root, "", "box", json::value_t::object, false);
+  const json& bj = box ? *box : empty;
+  r.known_keys(bj, "/box", {"length", "height", "material", "lid_material"});
+  sc.length = r.positive(bj, "/box", "length", 30.0 * d);
+  sc.height = r.positive(bj, "/box", "height", 0.5 * sc.length);
+  sc.box_material = material_named(r, bj, "/box", "material", sc.base.materials, mat);
+  sc.lid_material = material_named(r, bj, "/box", "lid_material", sc.base.materials, sc.box_material);
+  if (sc.length < 6.0 * d)
+    r.error("/box/length", "must be at least 6 particle diameters (" + std::to_string(6.0 * d) + " m), got " +
+                               std::to_string(sc.length));
+  if (sc.height < 4.0 * d)
+    r.error("/box/height", "must be at least 4 particle diameters (" + std::to_string(4.0 * d) + " m), got " +
+                               std::to_string(sc.height));
+
+  sc.normal_stresses = kDefaultStresses;
+  if (const json* ns = r.member(root, "", "normal_stresses", json::value_t::array, false)) {
+    sc.normal_stresses.clear();
+    if (ns->empty()) r.error("/normal_stresses", "expected at least one normal stress [Pa], got []");
+    for (size_t k = 0; k < ns->size(); ++k) {
+      const json& v = (*ns)[k];
+      const std::string path = "/normal_stresses/" + std::to_string(k);
+      if (!v.is_number() || !(v.get<double>() > 0.0) || !std::isfinite(v.get<double>())) {
+        r.error(path, "expected a normal stress > 0 [Pa], got " + v.dump());
+        continue;
+      }
+      for (double earlier : sc.normal_stresses)
+        if (earlier == v.get<double>()) r.error(path, "normal stress " + v.dump() + " Pa is listed twice");
+      sc.normal_stresses.push_back(v.get<double>());
+    }
+  }
+  sc.max_inertial_number = r.in_range(root, "", "max_inertial_number", 0.0, 0.1, true, false, 1e-3);
+  const double sigma_min =
+      sc.normal_stresses.empty() ? 1.0 : *std::min_element(sc.normal_stresses.begin(), sc.normal_stresses.end());
+  const double fastest = sc.max_inertial_number * 10.0 * std::sqrt(sigma_min / sc.particle_density);
+  sc.speed = r.positive(root, "", "speed", fastest);
+  if (r.ok() && sc.speed > fastest * (1.0 + 1e-12)) {
+    r.error("/speed", "gives an inertial number of " +
+                          std::to_string(shear_inertial_number(sc.speed, sc.particle_density, sigma_min)) +
+                          " at the lowest normal stress (" + std::to_string(sigma_min) +
+                          " Pa), above max_inertial_number " + std::to_string(sc.max_inertial_number) +
+                          "; use at most " + std::to_string(fastest) + " m/s or raise max_inertial_number");
+  }
+  sc.max_displacement = r.positive(root, "", "max_displacement", 0.15 * sc.length);
+  if (sc.max_displacement > 0.5 * sc.length)
+    r.error("/max_displacement", "must not exceed half the box length (" + std::to_string(0.5 * sc.length) +
+                                     " m), got " + std::to_string(sc.max_displacement));
+  sc.residual_from = r.in_range(root, "", "residual_from", 0.0, sc.max_displacement, false, true,
+                                2.0 / 3.0 * sc.max_displacement);
+  sc.sample_displacement = r.positive(root, "", "sample_displacement", 0.1 * d);
+  if (const json* s = r.member(root, "", "servo", json::value_t::object, false)) {
+    r.known_keys(*s, "/servo", {"fraction", "tolerance", "max_speed", "max_time"});
+    sc.servo_fraction = r.in_range(*s, "/servo", "fraction", 0.0, 1.0, true, false, sc.servo_fraction);
+    sc.servo_tolerance = r.in_range(*s, "/servo", "tolerance", 0.0, 0.5, true, false, sc.servo_tolerance);
+    sc.servo_max_speed = r.positive(*s, "/servo", "max_speed", sc.servo_max_speed);
+    sc.consolidation_max_time = r.positive(*s, "/servo", "max_time", sc.consolidation_max_time);
+  }
+  sc.output = read_scene_output(r, root, true);
+  if (!(common.gravity.z() < 0.0)) r.error("/gravity", "the direct shear test needs gravity along -z");
+  require_interactions(r, sc.base.materials, mat, {sc.box_material, sc.lid_material});
+  r.throw_if_errors();
+
+  const double L = sc.length;
+  sc.bed.region.lo = Vec3::Zero();
+  sc.bed.region.hi = Vec3(L, L, 2.5 * sc.height);
+  if (sc.bed.particles.count == 0 && sc.bed.particles.fill_height == 0.0) sc.bed.particles.fill_height = sc.height;
+  sc.base.walls.push_back(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ(), sc.box_material));
+  sc.base.walls.push_back(plane_wall("end_back", Vec3::Zero(), Vec3::UnitX(), sc.box_material));
+  sc.base.walls.push_back(plane_wall("end_front", Vec3(L, 0, 0), -Vec3::UnitX(), sc.box_material));
+  sc.base.walls.push_back(plane_wall("side_right", Vec3::Zero(), Vec3::UnitY(), sc.box_material));
+  sc.base.walls.push_back(plane_wall("side_left", Vec3(0, L, 0), -Vec3::UnitY(), sc.box_material));
+  sc.critical_time_step = resolve_bed_time_step(file, common.time_step, sc.bed, sc.base).critical;
+  return sc;
+}
+
+std::vector<std::string> direct_shear_measurement_names(const json& scene) {
+  std::vector<std::string> names{"phi_peak_deg",      "phi_residual_deg", "cohesion_peak", "cohesion_residual",
+                                 "r_squared_peak",    "r_squared_residual", "max_inertial_number", "bulk_density",
+                                 "porosity",          "specimen_height"};
+  size_t levels = kDefaultStresses.size();
+  if (const auto it = scene.find("normal_stresses"); it != scene.end() && it->is_array()) levels = it->size();
+  for (size_t k = 1; k <= levels; ++k)
+    for (const char* m : {"sigma_target", "tau_peak", "sigma_peak", "displacement_at_peak", "tau_residual",
+                          "sigma_residual", "dilation_at_peak", "dilation_final", "dilation_angle_at_peak_deg",
+                          "inertial_number", "consolidation_time"})
+      names.push_back("levels." + std::to_string(k) + "." + m);
+  return names;
+}
+
+namespace {
+
+// One normal stress's run.
+struct ShearLevel {
+  double sigma_target = 0.0;
+  std::vector<ShearSample> curve;
+  ShearCurveResult result;
+  bool consolidated = false;
+  double consolidation_time = 0.0;  // [s] simulated
+  std::int64_t steps = 0;
+  RunStatus status;
+};
+
+// Walls of the shear system, after the floor: the lower half, the upper half, the lid.
+struct ShearWalls {
+  int lower = 0, upper = 0, lid = 0;
+};
+
+System shear_system(const DirectShearScene& sc, const Bed& bed, ShearWalls& ix, double& z_s) {
+  const double d = sc.bed.particles.mean_diameter();
+  System s = bed.system;
+  s.walls.erase(s.walls.begin() + 1, s.walls.begin() + 1 + kSideWalls);
+  double top = 0.0;
+  for (int i = 0; i < s.particles.size(); ++i)
+    top = std::max(top, s.particles.position(2, i) + s.particles.radius[i]);
+  z_s = 0.5 * bed.metrics.surface_height;
+  const double reach = sc.max_displacement + 2.0 * d;
+  const SplitBoxMeshes box = split_box_meshes(sc.length, z_s, top + 4.0 * d, reach, -d);
+  s.walls.push_back(mesh_wall("lower_half", box.lower, sc.box_material));
+  ix.lower = int(s.walls.size()) - 1;
+  s.walls.push_back(mesh_wall("upper_half", box.upper, sc.box_material));
+  ix.upper = int(s.walls.size()) - 1;
+  const double lid_start = top + 0.1 * sc.bed.particles.r_lo;
+  s.walls.push_back(plane_wall("lid", Vec3(0.5 * sc.length, 0.5 * sc.length, lid_start), -Vec3::UnitZ(), sc.lid_material));
+  s.walls.back().wall.motion.pivot = Vec3(0.5 * sc.length, 0.5 * sc.length, lid_start);
+  s.walls.back().wall.motion.velocity = Vec3(0.0, 0.0, -sc.servo_max_speed);
+  ix.lid = int(s.walls.size()) - 1;
+  return s;
+}
+
+// Holds the lid at the target until its stress and height are steady (see direct_shear.hpp).
+void consolidate(Simulation& sim, const DirectShearScene& sc, const ShearWalls& ix, const LidServo& servo,
+                 ShearLevel& level) {
+  const double d = sc.bed.particles.mean_diameter();
+  const double dt = sim.system().settings.time_step;
+  const std::int64_t per_check = std::max<std::int64_t>(20, std::llround(0.1 * d / sc.servo_max_speed / dt));
+  const double area = sc.length * sc.length;
+  double force_sum = 0.0, z_start = lid_height(sim.system().walls[ix.lid]);
+  std::int64_t in_check = 0;
+  while (sim.system().time < sc.consolidation_max_time && sim.step()) {
+    System& s = sim.system();
+    WallState& lid = s.walls[ix.lid];
+    force_sum += lid.force.z();
+    redirect_plane_wall(lid, s.time, Vec3(0.0, 0.0, servo_speed(lid, servo, dt)));
+    if (++in_check < per_check) continue;
+    const double stress = force_sum / double(in_check) / area;
+    const double z = lid_height(lid);
+    if (std::abs(stress - level.sigma_target) < sc.servo_tolerance * level.sigma_target && std::abs(z - z_start) < 0.01 * d) {
+      level.consolidated = true;
+      break;
+    }
+    force_sum = 0.0;
+    in_check = 0;
+    z_start = z;
+  }
+  level.consolidation_time = sim.system().time;
+}
+
+// Moves the upper half to max_displacement, the servo holding the lid's load, sampling the curve.
+void shear(Simulation& sim, const DirectShearScene& sc, const ShearWalls& ix, const LidServo& servo, double z_s,
+           ShearLevel& level, VtkSeries* vtk) {
+  const double d = sc.bed.particles.mean_diameter();
+  System& s0 = sim.system();
+  const double dt = s0.settings.time_step, t0 = s0.time;
+  double upper_weight = 0.0;
+  for (int i = 0; i < s0.particles.size(); ++i)
+    if (s0.particles.position(2, i) > z_s) upper_weight += s0.particles.mass[i] * -s0.settings.gravity.z();
+  WallMotion& m = s0.walls[ix.upper].wall.motion;
+  m.velocity = Vec3(sc.speed, 0.0, 0.0);
+  m.start_time = t0;
+  m.ramp_time = 0.02 * d / sc.speed;
+  const WallMotion motion = m;
+  const std::int64_t per_sample = std::max<std::int64_t>(1, std::llround(sc.sample_displacement / (sc.speed * dt)));
+  double fx = 0.0, fz = 0.0, z = 0.0;
+  std::int64_t in_sample = 0;
+  while (sim.step()) {
+    System& s = sim.system();
+    ++level.steps;
+    WallState& lid = s.walls[ix.lid];
+    fx += s.walls[ix.upper].force.x() + lid.force.x();
+    fz += lid.force.z();
+    z += lid_height(lid);
+    const double u = sc.speed * motion.travel_time(s.time);
+    redirect_plane_wall(lid, s.time,
+                        Vec3(sc.speed * motion.speed_factor(s.time), 0.0, servo_speed(lid, servo, dt)));
+    if (vtk && s.step % sc.output.vtk_every == 0) vtk->write_frame(s);
+    const bool done = u >= sc.max_displacement;
+    if (++in_sample < per_sample && !done) continue;
+    const double u_mid = sc.speed * motion.travel_time(s.time - 0.5 * double(in_sample) * dt);
+    const double area = sc.length * (sc.length - u_mid);
+    const double n = double(in_sample);
+    level.curve.push_back({u_mid, -fx / n / area, (fz / n + upper_weight) / area, z / n});
+    fx = fz = z = 0.0;
+    in_sample = 0;
+    if (done) break;
+  }
+}
+
+json level_json(const ShearLevel& lv, double inertial) {
+  const ShearCurveResult& c = lv.result;
+  return {{"sigma_target", lv.sigma_target},
+          {"tau_peak", c.tau_peak},
+          {"sigma_peak", c.sigma_peak},
+          {"displacement_at_peak", c.displacement_at_peak},
+          {"tau_residual", c.tau_residual},
+          {"sigma_residual", c.sigma_residual},
+          {"dilation_at_peak", c.dilation_at_peak},
+          {"dilation_final", c.dilation_final},
+          {"dilation_angle_at_peak_deg", c.dilation_angle_at_peak_deg},
+          {"inertial_number", inertial},
+          {"consolidation_time", lv.consolidation_time}};
+}
+
+void write_curves_csv(const std::string& path, const std::vector<ShearLevel>& levels) {
+  std::ofstream csv(path);
+  if (!csv) throw InputError(path + ": cannot write the shear curves");
+  csv.precision(10);
+  csv << "sigma_target_Pa,displacement_m,tau_Pa,sigma_Pa,lid_height_m\n";
+  for (const ShearLevel& lv : levels)
+    for (const ShearSample& p : lv.curve)
+      csv << lv.sigma_target << ',' << p.displacement << ',' << p.tau << ',' << p.sigma << ',' << p.lid_height << '\n';
+}
+
+json line_value(const MohrCoulombLine& line, double v) { return line.valid ? json(v) : json(nullptr); }
+
+}  // namespace
+
+json run_direct_shear(const DirectShearScene& sc) {
+  const WallClock clock = start_scene_run(sc.threads);
+  auto [bed, out, bed_unstable] = start_bed_scene("direct_shear", sc.base, sc.critical_time_step, sc.bed, clock);
+  const double d = sc.bed.particles.mean_diameter();
+  out["box"] = {{"length", sc.length}, {"height", sc.height}, {"diameters_across", sc.length / d}};
+  out["speed"] = sc.speed;
+  if (bed_unstable) return out;
+  std::unique_ptr<VtkSeries> vtk;
+  if (!sc.output.vtk_dir.empty()) vtk = std::make_unique<VtkSeries>(sc.output.vtk_dir);
+  std::vector<ShearLevel> levels;
+  std::int64_t steps = bed.settle_steps;
+  double particle_steps = 0.0;
+  RunStatus status;
+  bool all_consolidated = true;
+  for (double sigma : sc.normal_stresses) {
+    ShearLevel lv;
+    lv.sigma_target = sigma;
+    ShearWalls ix;
+    double z_s = 0.0;
+    Simulation sim(shear_system(sc, bed, ix, z_s));
+    const LidServo servo{sigma * sc.length * sc.length, sc.servo_fraction, sc.servo_max_speed, 4.0 * sc.servo_max_speed};
+    consolidate(sim, sc, ix, servo, lv);
+    all_consolidated = all_consolidated && lv.consolidated;
+    if (sim.status().stable) shear(sim, sc, ix, servo, z_s, lv, vtk.get());
+    lv.result = analyse_shear_curve(lv.curve, kSmooth, sc.residual_from, d);
+    steps += sim.system().step;
+    particle_steps += double(sim.system().step) * sim.system().particles.size();
+    if (!sim.status().stable && status.stable) status = sim.status();
+    levels.push_back(std::move(lv));
+    if (!status.stable) break;
+  }
+  std::vector<StressPoint> peaks, residuals;
+  for (const ShearLevel& lv : levels)
+    if (lv.result.valid) {
+      peaks.push_back({lv.result.sigma_peak, lv.result.tau_peak});
+      residuals.push_back({lv.result.sigma_residual, lv.result.tau_residual});
+    }
+  const MohrCoulombLine peak = fit_mohr_coulomb(peaks), residual = fit_mohr_coulomb(residuals);
+  json m;
+  m["phi_peak_deg"] = line_value(peak, peak.phi_deg);
+  m["phi_residual_deg"] = line_value(residual, residual.phi_deg);
+  m["cohesion_peak"] = line_value(peak, peak.cohesion);
+  m["cohesion_residual"] = line_value(residual, residual.cohesion);
+  // One level fixes the line through the origin: no R^2 to speak of.
+  m["r_squared_peak"] = peak.valid && peak.points > 1 ? json(peak.r_squared) : json(nullptr);
+  m["r_squared_residual"] = residual.valid && residual.points > 1 ? json(residual.r_squared) : json(nullptr);
+  double max_inertial = 0.0;
+  json lj = json::object(), series = json::object();
+  for (size_t k = 0; k < levels.size(); ++k) {
+    const double inertial = shear_inertial_number(sc.speed, sc.particle_density, levels[k].sigma_target);
+    max_inertial = std::max(max_inertial, inertial);
+    lj[std::to_string(k + 1)] = level_json(levels[k], inertial);
+    json u = json::array(), tau = json::array(), sigma = json::array(), z = json::array();
+    for (const ShearSample& p : levels[k].curve) {
+      u.push_back(p.displacement);
+      tau.push_back(p.tau);
+      sigma.push_back(p.sigma);
+      z.push_back(p.lid_height);
+    }
+    series["shear_" + std::to_string(k + 1)] = {{"displacement", u}, {"tau", tau}, {"sigma", sigma}, {"lid_height", z}};
+  }
+  m["levels"] = lj;
+  m["max_inertial_number"] = max_inertial;
+  m["bulk_density"] = bed.metrics.bulk_density;
+  m["porosity"] = bed.metrics.porosity;
+  m["specimen_height"] = bed.metrics.surface_height;
+  out["measurements"] = m;
+  out["series"] = series;
+  if (!sc.output.csv.empty()) write_curves_csv(sc.output.csv, levels);
+  if (!status.stable) {
+    out["status"] = "unstable";
+    out["reason"] = status.reason;
+  } else if (!all_consolidated) {
+    out["status"] = "not_consolidated";
+    out["reason"] = "the lid's stress did not settle within the tolerance in the servo's max_time; the curves "
+                    "are still reported";
+  } else if (!peak.valid) {
+    out["status"] = "no_fit";
+    out["reason"] = "no Mohr-Coulomb line through the peaks";
+  } else {
+    out["status"] = "complete";
+  }
+  if (vtk) out["vtk"] = {{"dir", vtk->directory()}, {"frames", vtk->frames()}};
+  const int mean_particles = steps > bed.settle_steps ? int(std::lround(particle_steps / double(steps - bed.settle_steps)))
+                                                      : bed.metrics.particles;
+  out["cost"] = cost_json(clock.seconds(), steps, mean_particles);
+  out["cost"]["shear_steps"] = steps - bed.settle_steps;
+  out["cost"]["bed_particles"] = bed.metrics.particles;
+  return out;
+}
+
+}  // namespace demcal

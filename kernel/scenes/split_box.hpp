@@ -1,0 +1,25 @@
+#pragma once
+// The two halves of a square direct shear box as open triangle meshes, in the frame of the specimen
+// (x along the shear, z up, the specimen on the floor z = 0 over x, y in [0, L]).
+//
+// The lower half is fixed: four side faces from below the floor up to the shear plane z_s. The upper
+// half moves along +x: four side faces from z_s up to z_top. As it moves by u, the specimen's ends
+// would be open at the shear plane (soil of the upper half over the lower half's front end, soil of
+// the lower half under nothing at its back end), so each half carries a horizontal flange at z_s as
+// real boxes' halves overlap: the lower half one in front (x from L to L + reach), the upper half one
+// behind (x from -reach to 0 before it moves), and the upper half's side faces reach back over its
+// flange, the lower half's forward over its own. `reach` must exceed the largest displacement.
+#include <memory>
+
+#include "kernel/geometry/triangle_mesh.hpp"
+
+namespace demcal {
+
+struct SplitBoxMeshes {
+  std::shared_ptr<const geometry::TriangleMesh> lower, upper;
+};
+
+// `floor_z` < 0 (the lower faces start below the floor so no sphere meets their edge), 0 < z_s < z_top.
+SplitBoxMeshes split_box_meshes(double length, double z_s, double z_top, double reach, double floor_z);
+
+}  // namespace demcal
