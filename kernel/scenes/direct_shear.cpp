@@ -175,25 +175,8 @@ void consolidate(Simulation& sim, const DirectShearScene& sc, const ShearWalls& 
   const double d = sc.bed.particles.mean_diameter();
   const double dt = sim.system().settings.time_step;
   const std::int64_t per_check = std::max<std::int64_t>(20, std::llround(0.1 * d / sc.servo_max_speed / dt));
-  const double area = sc.length * sc.length;
-  double force_sum = 0.0, z_start = lid_height(sim.system().walls[ix.lid]);
-  std::int64_t in_check = 0;
-  while (sim.system().time < sc.consolidation_max_time && sim.step()) {
-    System& s = sim.system();
-    WallState& lid = s.walls[ix.lid];
-    force_sum += lid.force.z();
-    redirect_plane_wall(lid, s.time, Vec3(0.0, 0.0, servo_speed(lid, servo, dt)));
-    if (++in_check < per_check) continue;
-    const double stress = force_sum / double(in_check) / area;
-    const double z = lid_height(lid);
-    if (std::abs(stress - level.sigma_target) < sc.servo_tolerance * level.sigma_target && std::abs(z - z_start) < 0.01 * d) {
-      level.consolidated = true;
-      break;
-    }
-    force_sum = 0.0;
-    in_check = 0;
-    z_start = z;
-  }
+  level.consolidated =
+      hold_lid(sim, ix.lid, servo, per_check, sc.servo_tolerance, 0.01 * d, sc.consolidation_max_time).settled;
   level.consolidation_time = sim.system().time;
 }
 
@@ -223,7 +206,7 @@ void shear(Simulation& sim, const DirectShearScene& sc, const ShearWalls& ix, co
     z += lid_height(lid);
     const double u = sc.speed * motion.travel_time(s.time);
     redirect_plane_wall(lid, s.time,
-                        Vec3(sc.speed * motion.speed_factor(s.time), 0.0, servo_speed(lid, servo, dt)));
+                        Vec3(sc.speed * motion.speed_factor(s.time), 0.0, servo_speed(lid, servo, dt, true)));
     if (vtk && s.step % sc.output.vtk_every == 0) vtk->write_frame(s);
     const bool done = u >= sc.max_displacement;
     if (++in_sample < per_sample && !done) continue;

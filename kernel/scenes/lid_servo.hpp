@@ -7,13 +7,14 @@
 // over the lid's contacts. 1.5 sum f / overlap is the tangent stiffness of Hertz contacts (and above
 // that of linear ones); the soil below is softer than its top layer of contacts, so the real
 // correction per step is smaller than `fraction` of the error: sluggish, never unstable. The speed is
-// capped at `max_speed`; with no contact the lid comes down at `approach_speed`.
+// capped at `max_speed`; with no contact the lid comes down at `approach_speed` until it first touches
+// (hold_lid), at max_speed after (a lid that loses its few contacts must not slam back).
 //
 // The lid's motion is re-aimed in place (redirect_plane_wall): the wall's prescribed translation continues
 // from where it stands at the current time with the new velocity, so its position stays continuous and
 // the neighbour lists see every movement.
 #include "kernel/common/vec.hpp"
-#include "kernel/sim/system.hpp"
+#include "kernel/sim/simulation.hpp"
 
 namespace demcal {
 
@@ -28,8 +29,21 @@ struct LidServo {
   double approach_speed = 0.04;  // [m/s], while nothing touches the lid
 };
 
-// The lid's vertical speed for the next step (positive up) from its force this step.
-double servo_speed(const WallState& lid, const LidServo& servo, double dt);
+// The lid's vertical speed for the next step (positive up) from its force this step; `touched`: it has
+// had a contact since the servo took it over.
+double servo_speed(const WallState& lid, const LidServo& servo, double dt, bool touched);
+
+// Runs `sim` with the servo driving wall `lid` (held still in x and y) until, over one check interval
+// of `check_steps`, the mean lid force is within `tolerance` of the target and the lid moved less than
+// `still` [m]; or until the system time reaches `until` [s], or the run goes unstable. Returns whether
+// it settled; `mean_force` and `mean_height` are over the last check interval.
+struct LidHold {
+  bool settled = false;
+  double mean_force = 0.0;   // [N]
+  double mean_height = 0.0;  // [m]
+};
+LidHold hold_lid(Simulation& sim, int lid, const LidServo& servo, std::int64_t check_steps, double tolerance,
+                 double still, double until);
 
 // Height of a plane lid (its world point's z) at the current pose [m].
 double lid_height(const WallState& lid);

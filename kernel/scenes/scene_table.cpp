@@ -3,6 +3,7 @@
 #include "kernel/common/input_error.hpp"
 #include "kernel/json/json_reader.hpp"
 #include "kernel/scenes/angle_of_repose.hpp"
+#include "kernel/scenes/confined_compression.hpp"
 #include "kernel/scenes/custom_measurements.hpp"
 #include "kernel/scenes/custom_scene.hpp"
 #include "kernel/scenes/direct_shear.hpp"
@@ -44,6 +45,9 @@ const std::vector<SceneEntry>& scene_table() {
       {"direct_shear", [](const json& s, const std::string& f) { read_direct_shear(s, f); },
        [](const json& s, const std::string& f) { return run_direct_shear(read_direct_shear(s, f)); },
        direct_shear_measurement_names, reported_measurements},
+      {"confined_compression", [](const json& s, const std::string& f) { read_confined_compression(s, f); },
+       [](const json& s, const std::string& f) { return run_confined_compression(read_confined_compression(s, f)); },
+       confined_compression_measurement_names, reported_measurements},
   };
   return table;
 }

@@ -14,7 +14,7 @@ namespace {
 using nlohmann::json;
 
 TEST(SceneTable, ListsEveryTestOnceInOrder) {
-  EXPECT_EQ(scene_names(), "custom, angle_of_repose, penetration, draft_force, lining, direct_shear");
+  EXPECT_EQ(scene_names(), "custom, angle_of_repose, penetration, draft_force, lining, direct_shear, confined_compression");
   for (const SceneEntry& e : scene_table()) {
     EXPECT_EQ(find_scene(e.name), &e);
     const std::vector<std::string> names = e.measurement_names(json::object());
@@ -30,7 +30,7 @@ TEST(SceneTable, UnknownTestNamesTheKnownOnes) {
     FAIL() << "ran an unknown test";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), "scene.json: /test: unknown test 'repose'; known: custom, angle_of_repose, "
-                                     "penetration, draft_force, lining, direct_shear");
+                                     "penetration, draft_force, lining, direct_shear, confined_compression");
   }
 }
 
