@@ -29,13 +29,10 @@ json oedometer_scene() {
           {"cache", false}};
 }
 
-class ConfinedCompression : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { result = run_scene_file(oedometer_scene(), "oedometer.json"); }
-  static inline json result;
-};
-
-TEST_F(ConfinedCompression, DensityRisesWithStress) {
+// One test for both checks: ctest runs every test in its own process, so a shared fixture would run
+// the bed once per test.
+TEST(ConfinedCompression, DensityRisesWithStressUnloadingStiffer) {
+  const json result = run_scene_file(oedometer_scene(), "oedometer.json");
   ASSERT_EQ(result["status"], "complete") << result["reason"];
   testing::expect_declared_measurements(oedometer_scene(), result);
   const json& steps = result["measurements"]["steps"];
@@ -50,9 +47,8 @@ TEST_F(ConfinedCompression, DensityRisesWithStress) {
   for (int k = 0; k < 5; ++k)
     EXPECT_NEAR(steps[std::to_string(k + 1)]["stress"].get<double>(), targets[k], 0.02 * targets[k]) << k;
   EXPECT_GT(result["measurements"]["compression_index"].get<double>(), 0.0);
-}
 
-TEST_F(ConfinedCompression, UnloadingIsStifferThanLoading) {
+  // Unloading is stiffer than loading.
   const json& m = result["measurements"];
   EXPECT_GT(m["unloading_modulus"].get<double>(), m["loading_modulus"].get<double>());
   EXPECT_LT(m["swelling_index"].get<double>(), m["compression_index"].get<double>());

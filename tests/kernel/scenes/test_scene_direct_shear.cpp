@@ -40,16 +40,11 @@ double peak_angle_deg(const json& level) {
   return std::atan(level["tau_peak"].get<double>() / level["sigma_peak"].get<double>()) * 180.0 / M_PI;
 }
 
-class DirectShear : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    rough = run_scene_file(shear_scene(0.5, {10e3, 25e3}), "rough.json");
-    smooth = run_scene_file(shear_scene(0.0, {10e3}), "smooth.json");
-  }
-  static inline json rough, smooth;
-};
-
-TEST_F(DirectShear, ReportsWhatItDeclares) {
+// One test for all the checks on the two runs: ctest runs every test in its own process, so a
+// fixture shared by several would run the beds once per test.
+TEST(DirectShear, TinyBedShearsLikeASoil) {
+  const json rough = run_scene_file(shear_scene(0.5, {10e3, 25e3}), "rough.json");
+  const json smooth = run_scene_file(shear_scene(0.0, {10e3}), "smooth.json");
   ASSERT_EQ(rough["status"], "complete") << rough.dump(1).substr(0, 2000);
   ASSERT_EQ(smooth["status"], "complete") << smooth["reason"];
   testing::expect_declared_measurements(shear_scene(0.5, {10e3, 25e3}), rough);
@@ -61,9 +56,8 @@ TEST_F(DirectShear, ReportsWhatItDeclares) {
   const json& curve = rough["series"]["shear_1"];
   ASSERT_GE(curve["tau"].size(), 20u);
   EXPECT_NEAR(curve["displacement"].back().get<double>(), 0.012, 0.0006);
-}
 
-TEST_F(DirectShear, FrictionlessSpheresShearAtAMuchLowerAngle) {
+  // Frictionless spheres shear at a much lower angle.
   // At the same normal stress (10 kPa) and density of packing rules: sliding friction 0.5 with
   // rolling resistance gives 30-40 degrees in DEM, frictionless spheres 5-20 (their packing's
   // geometric interlocking only); 10 degrees apart leaves room for a tiny bed's scatter of 2-3.
@@ -71,9 +65,8 @@ TEST_F(DirectShear, FrictionlessSpheresShearAtAMuchLowerAngle) {
   const double smooth_deg = peak_angle_deg(smooth["measurements"]["levels"]["1"]);
   EXPECT_LT(smooth_deg, rough_deg - 10.0) << smooth_deg << " against " << rough_deg;
   EXPECT_NEAR(smooth["measurements"]["phi_peak_deg"].get<double>(), smooth_deg, 1e-9);
-}
 
-TEST_F(DirectShear, HigherNormalStressHigherStrength) {
+  // A higher normal stress gives a higher strength.
   const json& lv = rough["measurements"]["levels"];
   // 2.5 times the normal stress: a frictional soil's strength grows about in proportion; 1.5 times
   // is well clear of the scatter.
@@ -88,9 +81,8 @@ TEST_F(DirectShear, HigherNormalStressHigherStrength) {
   }
   const double inertial = rough["measurements"]["max_inertial_number"].get<double>();
   EXPECT_NEAR(inertial, 0.01, 1e-12);  // the default speed sits at the bound at the lowest stress
-}
 
-TEST_F(DirectShear, ResidualNotAbovePeak) {
+  // The residual does not rise above the peak.
   const json& m = rough["measurements"];
   // The residual is a mean over the last third; the peak the largest smoothed value. The friction
   // angles come from separate fits, so the bound allows for the scatter of a tiny bed (1 degree).
