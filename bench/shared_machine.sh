@@ -1,25 +1,39 @@
 #!/bin/sh
-# demcal simulate on a quiet machine and beside a process that spins on one core, with one thread and
-# with demcal's default (all cores, thread governor on); best of ROUNDS, the four runs interleaved.
-# The scene's bed is cached first, so every timed run is the scene itself.
-#   bench/shared_machine.sh SCENE.json [ROUNDS] [DEMCAL]
+# A scene (`demcal simulate`) or a study (`demcal run`, into a fresh store each time) on a quiet machine
+# and beside a process that spins on one core, with one thread and with demcal's default (all cores,
+# thread governor on); best of ROUNDS, the four runs interleaved. One untimed run first fills the bed
+# cache (a scene's is redirected to a temporary folder; a study's scenes use their own "cache").
+#   bench/shared_machine.sh SCENE_OR_STUDY.json [ROUNDS] [DEMCAL]
 set -eu
-scene=$1
+input=$1
 rounds=${2:-3}
 demcal=${3:-build/app/demcal}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-python3 - "$scene" "$work" <<'PY'
+kind=$(python3 - "$input" "$work" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
-s["cache"] = {"dir": sys.argv[2] + "/cache"}
-s.pop("output", None)
-json.dump(s, open(sys.argv[2] + "/scene.json", "w"))
+if "tests" in s:
+    print("study")
+else:
+    s["cache"] = {"dir": sys.argv[2] + "/cache"}
+    s.pop("output", None)
+    json.dump(s, open(sys.argv[2] + "/scene.json", "w"))
+    print("scene")
 PY
-"$demcal" simulate "$work/scene.json" > /dev/null  # fills the bed cache
+)
+once() {
+  if [ "$kind" = scene ]; then
+    "$demcal" simulate "$work/scene.json" > "$work/out.json" || true
+  else
+    rm -f "$work/store.sqlite"
+    "$demcal" run "$input" --db "$work/store.sqlite" > "$work/out.txt" || true
+  fi
+}
+once  # fills the bed cache
 timed() {  # timed LABEL: wall seconds of one run, appended to $work/LABEL
   start=$(date +%s.%N)
-  "$demcal" simulate "$work/scene.json" > "$work/out.json" || true
+  once
   end=$(date +%s.%N)
   awk "BEGIN { print $end - $start }" >> "$work/$1"
 }
@@ -34,7 +48,7 @@ for k in $(seq "$rounds"); do
 done
 best() { sort -g "$work/$1" | head -1; }
 q1=$(best quiet_1)
-echo "scene $scene, best of $rounds (wall s); noisy: one process spinning on one of $(nproc) cores"
+echo "$kind $input, best of $rounds (wall s); noisy: one process spinning on one of $(nproc) cores"
 for label in quiet_1 quiet_default noisy_1 noisy_default; do
   b=$(best "$label")
   printf '%-15s %8.2f s  %5.2f x quiet_1\n' "$label" "$b" "$(awk "BEGIN { print $b / $q1 }")"

@@ -17,7 +17,7 @@ namespace demcal::calibration {
 struct CampaignOptions {
   std::string db_path;
   int jobs = 0;   // trial workers; 0: the study's "jobs", else one per core
-  int cores = 0;  // 0: what the hardware reports; workers x OpenMP threads stay within it
+  int cores = 0;  // 0: campaign_cores(); workers x OpenMP threads stay within it
   const std::atomic<bool>* stop = nullptr;  // when set, stop claiming and finish running trials
   std::ostream* log = nullptr;              // progress lines; nullptr: none
   bool progress_bar = false;                // log is a terminal: one line redrawn in place
@@ -27,6 +27,11 @@ struct CampaignOptions {
   db::BuildStamp build;
   bool allow_version_change = false;  // resume a store of another results key anyway
 };
+
+// The cores a campaign spreads its workers and their OpenMP threads over when `requested` is 0:
+// OMP_NUM_THREADS when it is set to a positive number (the user asked for no more threads than that),
+// else what the hardware reports.
+int campaign_cores(int requested);
 
 enum class CampaignEnd { finished, interrupted, budget };
 

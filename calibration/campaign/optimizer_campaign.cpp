@@ -5,7 +5,6 @@
 #include <iomanip>
 #include <ostream>
 #include <sstream>
-#include <thread>
 
 #include "calibration/campaign/build_check.hpp"
 #include "calibration/campaign/campaign_budget.hpp"
@@ -306,7 +305,7 @@ CampaignReport run_optimizer_campaign(const Study& study, const CampaignOptions&
   const std::int64_t reset = store.reset_running_trials();
 
   const int dims = int(study.range_parameters().size());
-  const int cores = opt.cores > 0 ? opt.cores : std::max(1, int(std::thread::hardware_concurrency()));
+  const int cores = campaign_cores(opt.cores);
   // No more workers than one batch has trials: the rest would only take cores from OpenMP.
   const int batch = study.replicates * (uses_gradient(spec.method) ? 2 * dims + 1 : 1);
   int jobs = opt.jobs > 0 ? opt.jobs : study.jobs > 0 ? study.jobs : cores;

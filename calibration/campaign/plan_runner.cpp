@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <ostream>
-#include <thread>
 
 #include "calibration/campaign/build_check.hpp"
 #include "calibration/campaign/campaign_budget.hpp"
@@ -20,7 +19,7 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
   const auto point_index = enqueue_plan(store, study, plan);
   const std::int64_t reset = store.reset_running_trials();
 
-  const int cores = opt.cores > 0 ? opt.cores : std::max(1, int(std::thread::hardware_concurrency()));
+  const int cores = campaign_cores(opt.cores);
   db::TrialCounts counts = store.trial_counts();
   const std::int64_t to_run = counts.pending;
   int jobs = opt.jobs > 0 ? opt.jobs : study.jobs > 0 ? study.jobs : cores;

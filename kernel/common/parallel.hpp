@@ -12,6 +12,7 @@
 namespace demcal {
 
 constexpr int kMinItemsPerThread = 1000;
+constexpr int kMinWallCandidatesPerPart = 250;
 
 // The team limit the thread governor set for loops started from this thread; 0 = none. Per thread:
 // a campaign's worker threads each run their own simulations.
@@ -19,15 +20,15 @@ inline thread_local int governed_team_limit = 0;
 
 // Small systems (validation scenes, a few spheres) are one part: a parallel region costs microseconds
 // of start-up and barrier, far more than the work, and much more when the cores are shared.
-inline int partitions_for(int n) {
+inline int partitions_for(int n, int min_items_per_part = kMinItemsPerThread) {
   const int most = omp_get_max_threads();
-  const int useful = n / kMinItemsPerThread;
+  const int useful = n / min_items_per_part;
   return useful < 1 ? 1 : (useful < most ? useful : most);
 }
 
 // How many threads run the parts of a loop over n items now.
-inline int team_for(int n) {
-  const int parts = partitions_for(n);
+inline int team_for(int n, int min_items_per_part = kMinItemsPerThread) {
+  const int parts = partitions_for(n, min_items_per_part);
   const int limit = governed_team_limit;
   return limit > 0 && limit < parts ? limit : parts;
 }

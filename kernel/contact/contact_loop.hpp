@@ -415,8 +415,14 @@ class ContactLoop final : public ForceEngine {
     std::vector<std::int64_t> broken(parts, 0);
     // Part t owns rows [begin, end) and adds directly only to them; what it adds to later rows is kept
     // as foreign and added after all parts, in part order (parallel.hpp: the team size changes nothing).
+    // Parts of equal numbers of pairs, not of rows: rows near walls and the free surface hold fewer.
+    part_first_row_.resize(parts + 1);
+    for (int t = 0; t <= parts; ++t) {
+      const int target = int(std::int64_t(L.pairs()) * t / parts);
+      part_first_row_[t] = t == parts ? n : int(std::lower_bound(L.offsets.begin(), L.offsets.end(), target) - L.offsets.begin());
+    }
     for_each_part(parts, team_for(n), [&](int t) {
-      const int begin = int(std::int64_t(n) * t / parts), end = int(std::int64_t(n) * (t + 1) / parts);
+      const int begin = part_first_row_[t], end = part_first_row_[t + 1];
       std::vector<Foreign>& foreign = foreign_[t];
       foreign.clear();
       double worst_t = 0.0;
@@ -626,7 +632,8 @@ class ContactLoop final : public ForceEngine {
     ParticleStore& P = s.particles;
     const int candidates = static_cast<int>(ws.candidates.particle.size());
     const double dt = s.settings.time_step;
-    const int parts = partitions_for(candidates);
+    // A wall contact costs several times a sphere's integration: split from kMinWallCandidatesPerPart.
+    const int parts = partitions_for(candidates, kMinWallCandidatesPerPart);
     const bool is_mesh = ws.wall.kind == WallKind::Mesh;
     const Wall& wall = ws.wall;
     const PlaneNow plane_now{ws.pose.centre + ws.pose.rotation * (wall.point - wall.motion.pivot),
@@ -649,7 +656,7 @@ class ContactLoop final : public ForceEngine {
     // A sphere is one candidate, so parts touch disjoint spheres; the wall's sums are added in part order.
     std::vector<Vec3> force_t(parts, Vec3::Zero()), torque_t(parts, Vec3::Zero());
     std::vector<double> worst(parts, 0.0);
-    for_each_part(parts, team_for(candidates), [&](int t) {
+    for_each_part(parts, team_for(candidates, kMinWallCandidatesPerPart), [&](int t) {
       WallScratch w;
       const int begin = int(std::int64_t(candidates) * t / parts), end = int(std::int64_t(candidates) * (t + 1) / parts);
       wall_candidates(P, ws, begin, end, is_mesh, plane, dt, w);
@@ -672,7 +679,8 @@ class ContactLoop final : public ForceEngine {
   std::vector<typename Adhesion::Params> adhesion_;
   std::vector<typename Rolling::Params> rolling_;
   std::vector<std::vector<Foreign>> foreign_;
-  std::vector<Batch> batches_;  // one per thread
+  std::vector<Batch> batches_;  // one per part
+  std::vector<int> part_first_row_;  // first row of each part of the pair loop, and n
   WallScratch wall_scratch_;  // the serial compute_wall's buffers
 };
 

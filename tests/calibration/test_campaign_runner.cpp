@@ -2,8 +2,12 @@
 // nothing to do, budgets and a stop request end a run early and the next one picks up the rest.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <thread>
 
 #include <unistd.h>
 
@@ -98,6 +102,21 @@ TEST(CampaignRunner, RefusesAStoreOfAnotherStudy) {
   auto j = tiny_study();
   j["replicates"] = 2;
   EXPECT_THROW(run_campaign(read_study(j, "study.json"), options(db)), InputError);
+}
+
+TEST(CampaignCores, AnExplicitCountWinsThenOmpNumThreadsThenTheHardware) {
+  const char* saved = std::getenv("OMP_NUM_THREADS");
+  const std::string kept = saved ? saved : "";
+  EXPECT_EQ(campaign_cores(3), 3);
+  setenv("OMP_NUM_THREADS", "1", 1);
+  EXPECT_EQ(campaign_cores(0), 1);
+  EXPECT_EQ(campaign_cores(2), 2);
+  // Not a positive number: as if unset.
+  setenv("OMP_NUM_THREADS", "zero", 1);
+  EXPECT_EQ(campaign_cores(0), std::max(1, int(std::thread::hardware_concurrency())));
+  unsetenv("OMP_NUM_THREADS");
+  EXPECT_EQ(campaign_cores(0), std::max(1, int(std::thread::hardware_concurrency())));
+  if (saved) setenv("OMP_NUM_THREADS", kept.c_str(), 1);
 }
 
 }  // namespace
