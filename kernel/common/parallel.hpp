@@ -47,6 +47,44 @@ inline void parallel_for(int n, Body&& body) {
   for (int i = 0; i < n; ++i) body(i);
 }
 
+// The largest f(i) over [0, n) (0 when none is larger), split like parallel_for: a max is exact in
+// any order. f may do the loop's work too (the integrator measures each step's displacement this way).
+template <class F>
+inline double parallel_max(int n, F&& f) {
+  const int threads = team_for(n);
+  double most = 0.0;
+  if (threads == 1) {
+    for (int i = 0; i < n; ++i) {
+      const double v = f(i);
+      if (v > most) most = v;
+    }
+    return most;
+  }
+#pragma omp parallel for schedule(static) reduction(max : most) num_threads(threads)
+  for (int i = 0; i < n; ++i) {
+    const double v = f(i);
+    if (v > most) most = v;
+  }
+  return most;
+}
+
+// The smallest i in [0, n) with pred(i) true, n when there is none; pred runs for every i (it may
+// do the loop's work too), split like parallel_for.
+template <class Pred>
+inline int parallel_first(int n, Pred&& pred) {
+  const int threads = team_for(n);
+  int first = n;
+  if (threads == 1) {
+    for (int i = 0; i < n; ++i)
+      if (pred(i) && i < first) first = i;
+    return first;
+  }
+#pragma omp parallel for schedule(static) reduction(min : first) num_threads(threads)
+  for (int i = 0; i < n; ++i)
+    if (pred(i) && i < first) first = i;
+  return first;
+}
+
 // body(part) for every part in [0, parts), over `threads` threads (part p on thread p % threads).
 // Parts write only their own outputs, so the team size does not change the results.
 template <class Body>

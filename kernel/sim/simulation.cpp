@@ -129,18 +129,13 @@ void Simulation::move_walls() {
   for (WallState& w : s_.walls) w.pose = w.wall.pose_at(s_.time);
 }
 
-bool Simulation::needs_rebuild() const {
+bool Simulation::needs_rebuild(double measured_max2) const {
   const ParticleStore& P = s_.particles;
   const int n = P.size();
-  double max2 = 0.0;
-  const auto moved2 = [&](int i) { return (P.position.col(i) - s_.position_at_build.col(i)).squaredNorm(); };
-  // One thread: no OpenMP region (see parallel_for); a max is exact in any order.
-  if (team_for(n) == 1) {
-    for (int i = 0; i < n; ++i) max2 = std::max(max2, moved2(i));
-  } else {
-#pragma omp parallel for schedule(static) reduction(max : max2) num_threads(team_for(n))
-    for (int i = 0; i < n; ++i) max2 = std::max(max2, moved2(i));
-  }
+  // The step's drift measured it already unless clumps or substeps moved particles after the drift.
+  const double max2 = measured_max2 >= 0.0 ? measured_max2 : parallel_max(n, [&](int i) {
+    return (P.position.col(i) - s_.position_at_build.col(i)).squaredNorm();
+  });
   const double half = 0.5 * s_.settings.skin;
   const double moved = std::sqrt(max2);
   if (moved > half) return true;
@@ -245,24 +240,17 @@ void Simulation::rebuild_wall_candidates() {
   }
 }
 
-bool Simulation::check_state() {
+bool Simulation::is_bad(int i) const {
+  const ParticleStore& P = s_.particles;
+  const double v2 = P.velocity.col(i).squaredNorm();
+  return !(v2 <= max_speed_ * max_speed_) || !P.position.col(i).allFinite() || !P.angular_velocity.col(i).allFinite();
+}
+
+bool Simulation::check_state(int first_bad) {
   const ParticleStore& P = s_.particles;
   const int n = P.size();
-  const double limit2 = max_speed_ * max_speed_;
-  int bad = n;
-  const auto is_bad = [&](int i) {
-    const double v2 = P.velocity.col(i).squaredNorm();
-    return !(v2 <= limit2) || !P.position.col(i).allFinite() || !P.angular_velocity.col(i).allFinite();
-  };
-  // One thread: no OpenMP region (see parallel_for); the first bad index is found either way.
-  if (team_for(n) == 1) {
-    for (int i = 0; i < n && bad == n; ++i)
-      if (is_bad(i)) bad = i;
-  } else {
-#pragma omp parallel for schedule(static) reduction(min : bad) num_threads(team_for(n))
-    for (int i = 0; i < n; ++i)
-      if (is_bad(i)) bad = std::min(bad, i);
-  }
+  // The step's last kick looked for it already unless clumps set their members' velocities after it.
+  const int bad = first_bad >= 0 ? first_bad : parallel_first(n, [&](int i) { return is_bad(i); });
   if (bad == n && s_.max_overlap_fraction_seen <= s_.settings.watchdog.max_overlap_fraction) return true;
   // Only a stopping step formats its message: an ostringstream every step costs as much as a small
   // system's forces.
@@ -334,10 +322,14 @@ bool Simulation::step() {
   // Multi-rate: the substep material drifts in its own inner steps (substep_fast), not here.
   fast_at_.resize(3, Eigen::Index(fast_.size()));
   for (size_t k = 0; k < fast_.size(); ++k) fast_at_.col(k) = P.position.col(fast_[k]);
-  parallel_for(n, [&](int i) {
+  // Half kick and drift, measuring how far each particle is from where the neighbour list was built
+  // in the same pass (when nothing moves particles after it).
+  const bool drift_is_last = s_.clumps.size() == 0 && !multirate();
+  const double moved2 = parallel_max(n, [&](int i) {
     P.velocity.col(i) += (0.5 * dt * P.inv_mass[i]) * P.force.col(i);
     P.angular_velocity.col(i) += (0.5 * dt * P.inv_inertia[i]) * P.torque.col(i);
     P.position.col(i) += dt * P.velocity.col(i);
+    return drift_is_last ? (P.position.col(i) - s_.position_at_build.col(i)).squaredNorm() : 0.0;
   });
   if (multirate()) {
     for (size_t k = 0; k < fast_.size(); ++k) P.position.col(fast_[k]) = fast_at_.col(k);
@@ -353,7 +345,7 @@ bool Simulation::step() {
   move_walls();
   double t1 = omp_get_wtime();
   s_.timers.integration += t1 - t0;
-  if (needs_rebuild()) rebuild(s_.rebuilds % std::max(s_.settings.sort_every, 1) == 0);
+  if (needs_rebuild(drift_is_last ? moved2 : -1.0)) rebuild(s_.rebuilds % std::max(s_.settings.sort_every, 1) == 0);
   const double t2 = omp_get_wtime();
   s_.timers.neighbor += t2 - t1;
   engine_->compute(s_);
@@ -365,16 +357,19 @@ bool Simulation::step() {
   }
   const double t3 = omp_get_wtime();
   s_.timers.forces += t3 - t2;
-  parallel_for(n, [&](int i) {
+  // The second half kick, looking for a runaway or non-finite particle in the same pass.
+  const bool kick_is_last = s_.clumps.size() == 0;
+  const int first_bad = parallel_first(n, [&](int i) {
     P.velocity.col(i) += (0.5 * dt * P.inv_mass[i]) * P.force.col(i);
     P.angular_velocity.col(i) += (0.5 * dt * P.inv_inertia[i]) * P.torque.col(i);
+    return kick_is_last && is_bad(i);
   });
   if (s_.clumps.size() > 0) {
     gather_member_loads(s_.clumps, P);
     kick_clumps(s_.clumps, 0.5 * dt);
     place_members(s_.clumps, P);
   }
-  bool ok = check_state();
+  bool ok = check_state(kick_is_last ? first_bad : -1);
   const double t4 = omp_get_wtime();
   balance_.account_step(s_, dt);
   ok = ok && check_energy();

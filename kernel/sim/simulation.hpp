@@ -46,10 +46,15 @@ class Simulation {
  private:
   void rebuild(bool sort);
   void rebuild_wall_candidates();
-  bool needs_rebuild() const;
+  // measured_max2: the largest squared displacement since the last build, when the step measured it
+  // already; negative: measure it here.
+  bool needs_rebuild(double measured_max2) const;
   void move_walls();
   void constrain_to_plane();
-  bool check_state();
+  // first_bad: the first runaway or non-finite particle when the step looked already (n: none);
+  // negative: look here.
+  bool check_state(int first_bad = -1);
+  bool is_bad(int i) const;
   bool check_energy();
   void stop(std::string reason);
   bool multirate() const { return s_.settings.substeps > 1 && !fast_.empty(); }
