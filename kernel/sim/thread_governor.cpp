@@ -30,7 +30,7 @@ void ThreadGovernor::after_step(double seconds, bool parallel) {
   if (!enabled_ || most_ <= 1 || !parallel) return;
   window_seconds_ += seconds;
   ++window_steps_;
-  if (window_seconds_ >= kWindowSeconds) end_window();
+  if (window_seconds_ >= (probe_from_ > 0 ? kProbeSeconds : kWindowSeconds)) end_window();
 }
 
 void ThreadGovernor::end_window() {

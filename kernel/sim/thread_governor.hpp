@@ -4,8 +4,8 @@
 // On a machine where another process holds a core, a team of two must wait at every barrier of a step
 // for a member the OS has descheduled, and OpenMP's spinning waiters take the core from the thread
 // that has work: measured, a run went 2.3x slower than on one thread. The governor times the steps in
-// windows of about 50 ms, now and then runs one window with the next smaller or larger team, and keeps
-// whichever is faster. The team never changes the results (kernel/common/parallel.hpp), so it is free
+// windows of about 50 ms, now and then runs a short probe with the next smaller or larger team, and
+// keeps whichever is faster. The team never changes the results (kernel/common/parallel.hpp), so it is free
 // to follow the machine's load during a run.
 //
 // Its choice is remembered per calling thread, so a scene's later simulations (the tool after the bed)
@@ -27,6 +27,9 @@ class ThreadGovernor {
   int switches() const { return switches_; }
 
   static constexpr double kWindowSeconds = 0.05;
+  // A probe runs a quarter window: it costs (slowdown - 1) x its length each time it loses, which on a
+  // quiet machine is most times.
+  static constexpr double kProbeSeconds = 0.0125;
   static constexpr double kGainToSwitch = 1.05;  // a probe must be 5 % faster to take over
   static constexpr int kLongestProbeInterval = 64;  // windows
 

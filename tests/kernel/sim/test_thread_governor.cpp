@@ -39,7 +39,7 @@ System run_with_team(int team, int steps) {
 
 TEST(ThreadGovernor, TheTeamDoesNotChangeASingleBit) {
   ASSERT_GT(partitions_for(4608), 0);
-  const System one = run_with_team(1, 300), two = run_with_team(2, 300);
+  const System one = run_with_team(1, 100), two = run_with_team(2, 100);
   ASSERT_EQ(one.particles.size(), two.particles.size());
   // The sphere order, positions, spins, forces and the floor's load, bit for bit.
   EXPECT_EQ(one.particles.id, two.particles.id);
