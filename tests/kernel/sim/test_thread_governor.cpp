@@ -25,12 +25,12 @@ System two_layers() {
   return s;
 }
 
-// Runs `steps` steps with two configured threads, of which `team` run the loops.
-System run_with_team(int team, int steps) {
+// Runs `steps` steps with `configured` threads (so as many parts), of which `team` run the loops.
+System run_with_team(int team, int steps, int configured = 2) {
   const int saved = omp_get_max_threads();
-  omp_set_num_threads(2);
+  omp_set_num_threads(configured);
   Simulation sim(two_layers());
-  governed_team_limit = team < 2 ? team : 0;
+  governed_team_limit = team < configured ? team : 0;
   EXPECT_EQ(sim.run(steps), steps) << sim.status().reason;
   governed_team_limit = 0;
   omp_set_num_threads(saved);
@@ -50,6 +50,17 @@ TEST(ThreadGovernor, TheTeamDoesNotChangeASingleBit) {
   EXPECT_TRUE(one.walls[0].force == two.walls[0].force);
   // The run did something: the layers hit the floor.
   EXPECT_GT(one.walls[0].force.norm(), 0.0);
+}
+
+TEST(ThreadGovernor, FourPartsGiveTheSameBitsOnOneTwoOrFourThreads) {
+  // Four parts (4608 spheres, 2304 floor candidates: both split four ways) run by teams of 1, 2
+  // and 4: part p goes to thread p % team, so each team size orders the work differently.
+  const System one = run_with_team(1, 60, 4), two = run_with_team(2, 60, 4), four = run_with_team(4, 60, 4);
+  for (const System* other : {&two, &four}) {
+    EXPECT_TRUE((one.particles.position.array() == other->particles.position.array()).all());
+    EXPECT_TRUE((one.particles.force.array() == other->particles.force.array()).all());
+    EXPECT_TRUE(one.walls[0].force == other->walls[0].force);
+  }
 }
 
 // Steps of 1 ms with the whole team and `one_thread` ms with one, for `windows` of the governor's
