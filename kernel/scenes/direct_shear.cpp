@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "kernel/common/input_error.hpp"
+#include "kernel/contact/parameters.hpp"
 #include "kernel/io/vtk_writer.hpp"
 #include "kernel/scenes/lid_servo.hpp"
 #include "kernel/scenes/mohr_coulomb_fit.hpp"
@@ -31,7 +32,7 @@ DirectShearScene read_direct_shear(const json& root, const std::string& file) {
   sc.file = file;
   BedSceneInput in = read_bed_scene(r, root, true, {"box", "normal_stresses", "speed", "max_inertial_number",
                                                     "max_displacement", "residual_from", "sample_displacement",
-                                                    "servo", "output"});
+                                                    "servo", "consolidation", "output"});
   const SceneCommon& common = in.common;
   sc.threads = common.threads;
   sc.base = std::move(in.base);
@@ -97,6 +98,14 @@ DirectShearScene read_direct_shear(const json& root, const std::string& file) {
     sc.servo_max_speed = r.positive(*s, "/servo", "max_speed", sc.servo_max_speed);
     sc.consolidation_max_time = r.positive(*s, "/servo", "max_time", sc.consolidation_max_time);
   }
+  if (const json* c = r.member(root, "", "consolidation", json::value_t::object, false)) {
+    r.known_keys(*c, "/consolidation", {"friction", "rolling_friction"});
+    if (c->contains("friction"))
+      sc.consolidation_friction = r.in_range(*c, "/consolidation", "friction", 0.0, 1e6, false, false, 0.0);
+    if (c->contains("rolling_friction"))
+      sc.consolidation_rolling_friction =
+          r.in_range(*c, "/consolidation", "rolling_friction", 0.0, 1e6, false, false, 0.0);
+  }
   sc.output = read_scene_output(r, root, true);
   if (!(common.gravity.z() < 0.0)) r.error("/gravity", "the direct shear test needs gravity along -z");
   require_interactions(r, sc.base.materials, mat, {sc.box_material, sc.lid_material});
@@ -142,9 +151,10 @@ struct ShearLevel {
   RunStatus status;
 };
 
-// Walls of the shear system, after the floor: the lower half, the upper half, the lid.
+// Walls of the shear system, after the floor: the lower half's sides and flange, the upper half's
+// sides and flange, the lid.
 struct ShearWalls {
-  int lower = 0, upper = 0, lid = 0;
+  int lower = 0, lower_flange = 0, upper = 0, upper_flange = 0, lid = 0;
 };
 
 System shear_system(const DirectShearScene& sc, const Bed& bed, ShearWalls& ix, double& z_s) {
@@ -159,14 +169,28 @@ System shear_system(const DirectShearScene& sc, const Bed& bed, ShearWalls& ix, 
   const SplitBoxMeshes box = split_box_meshes(sc.length, z_s, top + 4.0 * d, reach, -d);
   s.walls.push_back(mesh_wall("lower_half", box.lower, sc.box_material));
   ix.lower = int(s.walls.size()) - 1;
+  s.walls.push_back(mesh_wall("lower_flange", box.lower_flange, sc.box_material));
+  ix.lower_flange = int(s.walls.size()) - 1;
   s.walls.push_back(mesh_wall("upper_half", box.upper, sc.box_material));
   ix.upper = int(s.walls.size()) - 1;
+  s.walls.push_back(mesh_wall("upper_flange", box.upper_flange, sc.box_material));
+  ix.upper_flange = int(s.walls.size()) - 1;
   const double lid_start = top + 0.1 * sc.bed.particles.r_lo;
   s.walls.push_back(plane_wall("lid", Vec3(0.5 * sc.length, 0.5 * sc.length, lid_start), -Vec3::UnitZ(), sc.lid_material));
   s.walls.back().wall.motion.pivot = Vec3(0.5 * sc.length, 0.5 * sc.length, lid_start);
   s.walls.back().wall.motion.velocity = Vec3(0.0, 0.0, -sc.servo_max_speed);
   ix.lid = int(s.walls.size()) - 1;
   return s;
+}
+
+// The scene's materials with the soil's own friction replaced by the consolidation's.
+MaterialTable consolidation_materials(const DirectShearScene& sc, MaterialTable m) {
+  const int soil = sc.bed.particles.material;
+  Interaction in = m.interaction(soil, soil);
+  if (sc.consolidation_friction >= 0.0) in.set(contact::param::friction, sc.consolidation_friction);
+  if (sc.consolidation_rolling_friction >= 0.0) in.set(contact::param::rolling_friction, sc.consolidation_rolling_friction);
+  m.set_interaction(soil, soil, in);
+  return m;
 }
 
 // Holds the lid at the target until its stress and height are steady (see direct_shear.hpp).
@@ -194,6 +218,7 @@ void shear(Simulation& sim, const DirectShearScene& sc, const ShearWalls& ix, co
   m.start_time = t0;
   m.ramp_time = 0.02 * d / sc.speed;
   const WallMotion motion = m;
+  s0.walls[ix.upper_flange].wall.motion = motion;
   const std::int64_t per_sample = std::max<std::int64_t>(1, std::llround(sc.sample_displacement / (sc.speed * dt)));
   double fx = 0.0, fz = 0.0, z = 0.0;
   std::int64_t in_sample = 0;
@@ -201,8 +226,11 @@ void shear(Simulation& sim, const DirectShearScene& sc, const ShearWalls& ix, co
     System& s = sim.system();
     ++level.steps;
     WallState& lid = s.walls[ix.lid];
-    fx += s.walls[ix.upper].force.x() + lid.force.x();
-    fz += lid.force.z();
+    // The forces of the soil on everything that touches the upper half's soil from outside: its sides,
+    // the lid and the lower flange it has moved out over (see the header).
+    const Vec3 outer = s.walls[ix.upper].force + lid.force + s.walls[ix.lower_flange].force;
+    fx += outer.x();
+    fz += outer.z();
     z += lid_height(lid);
     const double u = sc.speed * motion.travel_time(s.time);
     redirect_plane_wall(lid, s.time,
@@ -268,15 +296,24 @@ json run_direct_shear(const DirectShearScene& sc) {
     lv.sigma_target = sigma;
     ShearWalls ix;
     double z_s = 0.0;
-    Simulation sim(shear_system(sc, bed, ix, z_s));
+    System system = shear_system(sc, bed, ix, z_s);
+    const bool eased = sc.consolidation_friction >= 0.0 || sc.consolidation_rolling_friction >= 0.0;
+    if (eased) system.materials = consolidation_materials(sc, system.materials);
+    auto sim = std::make_unique<Simulation>(std::move(system));
     const LidServo servo{sigma * sc.length * sc.length, sc.servo_fraction, sc.servo_max_speed, 4.0 * sc.servo_max_speed};
-    consolidate(sim, sc, ix, servo, lv);
+    consolidate(*sim, sc, ix, servo, lv);
     all_consolidated = all_consolidated && lv.consolidated;
-    if (sim.status().stable) shear(sim, sc, ix, servo, z_s, lv, vtk.get());
+    if (eased && sim->status().stable) {
+      // The soil's own friction from here on; the contacts' tangential history starts from zero.
+      System consolidated = sim->system();
+      consolidated.materials = sc.base.materials;
+      sim = std::make_unique<Simulation>(std::move(consolidated));
+    }
+    if (sim->status().stable) shear(*sim, sc, ix, servo, z_s, lv, vtk.get());
     lv.result = analyse_shear_curve(lv.curve, kSmooth, sc.residual_from, d);
-    steps += sim.system().step;
-    particle_steps += double(sim.system().step) * sim.system().particles.size();
-    if (!sim.status().stable && status.stable) status = sim.status();
+    steps += sim->system().step;
+    particle_steps += double(sim->system().step) * sim->system().particles.size();
+    if (!sim->status().stable && status.stable) status = sim->status();
     levels.push_back(std::move(lv));
     if (!status.stable) break;
   }

@@ -22,11 +22,19 @@
 // holds it until, over one check interval (the time the lid takes
 // for a tenth of a diameter at max_speed), the mean lid stress is within `tolerance` (default 2 %) of
 // the target and the lid moved less than d / 100; at most `max_time` (default 0.5 s) of simulated time.
+// "consolidation": {"friction", "rolling_friction"}: the soil's own sliding and rolling friction
+// replaced by these while the lid consolidates it, and restored before the shear (a dense specimen: a
+// frictional soil locks into a loose packing under the lid, which then creeps and contracts through the
+// shear; at friction 0 it packs as densely as spheres do, and the restored friction then holds it).
 // Shear: the upper half (and the lid, along x) ramp up to `speed` over d / 50 of displacement and run
-// to `max_displacement` (default 0.15 length, within ASTM's 10-20 %). Shear stress = the x force of the
-// soil on the upper half and lid / the halves' overlap area L (L - u); normal stress = (lid force +
-// weight of the soil above the shear plane at the start) / that area; both averaged over every
-// `sample_displacement` (default d / 10). Peak, residual (mean over u >= `residual_from`, default 2/3
+// to `max_displacement` (default 0.15 length, within ASTM's 10-20 %). The shear plane's soil-on-soil
+// area is the halves' overlap L (L - u); across it pass the shear force T = -(x force of the soil on
+// the upper half's sides, the lid and the lower flange) and the normal force N = (their z forces) +
+// the weight of the soil above the shear plane at the start: the upper half's soil is held by those
+// and by the soil below alone, so T and N are what crosses the plane whatever the walls' friction.
+// N leaves out the share of the lid's load that the soil moved out over the lower flange puts on the
+// flange (about u / L of it): dividing lid load by L (L - u) would overstate sigma by L / (L - u).
+// tau = T / area, sigma = N / area, both averaged over every `sample_displacement` (default d / 10). Peak, residual (mean over u >= `residual_from`, default 2/3
 // of max_displacement) and dilation as shear_curve.hpp says, the peak smoothed over 5 samples.
 // "output": {"csv": every level's curve, "vtk"}.
 #include <string>
@@ -50,6 +58,7 @@ struct DirectShearScene {
   double max_inertial_number = 1e-3;
   double max_displacement = 0.0, residual_from = 0.0, sample_displacement = 0.0;  // [m]
   double servo_fraction = 0.2, servo_tolerance = 0.02, servo_max_speed = 0.05, consolidation_max_time = 0.5;
+  double consolidation_friction = -1.0, consolidation_rolling_friction = -1.0;  // < 0: the soil's own
   double critical_time_step = 0.0;
   double particle_density = 0.0;  // [kg/m^3]
   int threads = 0;

@@ -9,6 +9,10 @@
 // real boxes' halves overlap: the lower half one in front (x from L to L + reach), the upper half one
 // behind (x from -reach to 0 before it moves), and the upper half's side faces reach back over its
 // flange, the lower half's forward over its own. `reach` must exceed the largest displacement.
+// The flanges are meshes of their own (moved with their halves), so that the forces on them can be told
+// apart from those on the sides: the soil of the upper half that has moved out over the lower flange
+// rests on it rather than on the soil below, and that share of the lid's load does not cross the
+// shear plane.
 #include <memory>
 
 #include "kernel/geometry/triangle_mesh.hpp"
@@ -16,7 +20,8 @@
 namespace demcal {
 
 struct SplitBoxMeshes {
-  std::shared_ptr<const geometry::TriangleMesh> lower, upper;
+  std::shared_ptr<const geometry::TriangleMesh> lower, upper;                // the side faces
+  std::shared_ptr<const geometry::TriangleMesh> lower_flange, upper_flange;  // at the shear plane
 };
 
 // `floor_z` < 0 (the lower faces start below the floor so no sphere meets their edge), 0 < z_s < z_top.

@@ -222,6 +222,27 @@ TEST(Epsd, SphereOnSlopeBelowRollingResistanceAngleStays) {
   EXPECT_GT(drift(8.0), 0.05);
 }
 
+TEST(ConstantTorque, SphereOnSlopeBelowRollingResistanceAngleStays) {
+  // The same slope for constant_torque: against a wall R* = r, so rolling starts only if tan(theta) >
+  // mu_r. mu_r = 0.1 holds at 4 deg and not at 8; "holds" is the epsd test's bound (0.1 mm in 1 s, a
+  // fraction 1e-2 of the radius).
+  auto drift = [](double theta_deg) {
+    Interaction in;
+    in.set(contact::param::restitution, 0.3);
+    in.set(contact::param::friction, 0.8);
+    in.set(contact::param::rolling_friction, 0.1);
+    const double th = theta_deg * kPi / 180.0;
+    const Vec3 g(9.81 * std::sin(th), 0, -9.81 * std::cos(th));
+    Simulation sim = sphere_on_plane(in, contact::combination<contact::normal::Hertz, contact::tangential::Mindlin,
+                                                              contact::adhesion::None, contact::rolling::ConstantTorque>(),
+                                     Vec3::Zero(), g);
+    while (sim.system().time < 1.0) EXPECT_TRUE(sim.step());
+    return sim.system().particles.position(0, 0);
+  };
+  EXPECT_LT(std::abs(drift(4.0)), 1e-4) << "crept at 4 deg";
+  EXPECT_GT(drift(8.0), 0.05);
+}
+
 TEST(Combinations, MindlinAndJkrNeedHertzAndTheRestAreValid) {
   EXPECT_EQ(contact::invalid_combination_reason(contact::combination<contact::normal::Hertz,
                                                                      contact::tangential::Mindlin,

@@ -91,6 +91,33 @@ TEST(DirectShear, TinyBedShearsLikeASoil) {
     EXPECT_LE(m["levels"][k]["tau_residual"].get<double>(), m["levels"][k]["tau_peak"].get<double>()) << k;
 }
 
+// A dense specimen (consolidated frictionless, sheared at friction 0.5, no rolling resistance, at
+// I = 3e-3 over 3 d) dilates, peaks and softens to a lower residual, at a friction angle in the range
+// DEM gives dense mu = 0.5 spheres (about 30-36 deg; measured 31.7 peak, 28.6 residual on this 10 d box,
+// whose samples scatter by about 0.05 in tau/sigma).
+TEST(DirectShear, DenseSpecimenDilatesAndPeaksAboveItsResidual) {
+  json scene = shear_scene(0.5, {10e3});
+  scene["interactions"][0].erase("rolling_friction");
+  scene["model"]["rolling"] = "none";
+  scene["consolidation"] = {{"friction", 0.0}};
+  scene["max_inertial_number"] = 3e-3;
+  scene["max_displacement"] = 0.018;
+  const json dense = run_scene_file(scene, "dense.json");
+  ASSERT_EQ(dense["status"], "complete") << dense["reason"];
+  const json& lv = dense["measurements"]["levels"]["1"];
+  const double d = 0.006;
+  // Dilation: a dense packing must open up to shear; measured 2.4 mm (0.4 d), 0.1 d is well clear of
+  // a loose specimen's contraction.
+  EXPECT_GT(lv["dilation_final"].get<double>(), 0.1 * d);
+  const double peak = lv["tau_peak"].get<double>() / lv["sigma_peak"].get<double>();
+  const double residual = lv["tau_residual"].get<double>() / lv["sigma_residual"].get<double>();
+  // Measured 0.616 against 0.545: the 5 % margin is about the samples' scatter.
+  EXPECT_GT(peak, 1.05 * residual) << peak << " against " << residual;
+  const double phi = dense["measurements"]["phi_peak_deg"].get<double>();
+  EXPECT_GT(phi, 25.0);
+  EXPECT_LT(phi, 40.0);
+}
+
 TEST(DirectShearInput, BadNormalStressAndTooFastSpeedNameTheirPaths) {
   json scene = shear_scene(0.5, {10e3});
   scene["normal_stresses"] = {10e3, -5};
@@ -109,6 +136,15 @@ TEST(DirectShearInput, BadNormalStressAndTooFastSpeedNameTheirPaths) {
     const std::string what = e.what();
     EXPECT_EQ(what.rfind("shear.json: /speed: gives an inertial number of 0.051", 0), 0u) << what;
     EXPECT_NE(what.find("above max_inertial_number 0.010000; use at most 0.194257 m/s"), std::string::npos) << what;
+  }
+  scene = shear_scene(0.5, {10e3});
+  scene["consolidation"] = {{"friction", -0.1}};
+  try {
+    read_direct_shear(scene, "shear.json");
+    FAIL() << "accepted a negative consolidation friction";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("shear.json: /consolidation/friction: ", 0), 0u) << what;
   }
 }
 
