@@ -7,6 +7,15 @@
 //           with I_r the pair's rolling inertia (inertia_eff) and eta_r = `rolling_damping_ratio`.
 // w_r is the rolling part of omega_i - omega_j (twist removed). History: the spring moment (3 doubles),
 // kept in the contact plane.
+// Stability: k_theta is capped at 0.1 I_r / dt^2. The time step comes from the normal contact, and at
+// beta = 50 the rolling spring is about 10 times stiffer in frequency (omega_theta^2 / omega_n^2 =
+// 2.5 beta k_s / k_n for equal spheres): a 6 mm sphere between two plates at the scenes' step had
+// omega dt = 2.7, past the explicit step's limit of 2, and its spin grew until the spring went plastic
+// and chattered there. In a packing that chatter let the spheres creep under a constant load and
+// lowered the strength of a direct shear specimen below that of the same spheres without rolling
+// resistance (docs/soil-mechanics.md). Under the cap Z springs on one sphere keep omega dt below
+// sqrt(0.1 Z), 1.1 for the 12 contacts of the densest packing. What rolling resistance gives a packing
+// is set by the limit, not by the spring's stiffness, which only sets how much rotation mobilises it.
 #include <algorithm>
 #include <cmath>
 #include <string_view>
@@ -33,6 +42,7 @@ struct Epsd : SubModel<Slot::Rolling> {
                                           &param::rolling_damping_ratio};
   static constexpr int kHistory = 3;
   static constexpr bool kNeedsTangentialStiffness = true;
+  static constexpr double kStableStiffness = 0.1;  // k_theta dt^2 / I_r at most (see above) [-]
   struct Params {
     double epsilon;           // rolling coefficient [-]: lever arm f = epsilon * r_mean
     double stiffness_factor;  // beta [-]
@@ -44,7 +54,8 @@ struct Epsd : SubModel<Slot::Rolling> {
   }
   DEMCAL_FORCE_INLINE static PlainVec3 torque(const Params& p, const RollingInput& in, double* history) {
     const PlainVec3 w_r = in.w_rel - in.w_rel.dot(in.n) * in.n;
-    const double k_theta = p.stiffness_factor * in.tangential_stiffness * in.r_i * in.r_j;
+    const double k_theta = std::min(p.stiffness_factor * in.tangential_stiffness * in.r_i * in.r_j,
+                                    kStableStiffness * in.inertia_eff / (in.dt * in.dt));
     PlainVec3 m = PlainVec3::load(history);
     rotate_onto_plane(m, in.n);
     m -= k_theta * in.dt * w_r;
