@@ -7,15 +7,16 @@
 //           with I_r the pair's rolling inertia (inertia_eff) and eta_r = `rolling_damping_ratio`.
 // w_r is the rolling part of omega_i - omega_j (twist removed). History: the spring moment (3 doubles),
 // kept in the contact plane.
-// Stability: k_theta is capped at 0.1 I_r / dt^2. The time step comes from the normal contact, and at
-// beta = 50 the rolling spring is about 10 times stiffer in frequency (omega_theta^2 / omega_n^2 =
-// 2.5 beta k_s / k_n for equal spheres): a 6 mm sphere between two plates at the scenes' step had
-// omega dt = 2.7, past the explicit step's limit of 2, and its spin grew until the spring went plastic
-// and chattered there. In a packing that chatter let the spheres creep under a constant load and
-// lowered the strength of a direct shear specimen below that of the same spheres without rolling
-// resistance (docs/soil-mechanics.md). Under the cap Z springs on one sphere keep omega dt below
-// sqrt(0.1 Z), 1.1 for the 12 contacts of the densest packing. What rolling resistance gives a packing
-// is set by the limit, not by the spring's stiffness, which only sets how much rotation mobilises it.
+// Stability: `rolling_stiffness_cap` c > 0 caps k_theta at c I_r / dt^2. The time step comes from the
+// normal contact, and at beta = 50 the rolling spring is about 10 times stiffer in frequency
+// (omega_theta^2 / omega_n^2 = 2.5 beta k_s / k_n for equal spheres): a 6 mm sphere between two plates
+// at the scenes' step had omega dt = 2.7, past the explicit step's limit of 2, and its spin grew until
+// the spring went plastic and chattered there. In a packing that chatter let the spheres creep under
+// a constant load and lowered the strength of a direct shear specimen below that of the same spheres
+// without rolling resistance (docs/contact-models.md). c = 0.1 keeps Z springs on one sphere at
+// omega dt below sqrt(0.1 Z), 1.1 for the 12 contacts of the densest packing; the limit, which is
+// what rolling resistance gives a packing, is unchanged. The default is 0 (no cap) because seed 002's
+// lining twin, tuned with the uncapped spring, loses its lining at 10 % of the surcharge with it.
 #include <algorithm>
 #include <cmath>
 #include <string_view>
@@ -29,6 +30,9 @@ namespace param {
 inline constexpr ModelParameter rolling_stiffness_factor{"rolling_stiffness_factor", "-", 50.0, "", positive(), "beta"};
 inline constexpr ModelParameter rolling_damping_ratio{"rolling_damping_ratio", "-", 0.3, "", at_least_zero(1e6),
                                                  "rolling dashpot as a fraction of critical"};
+inline constexpr ModelParameter rolling_stiffness_cap{
+    "rolling_stiffness_cap", "-", 0.0, "", at_least_zero(1e6),
+    "k_theta at most this times I_r / dt^2 (0: no cap; 0.1: stable with 12 contacts a sphere)"};
 }  // namespace param
 
 namespace rolling {
@@ -39,23 +43,24 @@ struct Epsd : SubModel<Slot::Rolling> {
       "elastic-plastic spring-dashpot (seed 002): k_theta = beta k_s r_i r_j, limit epsilon r_mean |F_n|, "
       "viscous damping below the limit";
   static constexpr std::array kParameters{&param::rolling_friction, &param::rolling_stiffness_factor,
-                                          &param::rolling_damping_ratio};
+                                          &param::rolling_damping_ratio, &param::rolling_stiffness_cap};
   static constexpr int kHistory = 3;
   static constexpr bool kNeedsTangentialStiffness = true;
-  static constexpr double kStableStiffness = 0.1;  // k_theta dt^2 / I_r at most (see above) [-]
   struct Params {
     double epsilon;           // rolling coefficient [-]: lever arm f = epsilon * r_mean
     double stiffness_factor;  // beta [-]
     double damping_ratio;     // eta_r [-]
+    double stiffness_cap;     // c [-]: k_theta <= c I_r / dt^2; 0: none
   };
   static Params resolve(const PairProperties& p) {
     return {p.interaction[param::rolling_friction], p.interaction[param::rolling_stiffness_factor],
-            p.interaction[param::rolling_damping_ratio]};
+            p.interaction[param::rolling_damping_ratio], p.interaction[param::rolling_stiffness_cap]};
   }
   DEMCAL_FORCE_INLINE static PlainVec3 torque(const Params& p, const RollingInput& in, double* history) {
     const PlainVec3 w_r = in.w_rel - in.w_rel.dot(in.n) * in.n;
-    const double k_theta = std::min(p.stiffness_factor * in.tangential_stiffness * in.r_i * in.r_j,
-                                    kStableStiffness * in.inertia_eff / (in.dt * in.dt));
+    const double k_spring = p.stiffness_factor * in.tangential_stiffness * in.r_i * in.r_j;
+    const double k_theta =
+        p.stiffness_cap > 0.0 ? std::min(k_spring, p.stiffness_cap * in.inertia_eff / (in.dt * in.dt)) : k_spring;
     PlainVec3 m = PlainVec3::load(history);
     rotate_onto_plane(m, in.n);
     m -= k_theta * in.dt * w_r;

@@ -222,30 +222,34 @@ TEST(Epsd, SphereOnSlopeBelowRollingResistanceAngleStays) {
   EXPECT_GT(drift(8.0), 0.05);
 }
 
-TEST(Epsd, SpinOfASpherePinchedBetweenTwoPlatesDiesOut) {
+TEST(Epsd, SpinOfASpherePinchedBetweenTwoPlatesDiesOutUnderTheStiffnessCap) {
   // A 6 mm sphere (E = 50 MPa, as in the direct shear box) pressed between a floor and a ceiling at 2 %
   // of its radius on each, no friction, spun about a horizontal axis at 1 rad/s, at the scenes' step
-  // (20 % of Rayleigh). Two rolling spring-dashpots (damping ratio 0.3) must bring the spin to rest: after
-  // 2 000 steps (about 40 of the springs' periods at any stiffness the step can integrate) it is below
-  // 1e-3 of the start. With the default rolling_stiffness_factor 50 the springs are 14 times stiffer in
-  // frequency than the normal contact, omega dt = 2.7 for the pair of them, past the explicit step's
-  // limit of 2: the spin would grow to the plastic limit and chatter there, as it does in every dense
-  // packing (a sphere has 4-12 contacts), which makes a packing creep under a constant load.
-  const Material soft{"soft", 2650.0, 5e7, 0.3};
-  Interaction in;
-  in.set(contact::param::restitution, 0.3);
-  in.set(contact::param::friction, 0.0);
-  in.set(contact::param::rolling_friction, 0.15);
-  const double r = 0.003, delta = 0.02 * r;
-  System s = testing::one_material_system(soft, in, contact::combination<contact::normal::Hertz, contact::tangential::Mindlin,
-                                                                          contact::adhesion::None, contact::rolling::Epsd>());
-  testing::add_plane(s, Vec3::Zero(), Vec3::UnitZ());
-  testing::add_plane(s, Vec3(0, 0, 2.0 * (r - delta)), -Vec3::UnitZ(), "ceiling");
-  s.particles.add_sphere(Vec3(0, 0, r - delta), Vec3::Zero(), Vec3(1.0, 0, 0), r, soft.density, 0, false);
-  testing::set_step(s, 0.2);
-  Simulation sim(std::move(s));
-  for (int k = 0; k < 2000; ++k) ASSERT_TRUE(sim.step()) << sim.status().reason;
-  EXPECT_LT(sim.system().particles.angular_velocity.col(0).norm(), 1e-3);
+  // (20 % of Rayleigh). With rolling_stiffness_cap 0.1 the two rolling spring-dashpots (damping ratio
+  // 0.3) bring the spin to rest: after 2 000 steps (some 140 of the capped springs' periods) it is
+  // below 1e-3 of the start. Without the cap, at rolling_stiffness_factor 50 the springs are 14 times
+  // stiffer in frequency than the normal contact, omega dt = 2.7 for the pair, past the explicit step's
+  // limit of 2: the spin grows (measured: to 4.4 rad/s) until the springs go plastic and chatter.
+  auto spin_after = [](double cap) {
+    const Material soft{"soft", 2650.0, 5e7, 0.3};
+    Interaction in;
+    in.set(contact::param::restitution, 0.3);
+    in.set(contact::param::friction, 0.0);
+    in.set(contact::param::rolling_friction, 0.15);
+    in.set(contact::param::rolling_stiffness_cap, cap);
+    const double r = 0.003, delta = 0.02 * r;
+    System s = testing::one_material_system(soft, in, contact::combination<contact::normal::Hertz, contact::tangential::Mindlin,
+                                                                            contact::adhesion::None, contact::rolling::Epsd>());
+    testing::add_plane(s, Vec3::Zero(), Vec3::UnitZ());
+    testing::add_plane(s, Vec3(0, 0, 2.0 * (r - delta)), -Vec3::UnitZ(), "ceiling");
+    s.particles.add_sphere(Vec3(0, 0, r - delta), Vec3::Zero(), Vec3(1.0, 0, 0), r, soft.density, 0, false);
+    testing::set_step(s, 0.2);
+    Simulation sim(std::move(s));
+    for (int k = 0; k < 2000; ++k) EXPECT_TRUE(sim.step()) << sim.status().reason;
+    return sim.system().particles.angular_velocity.col(0).norm();
+  };
+  EXPECT_LT(spin_after(0.1), 1e-3);
+  EXPECT_GT(spin_after(0.0), 1.0);  // the uncapped spring's instability, kept as the default (epsd.hpp)
 }
 
 TEST(ConstantTorque, SphereOnSlopeBelowRollingResistanceAngleStays) {
