@@ -222,6 +222,57 @@ TEST(Epsd, SphereOnSlopeBelowRollingResistanceAngleStays) {
   EXPECT_GT(drift(8.0), 0.05);
 }
 
+TEST(Epsd, SpinOfASpherePinchedBetweenTwoPlatesDiesOutUnderTheStiffnessCap) {
+  // A 6 mm sphere (E = 50 MPa, as in the direct shear box) pressed between a floor and a ceiling at 2 %
+  // of its radius on each, no friction, spun about a horizontal axis at 1 rad/s, at the scenes' step
+  // (20 % of Rayleigh). With rolling_stiffness_cap 0.1 the two rolling spring-dashpots (damping ratio
+  // 0.3) bring the spin to rest: after 2 000 steps (some 140 of the capped springs' periods) it is
+  // below 1e-3 of the start. Without the cap, at rolling_stiffness_factor 50 the springs are 14 times
+  // stiffer in frequency than the normal contact, omega dt = 2.7 for the pair, past the explicit step's
+  // limit of 2: the spin grows (measured: to 4.4 rad/s) until the springs go plastic and chatter.
+  auto spin_after = [](double cap) {
+    const Material soft{"soft", 2650.0, 5e7, 0.3};
+    Interaction in;
+    in.set(contact::param::restitution, 0.3);
+    in.set(contact::param::friction, 0.0);
+    in.set(contact::param::rolling_friction, 0.15);
+    in.set(contact::param::rolling_stiffness_cap, cap);
+    const double r = 0.003, delta = 0.02 * r;
+    System s = testing::one_material_system(soft, in, contact::combination<contact::normal::Hertz, contact::tangential::Mindlin,
+                                                                            contact::adhesion::None, contact::rolling::Epsd>());
+    testing::add_plane(s, Vec3::Zero(), Vec3::UnitZ());
+    testing::add_plane(s, Vec3(0, 0, 2.0 * (r - delta)), -Vec3::UnitZ(), "ceiling");
+    s.particles.add_sphere(Vec3(0, 0, r - delta), Vec3::Zero(), Vec3(1.0, 0, 0), r, soft.density, 0, false);
+    testing::set_step(s, 0.2);
+    Simulation sim(std::move(s));
+    for (int k = 0; k < 2000; ++k) EXPECT_TRUE(sim.step()) << sim.status().reason;
+    return sim.system().particles.angular_velocity.col(0).norm();
+  };
+  EXPECT_LT(spin_after(0.1), 1e-3);
+  EXPECT_GT(spin_after(0.0), 1.0);  // the uncapped spring's instability, kept as the default (epsd.hpp)
+}
+
+TEST(ConstantTorque, SphereOnSlopeBelowRollingResistanceAngleStays) {
+  // The same slope for constant_torque: against a wall R* = r, so rolling starts only if tan(theta) >
+  // mu_r. mu_r = 0.1 holds at 4 deg and not at 8; "holds" is the epsd test's bound (0.1 mm in 1 s, a
+  // fraction 1e-2 of the radius).
+  auto drift = [](double theta_deg) {
+    Interaction in;
+    in.set(contact::param::restitution, 0.3);
+    in.set(contact::param::friction, 0.8);
+    in.set(contact::param::rolling_friction, 0.1);
+    const double th = theta_deg * kPi / 180.0;
+    const Vec3 g(9.81 * std::sin(th), 0, -9.81 * std::cos(th));
+    Simulation sim = sphere_on_plane(in, contact::combination<contact::normal::Hertz, contact::tangential::Mindlin,
+                                                              contact::adhesion::None, contact::rolling::ConstantTorque>(),
+                                     Vec3::Zero(), g);
+    while (sim.system().time < 1.0) EXPECT_TRUE(sim.step());
+    return sim.system().particles.position(0, 0);
+  };
+  EXPECT_LT(std::abs(drift(4.0)), 1e-4) << "crept at 4 deg";
+  EXPECT_GT(drift(8.0), 0.05);
+}
+
 TEST(Combinations, MindlinAndJkrNeedHertzAndTheRestAreValid) {
   EXPECT_EQ(contact::invalid_combination_reason(contact::combination<contact::normal::Hertz,
                                                                      contact::tangential::Mindlin,
