@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calibration/study/scene_runner.hpp"
+#include "kernel/scenes/scene_table.hpp"
 
 namespace {
 
@@ -68,3 +69,16 @@ TEST(Studies, EverySceneFilePassesTheSceneCheck) {
 }
 
 }  // namespace
+
+// The study schema's list of scene tests is the scene table's: a scene added to the table and not to
+// the schema (or the other way round) fails here.
+TEST(Studies, TheSchemaListsEveryKnownSceneTest) {
+  std::ifstream in(kStudies / "schema.json");
+  const nlohmann::json schema = nlohmann::json::parse(in);
+  std::vector<std::string> listed = schema["$defs"]["scene"]["properties"]["test"]["enum"];
+  std::vector<std::string> known;
+  for (const demcal::SceneEntry& e : demcal::scene_table()) known.push_back(e.name);
+  std::sort(listed.begin(), listed.end());
+  std::sort(known.begin(), known.end());
+  EXPECT_EQ(listed, known);
+}
