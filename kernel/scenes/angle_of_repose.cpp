@@ -50,11 +50,7 @@ AngleOfReposeScene read_angle_of_repose(const json& root, const std::string& fil
   JsonReader r(file);
   AngleOfReposeScene sc;
   sc.file = file;
-  BedSceneInput in = read_bed_scene(r, root, false, {"cylinder", "base", "rest", "fit", "output"});
-  const SceneCommon& common = in.common;
-  sc.threads = common.threads;
-  sc.base = std::move(in.base);
-  sc.bed = std::move(in.bed);
+  const SceneCommon common = read_bed_scene_into(sc, r, root, false, {"cylinder", "base", "rest", "fit", "output"});
   const int mat = sc.bed.particles.material;
   const double d = sc.bed.particles.mean_diameter();
   const double r_mean = 0.5 * d;

@@ -56,11 +56,7 @@ ConfinedCompressionScene read_confined_compression(const json& root, const std::
   JsonReader r(file);
   ConfinedCompressionScene sc;
   sc.file = file;
-  BedSceneInput in = read_bed_scene(r, root, true, {"container", "load_stresses", "unload_stresses", "servo", "output"});
-  const SceneCommon& common = in.common;
-  sc.threads = common.threads;
-  sc.base = std::move(in.base);
-  sc.bed = std::move(in.bed);
+  const SceneCommon common = read_bed_scene_into(sc, r, root, true, {"container", "load_stresses", "unload_stresses", "servo", "output"});
   const int mat = sc.bed.particles.material;
   const double d = sc.bed.particles.mean_diameter();
   sc.particle_density = sc.base.materials.material(mat).density;

@@ -30,13 +30,9 @@ DirectShearScene read_direct_shear(const json& root, const std::string& file) {
   JsonReader r(file);
   DirectShearScene sc;
   sc.file = file;
-  BedSceneInput in = read_bed_scene(r, root, true, {"box", "normal_stresses", "speed", "max_inertial_number",
+  const SceneCommon common = read_bed_scene_into(sc, r, root, true, {"box", "normal_stresses", "speed", "max_inertial_number",
                                                     "max_displacement", "residual_from", "sample_displacement",
                                                     "servo", "consolidation", "output"});
-  const SceneCommon& common = in.common;
-  sc.threads = common.threads;
-  sc.base = std::move(in.base);
-  sc.bed = std::move(in.bed);
   const int mat = sc.bed.particles.material;
   const double d = sc.bed.particles.mean_diameter();
   sc.particle_density = sc.base.materials.material(mat).density;

@@ -75,12 +75,8 @@ DraftForceScene read_draft_force(const json& root, const std::string& file) {
   JsonReader r(file);
   DraftForceScene sc;
   sc.file = file;
-  BedSceneInput in = read_bed_scene(r, root, true, {"tool", "depth", "speed", "bin", "precision", "min_travel", "max_travel",
+  const SceneCommon common = read_bed_scene_into(sc, r, root, true, {"tool", "depth", "speed", "bin", "precision", "min_travel", "max_travel",
                                                     "sample_travel", "check_every", "prune", "output"});
-  const SceneCommon& common = in.common;
-  sc.threads = common.threads;
-  sc.base = std::move(in.base);
-  sc.bed = std::move(in.bed);
   const int mat = sc.bed.particles.material;
   const double d = sc.bed.particles.mean_diameter();
   const json empty = json::object();

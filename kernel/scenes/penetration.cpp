@@ -39,12 +39,7 @@ PenetrationScene read_penetration(const json& root, const std::string& file) {
   JsonReader r(file);
   PenetrationScene sc;
   sc.file = file;
-  BedSceneInput in =
-      read_bed_scene(r, root, false, {"cone", "container", "speed", "max_depth", "window", "sample_depth", "output"});
-  const SceneCommon& common = in.common;
-  sc.threads = common.threads;
-  sc.base = std::move(in.base);
-  sc.bed = std::move(in.bed);
+  const SceneCommon common = read_bed_scene_into(sc, r, root, false, {"cone", "container", "speed", "max_depth", "window", "sample_depth", "output"});
   const int mat = sc.bed.particles.material;
   const double d = sc.bed.particles.mean_diameter();
   const json empty = json::object();

@@ -84,6 +84,16 @@ struct BedSceneInput {
 };
 BedSceneInput read_bed_scene(JsonReader& r, const nlohmann::json& root, bool compact,
                              std::initializer_list<const char*> own);
+// read_bed_scene into a bed scene's `threads`, `base` and `bed`; returns the common keys for the rest.
+template <class Scene>
+SceneCommon read_bed_scene_into(Scene& sc, JsonReader& r, const nlohmann::json& root, bool compact,
+                                std::initializer_list<const char*> own) {
+  BedSceneInput in = read_bed_scene(r, root, compact, own);
+  sc.threads = in.common.threads;
+  sc.base = std::move(in.base);
+  sc.bed = std::move(in.bed);
+  return std::move(in.common);
+}
 
 // What every bed scene's run starts with, after start_scene_run: the bed prepared (or loaded from
 // the cache) and the result begun (bed_scene_result). When the bed's settling went unstable, `out` is
