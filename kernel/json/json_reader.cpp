@@ -178,4 +178,10 @@ void JsonReader::known_keys(const json& obj, const std::string& path, const std:
   }
 }
 
+const json& JsonReader::object_or_empty(const json& obj, const std::string& path, const std::string& key) {
+  static const json empty = json::object();
+  const json* found = member(obj, path, key, json::value_t::object, false);
+  return found ? *found : empty;
+}
+
 }  // namespace demcal

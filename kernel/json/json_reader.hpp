@@ -46,6 +46,9 @@ class JsonReader {
   // An object or array member, or nullptr (recording an error when required or of the wrong type).
   const nlohmann::json* member(const nlohmann::json& obj, const std::string& path, const std::string& key,
                                nlohmann::json::value_t type, bool required);
+  // The optional object obj[key] (type-checked as member() does), or an empty object when it is
+  // absent or of the wrong type, so its keys can be read with their defaults either way.
+  const nlohmann::json& object_or_empty(const nlohmann::json& obj, const std::string& path, const std::string& key);
   // Keys of `obj` not in `known` are errors ("unknown key 'radus'; known: ..."): typos must not pass.
   void known_keys(const nlohmann::json& obj, const std::string& path, const std::vector<std::string>& known);
 

@@ -56,8 +56,7 @@ AngleOfReposeScene read_angle_of_repose(const json& root, const std::string& fil
   const double r_mean = 0.5 * d;
 
   const json empty = json::object();
-  const json* cyl = r.member(root, "", "cylinder", json::value_t::object, false);
-  const json& c = cyl ? *cyl : empty;
+  const json& c = r.object_or_empty(root, "", "cylinder");
   r.known_keys(c, "/cylinder", {"diameter", "height", "lift_speed", "material"});
   const double diameter = r.positive(c, "/cylinder", "diameter", 20.0 * d);
   if (sc.bed.particles.count == 0 && sc.bed.particles.fill_height == 0.0) sc.bed.particles.fill_height = diameter;
@@ -66,8 +65,7 @@ AngleOfReposeScene read_angle_of_repose(const json& root, const std::string& fil
   sc.lift_speed = r.positive(c, "/cylinder", "lift_speed", 0.05);
   const int cyl_mat = material_named(r, c, "/cylinder", "material", sc.base.materials, mat);
 
-  const json* b = r.member(root, "", "base", json::value_t::object, false);
-  const json& bj = b ? *b : empty;
+  const json& bj = r.object_or_empty(root, "", "base");
   r.known_keys(bj, "/base", {"radius"});
   sc.base_radius = r.positive(bj, "/base", "radius", 1.5 * diameter);
 
@@ -77,8 +75,7 @@ AngleOfReposeScene read_angle_of_repose(const json& root, const std::string& fil
   sc.rest_ke_fraction = r.positive(rj, "/rest", "ke_fraction", 1e-4);
   sc.max_time = r.positive(rj, "/rest", "max_time", (height + d) / sc.lift_speed + 3.0);
 
-  const json* f = r.member(root, "", "fit", json::value_t::object, false);
-  const json& fj = f ? *f : empty;
+  const json& fj = r.object_or_empty(root, "", "fit");
   r.known_keys(fj, "/fit", {"sectors", "band", "bin_width"});
   sc.fit.sectors = int(r.positive(fj, "/fit", "sectors", 8));
   sc.fit.bin_width = r.positive(fj, "/fit", "bin_width", d);

@@ -60,9 +60,7 @@ ConfinedCompressionScene read_confined_compression(const json& root, const std::
   const int mat = sc.bed.particles.material;
   const double d = sc.bed.particles.mean_diameter();
   sc.particle_density = sc.base.materials.material(mat).density;
-  const json empty = json::object();
-  const json* cont = r.member(root, "", "container", json::value_t::object, false);
-  const json& cj = cont ? *cont : empty;
+  const json& cj = r.object_or_empty(root, "", "container");
   r.known_keys(cj, "/container", {"diameter", "height", "material", "lid_material"});
   sc.diameter = r.positive(cj, "/container", "diameter", 20.0 * d);
   sc.height = r.positive(cj, "/container", "height", sc.diameter / 2.5);

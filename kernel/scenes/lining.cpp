@@ -135,13 +135,6 @@ std::string lining_failure(const Simulation& sim, const LiningScene& sc, const s
   return "";
 }
 
-// root[key] when it is an object; an empty object when it is missing (or, recorded, of another type).
-const json& object_or_empty(JsonReader& r, const json& root, const std::string& key) {
-  static const json empty = json::object();
-  const json* j = r.member(root, "", key, json::value_t::object, false);
-  return j ? *j : empty;
-}
-
 // The common block, made into the base system: 2D, and bonded discs in an x-y gravity field.
 SceneCommon read_lining_common(JsonReader& r, const json& root, LiningScene& sc) {
   const SceneCommon common = read_common(r, root);
@@ -353,14 +346,14 @@ LiningScene read_lining(const json& root_in, const std::string& file) {
   json root = root_in;
   if (!root.contains("gravity")) root["gravity"] = {0.0, -9.81, 0.0};  // 2D: discs in x-y, gravity along -y
   const SceneCommon common = read_lining_common(r, root, sc);
-  const json& soil = object_or_empty(r, root, "soil");
+  const json& soil = r.object_or_empty(root, "", "soil");
   read_soil(r, soil, sc);
-  const int box_material = read_box(r, object_or_empty(r, root, "box"), sc);
-  read_lining_wall(r, object_or_empty(r, root, "lining"), sc);
-  read_surcharge(r, object_or_empty(r, root, "surcharge"), sc);
-  read_settle(r, object_or_empty(r, root, "settle"), sc);
+  const int box_material = read_box(r, r.object_or_empty(root, "", "box"), sc);
+  read_lining_wall(r, r.object_or_empty(root, "", "lining"), sc);
+  read_surcharge(r, r.object_or_empty(root, "", "surcharge"), sc);
+  read_settle(r, r.object_or_empty(root, "", "settle"), sc);
   sc.seed = std::uint64_t(r.number(root, "", "seed", 1.0).value_or(1.0));
-  const json& prep = object_or_empty(r, root, "preparation");
+  const json& prep = r.object_or_empty(root, "", "preparation");
   const PreparationValues prep_values = read_preparation(r, prep, sc);
   sc.output = read_scene_output(r, root, true);
   r.throw_if_errors();

@@ -73,8 +73,7 @@ PenetrationScene read_penetration(const json& root, const std::string& file) {
     }
   }
 
-  const json* cont = r.member(root, "", "container", json::value_t::object, false);
-  const json& kj = cont ? *cont : empty;
+  const json& kj = r.object_or_empty(root, "", "container");
   r.known_keys(kj, "/container", {"diameter", "material"});
   const double diameter = r.positive(kj, "/container", "diameter", std::max(4.0 * sc.base_diameter, sc.base_diameter + 12.0 * d));
   const int wall_mat = material_named(r, kj, "/container", "material", sc.base.materials, mat);

@@ -79,9 +79,7 @@ void read_interactions(JsonReader& r, const json& root, MaterialTable& table) {
 
 contact::ModelChoice read_model(JsonReader& r, const json& root) {
   contact::ModelChoice choice;
-  const json* m = r.member(root, "", "model", json::value_t::object, false);
-  const json empty = json::object();
-  const json& model = m ? *m : empty;
+  const json& model = r.object_or_empty(root, "", "model");
   r.known_keys(model, "/model", contact::slot_names());
   for (contact::Slot slot : contact::all_slots()) {
     const std::string key(contact::slot_name(slot));
