@@ -170,7 +170,7 @@ int bench(const Args& args) {
   if (!as_json)
     std::cout << std::left << std::setw(8) << "N" << std::setw(9) << "threads" << std::setw(8) << "steps" << std::setw(14)
               << "Mpart-steps/s" << std::setw(13) << "M/cpu-s" << std::setw(11) << "neigh [s]" << std::setw(11) << "forces [s]" << std::setw(11)
-              << "integr [s]" << std::setw(10) << "peak MiB" << "contacts/particle\n";
+              << "integr [s]" << std::setw(10) << "peak MiB" << std::setw(19) << "contacts/particle" << "pairs/particle\n";
   for (int n : sizes) {
     bench::BedSpec spec;
     spec.n = n;
@@ -186,7 +186,8 @@ int bench(const Args& args) {
                   << std::setprecision(3) << r.particle_steps_per_second / 1e6 << std::setw(13)
                   << r.particle_steps_per_cpu_second / 1e6 << std::setw(11) << r.neighbor_seconds
                   << std::setw(11) << r.force_seconds << std::setw(11) << r.integration_seconds << std::setw(10)
-                  << r.peak_rss_bytes / (1024 * 1024) << r.contacts_per_particle << '\n';
+                  << r.peak_rss_bytes / (1024 * 1024) << std::setw(19) << r.contacts_per_particle
+                  << r.pairs_per_particle << '\n';
       }
       std::cout.flush();
     }

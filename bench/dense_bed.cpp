@@ -36,7 +36,8 @@ nlohmann::json BenchResult::to_json() const {
           {"time_split_seconds", {{"neighbor", neighbor_seconds}, {"forces", force_seconds}, {"integration", integration_seconds}}},
           {"energy_balance_seconds", energy_balance_seconds},
           {"neighbor_rebuilds", rebuilds},
-          {"contacts_per_particle", contacts_per_particle}};
+          {"contacts_per_particle", contacts_per_particle},
+          {"pairs_per_particle", pairs_per_particle}};
 }
 
 namespace {
@@ -211,6 +212,7 @@ BenchResult run_bench(const System& bed, int threads, std::int64_t steps, bool g
   int contacts = 0;
   for (auto t : s.pairs.touching) contacts += t;
   r.contacts_per_particle = 2.0 * contacts / std::max(1, r.n);
+  r.pairs_per_particle = 2.0 * s.pairs.pairs() / std::max(1, r.n);
   std::ifstream status("/proc/self/status");
   for (std::string line; std::getline(status, line);)
     if (line.rfind("VmHWM:", 0) == 0) r.peak_rss_bytes = std::stoll(line.substr(6)) * 1024;

@@ -39,6 +39,10 @@ struct BenchResult {
   std::int64_t peak_rss_bytes = 0;
   int rebuilds = 0;
   double contacts_per_particle = 0.0;
+  // Pairs in the neighbour list per particle (each pair counted for both): the candidates the pair
+  // loop tests each step, touching or not. Beds of different N differ in both, so cost per particle-step
+  // across N is only comparable beside them.
+  double pairs_per_particle = 0.0;
   int team = 0;          // threads the loops used at the end (the governor's last choice)
   int team_switches = 0;  // how often the governor changed the team
 
