@@ -4,6 +4,7 @@
 // evenly in decades) and ask an Evaluator for objective values in batches. The campaign's
 // evaluator turns each point into a design point with its replicate trials; tests hand in
 // analytic functions.
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -88,6 +89,8 @@ class CountingEvaluator {
   // Records what the optimiser was given for `unit` (its objective, or a penalty).
   void record(const Eigen::VectorXd& unit, const Evaluation& e, double value);
   bool exhausted() const { return exhausted_; }
+  // Distinct points that may still be evaluated.
+  int remaining() const { return std::max(0, max_ - int(seen_.size())); }
   // A new limit on distinct points (e.g. points kept back for a covariance); clears exhausted().
   void set_limit(int max_evaluations) {
     max_ = max_evaluations;

@@ -1,5 +1,7 @@
 #include "calibration/optimizers/optimizer_ceres.hpp"
 
+#include "calibration/optimizers/usable_start.hpp"
+
 #include <ceres/ceres.h>
 #include <ceres/covariance.h>
 
@@ -87,8 +89,18 @@ class StopCallback : public ceres::IterationCallback {
 OptimizerResult least_squares_ceres(const OptimizerSpec& spec, int dims, int residuals, Evaluator& evaluator) {
   const int reserve = spec.max_evaluations > 2 * dims + 1 ? 2 * dims : 0;
   CountingEvaluator solve_counter(evaluator, spec.max_evaluations - reserve);
+  const StartSearch found = find_usable_start(solve_counter, dims, residuals, spec.relative_step);
+  if (!found.start) {
+    OptimizerResult result;
+    solve_counter.fill(result);
+    result.status = found.stopped ? "stopped" : "max_evaluations";
+    result.message = "Ceres not started: " + (found.message.empty() ? std::string("nothing evaluated") : found.message);
+    if (found.stopped) result.message += " Stopped: " + solve_counter.stop_reason();
+    result.uncertainty.message = "not computed: the fit did not start";
+    return result;
+  }
   bool stopped = false;
-  std::vector<double> x(std::size_t(dims), 0.5);
+  std::vector<double> x(found.start->data(), found.start->data() + dims);
 
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -122,6 +134,7 @@ OptimizerResult least_squares_ceres(const OptimizerSpec& spec, int dims, int res
   solve_counter.fill(result);
   result.message = "Ceres " + std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " +
                    summary.message;
+  if (!found.message.empty()) result.message = found.message + " " + result.message;
   if (solve_counter.exhausted() || summary.termination_type == ceres::NO_CONVERGENCE) {
     result.status = "max_evaluations";
   } else if (stopped) {

@@ -1,7 +1,8 @@
 // The optimisers on analytic functions over the unit box: NLopt (a local and a global
 // derivative-free algorithm, and a gradient-based one on central differences) and Ceres least
 // squares find known minimisers; failed evaluations get penalties and the search goes on;
-// max_evaluations holds; Ceres' covariance is (J^T J)^-1.
+// max_evaluations holds; Ceres' covariance is (J^T J)^-1; a Ceres fit whose start fails searches
+// for a usable one on the same penalty path instead of ending in a solver failure.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -208,6 +209,76 @@ TEST(CeresOptimizer, RankDeficientJacobianSaysSo) {
   EXPECT_NEAR((*r.best_unit)[0], 0.4, 1e-6);
   EXPECT_FALSE(r.uncertainty.computed);
   EXPECT_NE(r.uncertainty.message.find("rank deficient"), std::string::npos) << r.uncertainty.message;
+}
+
+// A least-squares bowl with its minimum at (0.8, 0.3), unusable (as an unstable DEM trial) for
+// u0 < 0.65: the centre and its four difference points (step 0.1) all fail, so Ceres' first
+// evaluation would fail and end the solve.
+Evaluation unstable_left_of(double edge, const Eigen::VectorXd& u) {
+  Evaluation e;
+  if (u[0] < edge) {
+    e.reason = "unstable: lining collapsed";
+    return e;
+  }
+  e.residuals = Eigen::Vector2d(u[0] - 0.8, u[1] - 0.3);
+  e.objective = e.residuals.squaredNorm();
+  return e;
+}
+
+TEST(CeresOptimizer, UnstableStartGetsPenaltiesAndTheFitGoesOn) {
+  int calls = 0;
+  FunctionEvaluator f([&](const Eigen::VectorXd& u) {
+    ++calls;
+    return unstable_left_of(0.65, u);
+  });
+  OptimizerSpec s = spec("ceres", 100, 1e-12);
+  s.relative_step = 0.1;
+  s.ftol_rel = 1e-14;
+  const OptimizerResult r = least_squares_ceres(s, 2, 2, f);
+  EXPECT_EQ(r.status, "converged") << r.message;
+  ASSERT_TRUE(r.best_unit) << r.message;
+  // 1e-6: the residuals are linear where they exist, so the central differences are exact and
+  // Levenberg-Marquardt lands on the minimum to its tolerances.
+  EXPECT_NEAR((*r.best_unit)[0], 0.8, 1e-6) << r.message;
+  EXPECT_NEAR((*r.best_unit)[1], 0.3, 1e-6) << r.message;
+  // The centre batch fails whole; of the next batch, the Sobol points (0.75, 0.25), (0.25, 0.75),
+  // (0.375, 0.375), (0.875, 0.625), (0.625, 0.125), three fail and (0.75, 0.25) is the better usable one.
+  EXPECT_NE(r.message.find("the starting point (0.5, 0.5) failed (unstable: lining collapsed), as did 7 other "
+                           "point(s); the fit starts from (0.75, 0.25)"),
+            std::string::npos)
+      << r.message;
+  EXPECT_EQ(r.message.find("FAILURE"), std::string::npos) << r.message;
+  int penalties = 0;
+  for (const HistoryEntry& h : r.history)
+    if (h.penalty) {
+      ++penalties;
+      EXPECT_EQ(h.reason, "unstable: lining collapsed");
+      EXPECT_LT(h.unit[0], 0.65);
+    }
+  // At least the centre and its four difference points, each stored with its reason.
+  EXPECT_GE(penalties, 5);
+  EXPECT_LE(r.evaluations, 100);
+  EXPECT_EQ(calls, r.evaluations);  // no point evaluated twice
+}
+
+TEST(CeresOptimizer, NoUsablePointWithinTheBudgetSaysWhyWithoutASolverFailure) {
+  FunctionEvaluator f([](const Eigen::VectorXd& u) { return unstable_left_of(2.0, u); });
+  OptimizerSpec s = spec("ceres", 12);
+  s.relative_step = 0.1;
+  const OptimizerResult r = least_squares_ceres(s, 2, 2, f);
+  EXPECT_EQ(r.status, "max_evaluations") << r.message;
+  EXPECT_FALSE(r.best_unit);
+  // 12 evaluations, 4 of them kept back for the covariance: the centre batch and the next three
+  // Sobol points are all that is tried.
+  EXPECT_EQ(r.evaluations, 8);
+  EXPECT_EQ(r.message,
+            "Ceres not started: no usable starting point: all 8 evaluated point(s) failed, the first at (0.5, 0.5) "
+            "(unstable: lining collapsed); each is stored with its reason and a penalty.");
+  ASSERT_EQ(r.history.size(), 8u);
+  for (const HistoryEntry& h : r.history) {
+    EXPECT_TRUE(h.penalty);
+    EXPECT_EQ(h.reason, "unstable: lining collapsed");
+  }
 }
 
 TEST(DifferencePoints, OneSidedAtTheBounds) {
