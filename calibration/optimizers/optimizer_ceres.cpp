@@ -93,9 +93,9 @@ OptimizerResult least_squares_ceres(const OptimizerSpec& spec, int dims, int res
   if (!found.start) {
     OptimizerResult result;
     solve_counter.fill(result);
+    // Stopped, the message is the evaluator's reason, as for a fit stopped later.
     result.status = found.stopped ? "stopped" : "max_evaluations";
-    result.message = "Ceres not started: " + (found.message.empty() ? std::string("nothing evaluated") : found.message);
-    if (found.stopped) result.message += " Stopped: " + solve_counter.stop_reason();
+    result.message = found.stopped ? solve_counter.stop_reason() : "Ceres not started: " + found.message;
     result.uncertainty.message = "not computed: the fit did not start";
     return result;
   }
