@@ -15,13 +15,14 @@
 
 namespace demcal::calibration {
 
-// Levenberg-Marquardt from the centre of [0, 1]^dims, bounds kept. `residuals` is the length of
-// every Evaluation's residual vector. Of spec.max_evaluations distinct points, 2 x dims are kept
-// back (when there are more than 2 x dims + 1) for the Jacobian at the solution that the
-// covariance needs. A failed evaluation makes Ceres reject that step (it shrinks its trust
-// region and goes on); a failed difference point makes that column one-sided. The covariance is
-// in unit coordinates; it is not computed when the Jacobian is rank deficient or the run
-// stopped, and result.uncertainty.message says why.
+// Levenberg-Marquardt from the centre of [0, 1]^dims, bounds kept; when the centre fails, from the
+// usable point that find_usable_start (usable_start.hpp) finds, the failures on the penalty path.
+// `residuals` is the length of every Evaluation's residual vector. Of spec.max_evaluations distinct
+// points, 2 x dims are kept back (when there are more than 2 x dims + 1) for the Jacobian at the
+// solution that the covariance needs. A failed evaluation makes Ceres reject that step (it shrinks
+// its trust region and goes on); a failed difference point makes that column one-sided. The
+// covariance is in unit coordinates; it is not computed when the Jacobian is rank deficient or the
+// run stopped, and result.uncertainty.message says why.
 OptimizerResult least_squares_ceres(const OptimizerSpec& spec, int dims, int residuals, Evaluator& evaluator);
 
 }  // namespace demcal::calibration
