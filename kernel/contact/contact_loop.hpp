@@ -362,13 +362,16 @@ class ContactLoop final : public ForceEngine {
   }
 
   // Rows [begin, end) of the pair list: forces on the rows' particles and on later ones inside the
-  // range go straight into P; those on particles past `end` (a later thread's) are queued in `foreign`.
+  // range go straight into P; those on particles past `end` (a later part's) are queued in
+  // `foreign[d]`, d the part that owns the particle (parts start at rows first_row[0..]).
   // Contacts are added one by one in pair-list order, so the sums do not depend on the batch
   // boundaries. (Summing a row's own contacts first and adding them once, as the loop did before
   // batches, costs a branch per contact that a dense bed cannot predict: 1.55 against 1.9 times the
   // old pair loop's speed, measured.)
   void pairs_range(ParticleStore& P, PairList& L, int begin, int end, int fast, double dt,
-                   std::vector<Foreign>& foreign, double& worst_t, std::int64_t& broken_t, Batch& B) const {
+                   std::vector<std::vector<Foreign>>& foreign, const int* first_row, double& worst_t,
+                   std::int64_t& broken_t, Batch& B) const {
+    int to = 0;  // the destination part of the last foreign contribution: most go to the next part
     auto take = [&](const Batch& b) {
       for (int c = 0; c < b.count; ++c) {
         const int i = b.row[c], j = b.other[c];
@@ -381,7 +384,9 @@ class ContactLoop final : public ForceEngine {
           P.force.col(j) -= f;
           P.torque.col(j) += t_j;
         } else {
-          foreign.push_back({j, -f, t_j});
+          while (j >= first_row[to + 1]) ++to;
+          while (j < first_row[to]) --to;
+          foreign[to].push_back({j, -f, t_j});
         }
       }
     };
@@ -402,9 +407,10 @@ class ContactLoop final : public ForceEngine {
       double worst_t = 0.0;
       std::int64_t broken_t = 0;
       foreign_.resize(1);
-      foreign_[0].clear();
+      foreign_[0].assign(1, {});  // stays empty: every partner lies inside the one range
       batches_.resize(1);
-      pairs_range(P, L, 0, n, fast, dt, foreign_[0], worst_t, broken_t, batches_[0]);
+      const int rows[2] = {0, n};
+      pairs_range(P, L, 0, n, fast, dt, foreign_[0], rows, worst_t, broken_t, batches_[0]);
       s.broken_bonds += broken_t;
       worst_out = std::max(worst_out, worst_t);
       return;
@@ -413,8 +419,10 @@ class ContactLoop final : public ForceEngine {
     batches_.resize(parts);
     std::vector<double> worst(parts, 0.0);
     std::vector<std::int64_t> broken(parts, 0);
-    // Part t owns rows [begin, end) and adds directly only to them; what it adds to later rows is kept
-    // as foreign and added after all parts, in part order (parallel.hpp: the team size changes nothing).
+    // Part t owns rows [begin, end) and adds directly only to them; what it adds to a later part's rows
+    // is kept, by destination part, and added after all parts: each part adds what the earlier parts
+    // left for it, in part order, so every particle's sum has the same order whatever the team
+    // (parallel.hpp), and the merge runs in parallel too.
     // Parts of equal numbers of pairs, not of rows: rows near walls and the free surface hold fewer.
     part_first_row_.resize(parts + 1);
     for (int t = 0; t <= parts; ++t) {
@@ -423,20 +431,23 @@ class ContactLoop final : public ForceEngine {
     }
     for_each_part(parts, team_for(n), [&](int t) {
       const int begin = part_first_row_[t], end = part_first_row_[t + 1];
-      std::vector<Foreign>& foreign = foreign_[t];
-      foreign.clear();
+      std::vector<std::vector<Foreign>>& foreign = foreign_[t];
+      foreign.resize(parts);
+      for (auto& to : foreign) to.clear();
       double worst_t = 0.0;
       std::int64_t broken_t = 0;
-      pairs_range(P, L, begin, end, fast, dt, foreign, worst_t, broken_t, batches_[t]);
+      pairs_range(P, L, begin, end, fast, dt, foreign, part_first_row_.data(), worst_t, broken_t, batches_[t]);
       worst[t] = worst_t;
       broken[t] = broken_t;
     });
     for (auto b : broken) s.broken_bonds += b;
-    for (const auto& list : foreign_)
-      for (const Foreign& c : list) {
-        P.force.col(c.j) += c.f;
-        P.torque.col(c.j) += c.t;
-      }
+    for_each_part(parts, team_for(n), [&](int d) {
+      for (int t = 0; t < d; ++t)
+        for (const Foreign& c : foreign_[t][d]) {
+          P.force.col(c.j) += c.f;
+          P.torque.col(c.j) += c.t;
+        }
+    });
     for (double w : worst) worst_out = std::max(worst_out, w);
   }
 
@@ -678,7 +689,7 @@ class ContactLoop final : public ForceEngine {
   std::vector<typename Tangential::Params> tangential_;
   std::vector<typename Adhesion::Params> adhesion_;
   std::vector<typename Rolling::Params> rolling_;
-  std::vector<std::vector<Foreign>> foreign_;
+  std::vector<std::vector<std::vector<Foreign>>> foreign_;  // [source part][destination part]
   std::vector<Batch> batches_;  // one per part
   std::vector<int> part_first_row_;  // first row of each part of the pair loop, and n
   WallScratch wall_scratch_;  // the serial compute_wall's buffers
