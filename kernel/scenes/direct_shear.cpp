@@ -40,9 +40,11 @@ DirectShearScene read_direct_shear(const json& root, const std::string& file) {
 
   const json* box = r.member(root, "", "box", json::value_t::object, false);
   const json& bj = box ? *box : empty;
-  r.known_keys(bj, "/box", {"length", "height", "material", "lid_material"});
+  r.known_keys(bj, "/box", {"length", "height", "material", "lid_material", "lower_plate"});
   sc.length = r.positive(bj, "/box", "length", 30.0 * d);
-  sc.height = r.positive(bj, "/box", "height", 0.5 * sc.length);
+  if (bj.contains("lower_plate")) sc.plate_material = material_named(r, bj, "/box", "lower_plate", sc.base.materials, mat);
+  const bool interface = sc.plate_material >= 0;
+  sc.height = r.positive(bj, "/box", "height", (interface ? 0.25 : 0.5) * sc.length);
   sc.box_material = material_named(r, bj, "/box", "material", sc.base.materials, mat);
   sc.lid_material = material_named(r, bj, "/box", "lid_material", sc.base.materials, sc.box_material);
   if (sc.length < 6.0 * d)
@@ -105,13 +107,16 @@ DirectShearScene read_direct_shear(const json& root, const std::string& file) {
   sc.output = read_scene_output(r, root, true);
   if (!(common.gravity.z() < 0.0)) r.error("/gravity", "the direct shear test needs gravity along -z");
   require_interactions(r, sc.base.materials, mat, {sc.box_material, sc.lid_material});
+  if (interface) require_interactions(r, sc.base.materials, mat, {sc.plate_material});
   r.throw_if_errors();
 
   const double L = sc.length;
   sc.bed.region.lo = Vec3::Zero();
   sc.bed.region.hi = Vec3(L, L, 2.5 * sc.height);
   if (sc.bed.particles.count == 0 && sc.bed.particles.fill_height == 0.0) sc.bed.particles.fill_height = sc.height;
-  sc.base.walls.push_back(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ(), sc.box_material));
+  // The floor is the interface's plate when there is one: the specimen is poured onto it.
+  sc.base.walls.push_back(plane_wall(interface ? "lower_plate" : "floor", Vec3::Zero(), Vec3::UnitZ(),
+                                     interface ? sc.plate_material : sc.box_material));
   sc.base.walls.push_back(plane_wall("end_back", Vec3::Zero(), Vec3::UnitX(), sc.box_material));
   sc.base.walls.push_back(plane_wall("end_front", Vec3(L, 0, 0), -Vec3::UnitX(), sc.box_material));
   sc.base.walls.push_back(plane_wall("side_right", Vec3::Zero(), Vec3::UnitY(), sc.box_material));
@@ -148,9 +153,10 @@ struct ShearLevel {
 };
 
 // Walls of the shear system, after the floor: the lower half's sides and flange, the upper half's
-// sides and flange, the lid.
+// sides and flange, the lid. An interface shear has the plate (the floor) and no lower half or flanges.
 struct ShearWalls {
-  int lower = 0, lower_flange = 0, upper = 0, upper_flange = 0, lid = 0;
+  int lower = -1, lower_flange = -1, upper = 0, upper_flange = -1, lid = 0;
+  int plate = -1;
 };
 
 System shear_system(const DirectShearScene& sc, const Bed& bed, ShearWalls& ix, double& z_s) {
@@ -160,17 +166,24 @@ System shear_system(const DirectShearScene& sc, const Bed& bed, ShearWalls& ix, 
   double top = 0.0;
   for (int i = 0; i < s.particles.size(); ++i)
     top = std::max(top, s.particles.position(2, i) + s.particles.radius[i]);
-  z_s = 0.5 * bed.metrics.surface_height;
-  const double reach = sc.max_displacement + 2.0 * d;
-  const SplitBoxMeshes box = split_box_meshes(sc.length, z_s, top + 4.0 * d, reach, -d);
-  s.walls.push_back(mesh_wall("lower_half", box.lower, sc.box_material));
-  ix.lower = int(s.walls.size()) - 1;
-  s.walls.push_back(mesh_wall("lower_flange", box.lower_flange, sc.box_material));
-  ix.lower_flange = int(s.walls.size()) - 1;
-  s.walls.push_back(mesh_wall("upper_half", box.upper, sc.box_material));
-  ix.upper = int(s.walls.size()) - 1;
-  s.walls.push_back(mesh_wall("upper_flange", box.upper_flange, sc.box_material));
-  ix.upper_flange = int(s.walls.size()) - 1;
+  if (sc.plate_material >= 0) {
+    z_s = 0.0;
+    ix.plate = 0;
+    s.walls.push_back(mesh_wall("box", interface_box_mesh(sc.length, top + 4.0 * d, -d), sc.box_material));
+    ix.upper = int(s.walls.size()) - 1;
+  } else {
+    z_s = 0.5 * bed.metrics.surface_height;
+    const double reach = sc.max_displacement + 2.0 * d;
+    const SplitBoxMeshes box = split_box_meshes(sc.length, z_s, top + 4.0 * d, reach, -d);
+    s.walls.push_back(mesh_wall("lower_half", box.lower, sc.box_material));
+    ix.lower = int(s.walls.size()) - 1;
+    s.walls.push_back(mesh_wall("lower_flange", box.lower_flange, sc.box_material));
+    ix.lower_flange = int(s.walls.size()) - 1;
+    s.walls.push_back(mesh_wall("upper_half", box.upper, sc.box_material));
+    ix.upper = int(s.walls.size()) - 1;
+    s.walls.push_back(mesh_wall("upper_flange", box.upper_flange, sc.box_material));
+    ix.upper_flange = int(s.walls.size()) - 1;
+  }
   const double lid_start = top + 0.1 * sc.bed.particles.r_lo;
   s.walls.push_back(plane_wall("lid", Vec3(0.5 * sc.length, 0.5 * sc.length, lid_start), -Vec3::UnitZ(), sc.lid_material));
   s.walls.back().wall.motion.pivot = Vec3(0.5 * sc.length, 0.5 * sc.length, lid_start);
@@ -214,7 +227,7 @@ void shear(Simulation& sim, const DirectShearScene& sc, const ShearWalls& ix, co
   m.start_time = t0;
   m.ramp_time = 0.02 * d / sc.speed;
   const WallMotion motion = m;
-  s0.walls[ix.upper_flange].wall.motion = motion;
+  if (ix.upper_flange >= 0) s0.walls[ix.upper_flange].wall.motion = motion;
   const std::int64_t per_sample = std::max<std::int64_t>(1, std::llround(sc.sample_displacement / (sc.speed * dt)));
   double fx = 0.0, fz = 0.0, z = 0.0;
   std::int64_t in_sample = 0;
@@ -224,9 +237,16 @@ void shear(Simulation& sim, const DirectShearScene& sc, const ShearWalls& ix, co
     WallState& lid = s.walls[ix.lid];
     // The forces of the soil on everything that touches the upper half's soil from outside: its sides,
     // the lid and the lower flange it has moved out over (see the header).
-    const Vec3 outer = s.walls[ix.upper].force + lid.force + s.walls[ix.lower_flange].force;
-    fx += outer.x();
-    fz += outer.z();
+    if (ix.plate >= 0) {
+      // Interface: the plate's own load, summed with the signs of the upper soil's outer forces (tau from
+      // -fx, sigma from fz below).
+      fx -= s.walls[ix.plate].force.x();
+      fz -= s.walls[ix.plate].force.z();
+    } else {
+      const Vec3 outer = s.walls[ix.upper].force + lid.force + s.walls[ix.lower_flange].force;
+      fx += outer.x();
+      fz += outer.z();
+    }
     z += lid_height(lid);
     const double u = sc.speed * motion.travel_time(s.time);
     redirect_plane_wall(lid, s.time,
@@ -235,9 +255,15 @@ void shear(Simulation& sim, const DirectShearScene& sc, const ShearWalls& ix, co
     const bool done = u >= sc.max_displacement;
     if (++in_sample < per_sample && !done) continue;
     const double u_mid = sc.speed * motion.travel_time(s.time - 0.5 * double(in_sample) * dt);
-    const double area = sc.length * (sc.length - u_mid);
     const double n = double(in_sample);
-    level.curve.push_back({u_mid, -fx / n / area, (fz / n + upper_weight) / area, z / n});
+    if (ix.plate >= 0) {
+      // The specimen never leaves the plate: the whole box area, no weight to add.
+      const double area = sc.length * sc.length;
+      level.curve.push_back({u_mid, -fx / n / area, fz / n / area, z / n});
+    } else {
+      const double area = sc.length * (sc.length - u_mid);
+      level.curve.push_back({u_mid, -fx / n / area, (fz / n + upper_weight) / area, z / n});
+    }
     fx = fz = z = 0.0;
     in_sample = 0;
     if (done) break;
@@ -278,6 +304,7 @@ json run_direct_shear(const DirectShearScene& sc) {
   auto [bed, out, bed_unstable] = start_bed_scene("direct_shear", sc.base, sc.critical_time_step, sc.bed, clock);
   const double d = sc.bed.particles.mean_diameter();
   out["box"] = {{"length", sc.length}, {"height", sc.height}, {"diameters_across", sc.length / d}};
+  if (sc.plate_material >= 0) out["box"]["lower_plate"] = sc.base.materials.material(sc.plate_material).name;
   out["speed"] = sc.speed;
   if (bed_unstable) return out;
   std::unique_ptr<VtkSeries> vtk;

@@ -36,6 +36,13 @@
 // flange (about u / L of it): dividing lid load by L (L - u) would overstate sigma by L / (L - u).
 // tau = T / area, sigma = N / area, both averaged over every `sample_displacement` (default d / 10). Peak, residual (mean over u >= `residual_from`, default 2/3
 // of max_displacement) and dilation as shear_curve.hpp says, the peak smoothed over 5 samples.
+// Interface shear ("box": {"lower_plate": MATERIAL}): the lower half is a flat plate of that material
+// (a steel plate for a tool's steel), fixed, wider than the box, as in interface shear boxes; the
+// specimen, `height` default length / 4 (the upper half of the default split box), is poured on it and
+// the whole box moves over it. tau and sigma are the plate's own force over the box area L^2 (it is the
+// only thing the soil touches at the interface): T = its x force, N = minus its z force. The
+// Mohr-Coulomb line through them is the soil-plate interface's: phi_peak_deg is the soil-tool friction
+// angle delta and cohesion_peak the adhesion c_a of the wide-blade equation (wide_blade_theory.hpp).
 // "output": {"csv": every level's curve, "vtk"}.
 #include <string>
 #include <vector>
@@ -53,6 +60,7 @@ struct DirectShearScene {
   BedSpec bed;
   double length = 0.0, height = 0.0;  // [m]
   int box_material = 0, lid_material = 0;
+  int plate_material = -1;  // >= 0: interface shear against a plate of this material (no lower half)
   std::vector<double> normal_stresses;  // [Pa]
   double speed = 0.0;                   // [m/s]
   double max_inertial_number = 1e-3;

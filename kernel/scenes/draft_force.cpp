@@ -7,11 +7,14 @@
 #include <memory>
 
 #include "kernel/contact/models.hpp"
+#include "kernel/contact/parameters.hpp"
 #include "kernel/common/input_error.hpp"
 #include "kernel/io/vtk_writer.hpp"
 #include "kernel/scenes/draft_angles.hpp"
 #include "kernel/scenes/draft_prune.hpp"
+#include "kernel/scenes/frictionless_walls.hpp"
 #include "kernel/scenes/steady_window.hpp"
+#include "kernel/scenes/wide_blade_theory.hpp"
 
 namespace demcal {
 
@@ -20,6 +23,8 @@ using nlohmann::json;
 namespace {
 
 constexpr int kBatch = 5;  // MSER-5
+// A wide blade's first cut, in travel over depth (draft_force.hpp).
+constexpr double kFirstCutFrom = 0.25, kFirstCutTo = 1.25;
 // The six components of the tool's load, in the order the series hold them, and their statistics.
 const char* const kComponents[6] = {"Rx", "Ry", "Rz", "Mx", "My", "Mz"};
 const char* const kStatistics[4] = {"mean", "std", "cv", "standard_error"};
@@ -76,7 +81,7 @@ DraftForceScene read_draft_force(const json& root, const std::string& file) {
   DraftForceScene sc;
   sc.file = file;
   const SceneCommon common = read_bed_scene_into(sc, r, root, true, {"tool", "depth", "speed", "bin", "precision", "min_travel", "max_travel",
-                                                    "sample_travel", "check_every", "prune", "output"});
+                                                    "sample_travel", "check_every", "prune", "output", "theory"});
   const int mat = sc.bed.particles.material;
   const double d = sc.bed.particles.mean_diameter();
   const json empty = json::object();
@@ -94,6 +99,16 @@ DraftForceScene read_draft_force(const json& root, const std::string& file) {
     sc.tool_material = material_named(r, *tool, "/tool", "material", sc.base.materials, mat);
   }
   r.throw_if_errors();
+  const json* bin = r.member(root, "", "bin", json::value_t::object, false);
+  const json& bj = bin ? *bin : empty;
+  if (sc.tool.spans_bin) {
+    sc.bin.width = r.positive(bj, "/bin", "width", std::max(8.0 * d, 0.5 * sc.depth));
+    r.throw_if_errors();
+    // Past both side walls by a diameter: no sphere reaches the blade's ends.
+    sc.tool.blade.width = sc.bin.width + 2.0 * d;
+    sc.tool.parameters["width"] = sc.tool.blade.width;
+    sc.tool.mesh = tine_mesh(sc.tool.blade);
+  }
   if (sc.tool.mesh.triangles.empty()) {
     r.error("/tool", "the tool has no triangles");
     r.throw_if_errors();
@@ -116,15 +131,14 @@ DraftForceScene read_draft_force(const json& root, const std::string& file) {
   sc.sample_travel = r.positive(root, "", "sample_travel", 0.25 * d);
   sc.check_every = r.positive(root, "", "check_every", 2.0 * d);
 
-  const json* bin = r.member(root, "", "bin", json::value_t::object, false);
-  const json& bj = bin ? *bin : empty;
   r.known_keys(bj, "/bin", {"width", "length", "bed_depth", "material"});
-  sc.bin.width = r.positive(bj, "/bin", "width", tool_width + 2.0 * lateral + sc.tool.throw_right);
+  if (!sc.tool.spans_bin)
+    sc.bin.width = r.positive(bj, "/bin", "width", tool_width + 2.0 * lateral + sc.tool.throw_right);
   sc.bin.bed_depth = r.positive(bj, "/bin", "bed_depth", sc.depth + std::max(0.25 * sc.depth, 4.0 * d));
   // The tool's front starts one diameter behind the start wall (x = 0) and stops max_travel later.
   sc.bin.length = r.positive(bj, "/bin", "length", sc.max_travel - d + front);
   const int wall_mat = material_named(r, bj, "/bin", "material", sc.base.materials, mat);
-  if (sc.bin.width < tool_width + 2.0 * d)
+  if (!sc.tool.spans_bin && sc.bin.width < tool_width + 2.0 * d)
     r.error("/bin/width", "must leave a particle diameter beside the tool (tool width " + std::to_string(tool_width) + " m), got " + std::to_string(sc.bin.width));
   if (sc.bin.bed_depth < sc.depth - sc.tool_lo.z() + d)
     r.error("/bin/bed_depth", "must leave a particle diameter under the tool at depth " + std::to_string(sc.depth) + " m, got " + std::to_string(sc.bin.bed_depth));
@@ -142,10 +156,25 @@ DraftForceScene read_draft_force(const json& root, const std::string& file) {
     sc.prune_behind = r.positive(*p, "/prune", "behind", sc.prune_behind);
     sc.prune_every = r.positive(*p, "/prune", "every", sc.prune_every);
   }
+  if (const json* th = r.member(root, "", "theory", json::value_t::object, false)) {
+    if (!sc.tool.spans_bin)
+      r.error("/theory", "a theory to compare with is there for a wide_blade tool only (plane flow), got tool type '" +
+                             sc.tool.type + "'");
+    r.known_keys(*th, "/theory", {"phi_deg", "cohesion", "delta_deg", "adhesion"});
+    sc.has_theory = true;
+    sc.theory_phi_deg = r.in_range(*th, "/theory", "phi_deg", 0.0, 90.0, true, true, 0.0);
+    sc.theory_cohesion = r.in_range(*th, "/theory", "cohesion", 0.0, 1e300, false, true, 0.0);
+    sc.theory_delta_deg = r.in_range(*th, "/theory", "delta_deg", 0.0, 90.0, false, true, 0.0);
+    sc.theory_adhesion = r.in_range(*th, "/theory", "adhesion", 0.0, 1e300, false, true, 0.0);
+    if (!th->contains("phi_deg")) r.error("/theory/phi_deg", "expected the soil's internal friction angle in degrees");
+    if (!th->contains("delta_deg")) r.error("/theory/delta_deg", "expected the soil-tool friction angle in degrees");
+  }
   sc.output = read_scene_output(r, root, true);
   if (!(common.gravity.z() < 0.0)) r.error("/gravity", "the draft test needs gravity along -z");
   require_interactions(r, sc.base.materials, mat, {sc.tool_material, wall_mat});
   r.throw_if_errors();
+  // Plane flow: the wide blade's side walls hold the soil in without shearing it.
+  sc.side_material = sc.tool.spans_bin ? add_frictionless_twin(sc.base.materials, mat, wall_mat) : wall_mat;
 
   // Bin: centred on the tool's y range widened by the throw to the right (a plow's slice).
   const double y_mid = 0.5 * (sc.tool_lo.y() - sc.tool.throw_right + sc.tool_hi.y());
@@ -155,15 +184,22 @@ DraftForceScene read_draft_force(const json& root, const std::string& file) {
   sc.bed.region.hi = Vec3(sc.bin.length, y_hi, 2.5 * sc.bin.bed_depth);
   if (sc.bed.particles.count == 0 && sc.bed.particles.fill_height == 0.0) sc.bed.particles.fill_height = sc.bin.bed_depth;
   sc.base.walls.push_back(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ(), wall_mat));
-  sc.base.walls.push_back(plane_wall("side_right", Vec3(0.0, sc.bin.y_lo, 0.0), Vec3::UnitY(), wall_mat));
-  sc.base.walls.push_back(plane_wall("side_left", Vec3(0.0, y_hi, 0.0), -Vec3::UnitY(), wall_mat));
+  sc.base.walls.push_back(plane_wall("side_right", Vec3(0.0, sc.bin.y_lo, 0.0), Vec3::UnitY(), sc.side_material));
+  sc.base.walls.push_back(plane_wall("side_left", Vec3(0.0, y_hi, 0.0), -Vec3::UnitY(), sc.side_material));
   sc.base.walls.push_back(plane_wall("start", Vec3::Zero(), Vec3::UnitX(), wall_mat));
   sc.base.walls.push_back(plane_wall("end", Vec3(sc.bin.length, 0.0, 0.0), -Vec3::UnitX(), wall_mat));
   sc.critical_time_step = resolve_bed_time_step(file, common.time_step, sc.bed, sc.base).critical;
   return sc;
 }
 
-std::vector<std::string> draft_force_measurement_names() {
+namespace {
+bool is_wide_blade(const json& scene) {
+  const auto tool = scene.find("tool");
+  return tool != scene.end() && tool->is_object() && tool->value("type", std::string()) == "wide_blade";
+}
+}  // namespace
+
+std::vector<std::string> draft_force_measurement_names(const json& scene) {
   std::vector<std::string> names;
   for (const char* c : kComponents)
     for (const char* s : kStatistics) names.push_back(std::string(c) + "." + s);
@@ -171,6 +207,13 @@ std::vector<std::string> draft_force_measurement_names() {
   for (const char* k : {"travel", "steady_start_travel", "steady_samples", "stopped_on_precision",
                         "relative_standard_error_Rx", "bulk_density", "porosity", "surface_height", "particles_removed"})
     names.emplace_back(k);
+  if (is_wide_blade(scene)) {
+    names.emplace_back("draft_per_width");
+    names.emplace_back("initial_draft_per_width");
+    if (scene.contains("theory"))
+      for (const char* k : {"theory_draft_per_width", "draft_to_theory", "initial_draft_to_theory", "theory_beta_deg"})
+        names.emplace_back(k);
+  }
   return names;
 }
 
@@ -318,6 +361,44 @@ json draft_measurements(const DraftTrace& tr, int first, double travel, const Be
   return m;
 }
 
+// Mean Rx over the samples whose travel lies in [from, to], or NaN when none does.
+double mean_rx_over(const DraftTrace& tr, double from, double to) {
+  double sum = 0.0;
+  int n = 0;
+  for (size_t k = 0; k < tr.travel_of.size(); ++k)
+    if (tr.travel_of[k] >= from && tr.travel_of[k] <= to) {
+      sum += tr.series[0][k];
+      ++n;
+    }
+  return n > 0 ? sum / n : std::nan("");
+}
+
+json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+// A wide blade's draft per width, and the McKyes draft per width of the soil the scene states.
+void add_wide_blade_measurements(json& m, const DraftForceScene& sc, const DraftTrace& tr, const Bed& bed, double g) {
+  const double per_width = m["Rx"]["mean"].get<double>() / sc.bin.width;
+  m["draft_per_width"] = per_width;
+  // The first cut (see the header): the wedge has formed, little soil has heaped on the blade yet.
+  const double initial = mean_rx_over(tr, kFirstCutFrom * sc.depth, kFirstCutTo * sc.depth) / sc.bin.width;
+  m["initial_draft_per_width"] = finite_or_null(initial);
+  if (!sc.has_theory) return;
+  WideBladeInput in;
+  in.rake_deg = sc.tool.parameters["rake_angle_deg"].get<double>();
+  in.phi_deg = sc.theory_phi_deg;
+  in.delta_deg = sc.theory_delta_deg;
+  in.depth = sc.depth;
+  in.width = 1.0;
+  in.unit_weight = bed.metrics.bulk_density * g;
+  in.cohesion = sc.theory_cohesion;
+  in.adhesion = sc.theory_adhesion;
+  const WideBladeForce f = wide_blade_force(in);
+  m["theory_draft_per_width"] = f.H;
+  m["draft_to_theory"] = f.H > 0.0 ? json(per_width / f.H) : json(nullptr);
+  m["initial_draft_to_theory"] = f.H > 0.0 ? finite_or_null(initial / f.H) : json(nullptr);
+  m["theory_beta_deg"] = f.beta_deg;
+}
+
 void write_trace_csv(const std::string& path, const DraftTrace& tr) {
   std::ofstream csv(path);
   if (!csv) throw InputError(path + ": cannot write the draft force trace");
@@ -357,7 +438,8 @@ json run_draft_force(const DraftForceScene& sc) {
   out["tool"] = {{"type", sc.tool.type}, {"parameters", sc.tool.parameters},
                  {"extent_lo", {sc.tool_lo.x(), sc.tool_lo.y(), sc.tool_lo.z()}},
                  {"extent_hi", {sc.tool_hi.x(), sc.tool_hi.y(), sc.tool_hi.z()}}};
-  out["bin"] = {{"width", sc.bin.width}, {"length", sc.bin.length}, {"bed_depth", sc.bin.bed_depth}, {"y_lo", sc.bin.y_lo}};
+  out["bin"] = {{"width", sc.bin.width}, {"length", sc.bin.length}, {"bed_depth", sc.bin.bed_depth}, {"y_lo", sc.bin.y_lo},
+                 {"side_wall_friction", sc.base.materials.interaction(sc.bed.particles.material, sc.side_material)[contact::param::friction]}};
   if (bed_unstable) return out;
   const double d = sc.bed.particles.mean_diameter();
   // Reference point at t = 0: the front of the tool one diameter behind the start wall, `depth` down.
@@ -375,6 +457,8 @@ json run_draft_force(const DraftForceScene& sc) {
   const int first = first_steady_sample(tr, sc.min_travel);
   const double travel = tr.travel_of.empty() ? 0.0 : sc.speed * (tr.time_offset + sim->system().time);
   out["measurements"] = draft_measurements(tr, first, travel, bed);
+  if (sc.tool.spans_bin)
+    add_wide_blade_measurements(out["measurements"], sc, tr, bed, -sim->system().settings.gravity.z());
   out["sample_travel"] = sc.sample_travel;
   out["reference_point"] = "the tool's reference point (tillage_tools.hpp), moving with it; moments about it";
   out["prune"] = {{"enabled", prune}, {"behind", sc.prune_behind}, {"every", sc.prune_every}, {"prunes", tr.prunes},

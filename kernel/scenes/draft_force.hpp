@@ -25,6 +25,21 @@
 //     = tool length + 2 depth + d; bin length ("length") = max_travel + 2 depth + 4 d + v^2 / g in
 //     front of where the tool's front stops, so the end wall stays clear of the soil pushed ahead (the
 //     failure wedge) and of the soil flung forward (its ballistic range at the tool speed v).
+// Wide blade ("tool": {"type": "wide_blade"}, tillage_tools.hpp): the blade spans the bin from side
+//   wall to side wall (its ends pass a diameter into each wall, where no sphere can be), and the side
+//   walls are frictionless twins of the bin material (frictionless_walls.hpp), so the soil flows in
+//   the vertical x-z plane as the McKyes/Reece equation assumes: no side crescents, no wall shear.
+//   Bin width default max(8 d, depth / 2): with frictionless walls the width sets only how many grains
+//   the draft is averaged across, not the flow. Reported besides: draft_per_width = Rx mean / bin
+//   width [N/m] over the steady window, and initial_draft_per_width, the mean over the first cut, a
+//   travel from depth / 4 (the passive wedge has formed: its failure needs a few per cent of the depth
+//   of movement) to 1.25 depth (the soil cut, depth x travel per width, then about equals the wedge's
+//   own cross-section and weighs on it as a surcharge the equation leaves out; in plane flow it has
+//   nowhere to go but up the blade, so the draft keeps growing with travel). "theory": {"phi_deg", "cohesion" [Pa], "delta_deg", "adhesion" [Pa]} (the soil's
+//   shear strength and the soil-tool friction, e.g. from direct_shear) adds the McKyes horizontal
+//   draft per width at this rake, depth and the bed's measured bulk density (wide_blade_theory.hpp),
+//   theory_draft_per_width, the ratios draft_to_theory and initial_draft_to_theory, and the rupture
+//   angle theory_beta_deg.
 // The tool starts outside the bin, its front one diameter behind the start wall (walls do not touch
 // walls, so it passes through the wall plane and enters the soil without any initial overlap).
 //
@@ -66,6 +81,10 @@ struct DraftForceScene {
   ToolSpec tool;
   int tool_material = 0;
   DraftBin bin;
+  int side_material = 0;  // the side walls' (a frictionless twin of the bin's for a wide blade)
+  // The wide blade's comparison with theory ("theory"); has_theory false when not asked for.
+  bool has_theory = false;
+  double theory_phi_deg = 0.0, theory_cohesion = 0.0, theory_delta_deg = 0.0, theory_adhesion = 0.0;
   double depth = 0.0, speed = 1.0;                     // [m], [m/s]
   double precision = 0.02;                             // relative standard error of Rx
   double min_travel = 0.0, max_travel = 0.0;           // [m]
@@ -81,8 +100,9 @@ struct DraftForceScene {
 
 DraftForceScene read_draft_force(const nlohmann::json& root, const std::string& file);
 nlohmann::json run_draft_force(const DraftForceScene& scene);
-// The names a run reports under "measurements" (scene_table.hpp): the six components' statistics
-// (Rx.mean, ..., Mz.standard_error), the angles and ratios (null where undefined) and the rest.
-std::vector<std::string> draft_force_measurement_names();
+// The names a run of `scene` reports under "measurements" (scene_table.hpp): the six components'
+// statistics (Rx.mean, ..., Mz.standard_error), the angles and ratios (null where undefined), the
+// rest, and for a wide blade its draft per width (and the theory's, when asked for).
+std::vector<std::string> draft_force_measurement_names(const nlohmann::json& scene);
 
 }  // namespace demcal

@@ -38,7 +38,7 @@ const std::vector<SceneEntry>& scene_table() {
        [](const json&) { return penetration_measurement_names(); }, reported_measurements},
       {"draft_force", [](const json& s, const std::string& f) { read_draft_force(s, f); },
        [](const json& s, const std::string& f) { return run_draft_force(read_draft_force(s, f)); },
-       [](const json&) { return draft_force_measurement_names(); }, reported_measurements},
+       draft_force_measurement_names, reported_measurements},
       {"lining", [](const json& s, const std::string& f) { read_lining(s, f); },
        [](const json& s, const std::string& f) { return run_lining(read_lining(s, f)); },
        [](const json&) { return lining_measurement_names(); }, reported_measurements},

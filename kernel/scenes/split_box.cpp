@@ -48,4 +48,8 @@ SplitBoxMeshes split_box_meshes(double L, double z_s, double z_top, double reach
   return m;
 }
 
+std::shared_ptr<const geometry::TriangleMesh> interface_box_mesh(double L, double z_top, double floor_z) {
+  return sides(L, floor_z, z_top, 0.0, L);
+}
+
 }  // namespace demcal

@@ -27,4 +27,9 @@ struct SplitBoxMeshes {
 // `floor_z` < 0 (the lower faces start below the floor so no sphere meets their edge), 0 < z_s < z_top.
 SplitBoxMeshes split_box_meshes(double length, double z_s, double z_top, double reach, double floor_z);
 
+// The box of an interface shear (soil against a plate that replaces the lower half): the four side
+// faces of one open box over x, y in [0, L], from `floor_z` < 0 (below the plate, so no sphere passes
+// under them) up to z_top; it moves with the soil over the fixed plate.
+std::shared_ptr<const geometry::TriangleMesh> interface_box_mesh(double length, double z_top, double floor_z);
+
 }  // namespace demcal

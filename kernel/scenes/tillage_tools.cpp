@@ -175,6 +175,19 @@ ToolSpec read_tool(JsonReader& r, const json& tool, const std::string& path, dou
     out.symmetric = true;
     out.parameters = {{"width", s.width}, {"thickness", s.thickness}, {"rake_deg", s.rake_deg}, {"height", s.height}};
     if (r.ok()) out.mesh = tine_mesh(s);
+  } else if (out.type == "wide_blade") {
+    r.known_keys(tool, path, {"type", "material", "rake_angle_deg", "thickness", "height"});
+    TineShape s;
+    // McKyes' alpha to the horizontal; below 30 degrees the blade is more a share than a blade and the
+    // failure is no longer the single wedge the equation assumes.
+    const double alpha = r.in_range(tool, path, "rake_angle_deg", 30.0, 90.0, false, false, 90.0);
+    s.rake_deg = 90.0 - alpha;
+    s.thickness = r.positive(tool, path, "thickness", s.thickness);
+    s.height = r.positive(tool, path, "height", clear);
+    out.symmetric = true;
+    out.spans_bin = true;
+    out.blade = s;
+    out.parameters = {{"rake_angle_deg", alpha}, {"thickness", s.thickness}, {"height", s.height}};
   } else if (out.type == "strip_till_shank") {
     r.known_keys(tool, path, {"type", "material", "point_width", "point_length", "point_lift_deg", "point_thickness",
                               "shank_thickness", "shank_chord", "shank_rake_deg", "lower_height", "height"});
@@ -230,7 +243,7 @@ ToolSpec read_tool(JsonReader& r, const json& tool, const std::string& path, dou
     r.known_keys(tool, path, {"type", "material", "file", "placement"});
     out.mesh = placed_stl(r, tool, path, scene_dir, out.parameters);
   } else {
-    r.error(path + "/type", "unknown tool type '" + out.type + "'; known: tine, strip_till_shank, plow_body, stl");
+    r.error(path + "/type", "unknown tool type '" + out.type + "'; known: tine, wide_blade, strip_till_shank, plow_body, stl");
   }
   return out;
 }

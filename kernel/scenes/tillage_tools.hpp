@@ -8,6 +8,11 @@
 //
 // tine: a flat blade of `width` (along y) and `thickness`, raked `rake_deg` from vertical (0 =
 //   vertical; positive leans the top back, so the face lifts the soil), `height` along z.
+// wide_blade: a flat blade spanning the soil bin from side wall to side wall, for plane flow (the
+//   McKyes/Reece wide-blade case, wide_blade_theory.hpp): the tine's plate with the rake given as
+//   `rake_angle_deg`, the blade's angle to the horizontal in front of it (McKyes' alpha: 90 = vertical,
+//   smaller leans the top back), `thickness` and `height`. Its width is the bin's, so the draft_force
+//   scene builds its mesh once the bin is sized (ToolSpec::spans_bin).
 // strip_till_shank: seed 000 names the strip-till working body but prints no dimensions (only the
 //   soil, the particle shapes and the speeds), so the proportions are those of common strip-till
 //   row-unit shanks, every one a parameter: a 25 mm thick shank and a 50 mm wide, 120 mm long point
@@ -71,6 +76,9 @@ struct ToolSpec {
   geometry::TriangleMesh mesh;
   bool symmetric = false;  // mirror-symmetric about y = 0 (the tine): mean Ry is zero in expectation
   double throw_right = 0.0;  // [m] the tool moves soil this far sideways to the right (-y): a plow's slice
+  // A wide blade: no mesh yet; the scene sets blade.width from the bin and builds tine_mesh(blade).
+  bool spans_bin = false;
+  TineShape blade;
   nlohmann::json parameters;  // what was built, echoed in the result
 };
 ToolSpec read_tool(JsonReader& r, const nlohmann::json& tool, const std::string& path, double depth,

@@ -118,6 +118,40 @@ TEST(DirectShear, DenseSpecimenDilatesAndPeaksAboveItsResidual) {
   EXPECT_LT(phi, 40.0);
 }
 
+// Interface shear: the lower half is a steel plate (friction 0.3 against the soil). Every contact
+// with a flat plate has a vertical normal, so Coulomb's cap bounds the plate's shear by 0.3 times
+// its normal load whatever the packing does: tau / sigma at the interface cannot pass 0.3 (5 % for
+// the dashpots, which are outside the cap, and the sample means), and a soil whose spheres can roll
+// mobilises less than its own 0.6-0.7 (the test above).
+TEST(DirectShear, InterfaceWithASteelPlateStaysUnderItsFriction) {
+  json scene = shear_scene(0.5, {10e3});
+  scene["interactions"][0].erase("rolling_friction");
+  scene["model"]["rolling"] = "none";
+  scene["materials"]["steel"] = {{"density", 7800}, {"young", 2e11}, {"poisson", 0.3}};
+  scene["interactions"].push_back({{"between", {"soil", "steel"}}, {"restitution", 0.3}, {"friction", 0.3}});
+  scene["box"] = {{"length", 0.06}, {"height", 0.024}, {"material", "smooth"}, {"lower_plate", "steel"}};
+  const json run = run_scene_file(scene, "interface.json");
+  ASSERT_EQ(run["status"], "complete") << run["reason"];
+  testing::expect_declared_measurements(scene, run);
+  EXPECT_EQ(run["box"]["lower_plate"], "steel");
+  const json& lv = run["measurements"]["levels"]["1"];
+  const double ratio = lv["tau_peak"].get<double>() / lv["sigma_peak"].get<double>();
+  EXPECT_LT(ratio, 0.3 * 1.05);
+  // It does shear along the plate: measured 0.28 (residual 0.27); a tenth is far below that and far above an
+  // interface that slid without load.
+  EXPECT_GT(ratio, 0.1);
+  // The normal stress on the plate is the lid's plus the specimen's weight (about 150 Pa).
+  EXPECT_GT(lv["sigma_peak"].get<double>(), 10e3);
+  EXPECT_LT(lv["sigma_peak"].get<double>(), 1.1 * 10e3);
+  scene["box"]["lower_plate"] = "brass";
+  try {
+    read_direct_shear(scene, "interface.json");
+    FAIL() << "accepted an unknown plate material";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("interface.json: /box/lower_plate: ", 0), 0u) << e.what();
+  }
+}
+
 TEST(DirectShearInput, BadNormalStressAndTooFastSpeedNameTheirPaths) {
   json scene = shear_scene(0.5, {10e3});
   scene["normal_stresses"] = {10e3, -5};

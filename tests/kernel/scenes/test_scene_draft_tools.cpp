@@ -150,7 +150,7 @@ TEST(DraftForceInput, BadToolDepthAndStlNameFileAndPath) {
   EXPECT_NO_THROW(read_draft_force(scene, "tine.json"));
   scene["tool"]["type"] = "harrow";
   EXPECT_EQ(read_error(scene, "bins/tine.json"),
-            "bins/tine.json: /tool/type: unknown tool type 'harrow'; known: tine, strip_till_shank, plow_body, stl");
+            "bins/tine.json: /tool/type: unknown tool type 'harrow'; known: tine, wide_blade, strip_till_shank, plow_body, stl");
   scene = small_draft_scene();
   scene["depth"] = -0.05;
   EXPECT_EQ(read_error(scene, "tine.json"), "tine.json: /depth: must be > 0, got -0.05");
