@@ -52,7 +52,10 @@ DirectShearScene read_direct_shear(const json& root, const std::string& file) {
                                std::to_string(sc.length));
   if (sc.height < 4.0 * d)
     r.error("/box/height", "must be at least 4 particle diameters (" + std::to_string(4.0 * d) + " m), got " +
-                               std::to_string(sc.height));
+                               std::to_string(sc.height) +
+                               (bj.contains("height") ? ""
+                                : interface   ? " (the default: a quarter of the box length in an interface shear)"
+                                              : " (the default: half the box length)"));
 
   sc.normal_stresses = kDefaultStresses;
   if (const json* ns = r.member(root, "", "normal_stresses", json::value_t::array, false)) {

@@ -162,12 +162,17 @@ DraftForceScene read_draft_force(const json& root, const std::string& file) {
                              sc.tool.type + "'");
     r.known_keys(*th, "/theory", {"phi_deg", "cohesion", "delta_deg", "adhesion"});
     sc.has_theory = true;
-    sc.theory_phi_deg = r.in_range(*th, "/theory", "phi_deg", 0.0, 90.0, true, true, 0.0);
+    // phi and delta have no default: a comparison with a made-up soil would mean nothing.
+    if (th->contains("phi_deg"))
+      sc.theory_phi_deg = r.in_range(*th, "/theory", "phi_deg", 0.0, 90.0, true, true, 0.0);
+    else
+      r.error("/theory/phi_deg", "expected the soil's internal friction angle in degrees");
+    if (th->contains("delta_deg"))
+      sc.theory_delta_deg = r.in_range(*th, "/theory", "delta_deg", 0.0, 90.0, false, true, 0.0);
+    else
+      r.error("/theory/delta_deg", "expected the soil-tool friction angle in degrees");
     sc.theory_cohesion = r.in_range(*th, "/theory", "cohesion", 0.0, 1e300, false, true, 0.0);
-    sc.theory_delta_deg = r.in_range(*th, "/theory", "delta_deg", 0.0, 90.0, false, true, 0.0);
     sc.theory_adhesion = r.in_range(*th, "/theory", "adhesion", 0.0, 1e300, false, true, 0.0);
-    if (!th->contains("phi_deg")) r.error("/theory/phi_deg", "expected the soil's internal friction angle in degrees");
-    if (!th->contains("delta_deg")) r.error("/theory/delta_deg", "expected the soil-tool friction angle in degrees");
   }
   sc.output = read_scene_output(r, root, true);
   if (!(common.gravity.z() < 0.0)) r.error("/gravity", "the draft test needs gravity along -z");

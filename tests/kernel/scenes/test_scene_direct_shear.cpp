@@ -143,6 +143,16 @@ TEST(DirectShear, InterfaceWithASteelPlateStaysUnderItsFriction) {
   // The normal stress on the plate is the lid's plus the specimen's weight (about 150 Pa).
   EXPECT_GT(lv["sigma_peak"].get<double>(), 10e3);
   EXPECT_LT(lv["sigma_peak"].get<double>(), 1.1 * 10e3);
+  // The default specimen height of an interface shear is a quarter of the box: 15 mm, under 4 d here.
+  scene["box"].erase("height");
+  try {
+    read_direct_shear(scene, "interface.json");
+    FAIL() << "accepted a specimen under 4 diameters";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "interface.json: /box/height: must be at least 4 particle diameters (0.024000 m), "
+                                     "got 0.015000 (the default: a quarter of the box length in an interface shear)");
+  }
+  scene["box"]["height"] = 0.024;
   scene["box"]["lower_plate"] = "brass";
   try {
     read_direct_shear(scene, "interface.json");

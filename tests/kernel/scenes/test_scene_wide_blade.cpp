@@ -87,6 +87,9 @@ TEST(WideBladeInput, BadRakeAndTheoryNameTheirPaths) {
   scene["theory"].erase("delta_deg");
   EXPECT_EQ(read_error(scene), "blade.json: /theory/delta_deg: expected the soil-tool friction angle in degrees");
   scene = wide_blade_scene(0.05);
+  scene["theory"].erase("phi_deg");
+  EXPECT_EQ(read_error(scene), "blade.json: /theory/phi_deg: expected the soil's internal friction angle in degrees");
+  scene = wide_blade_scene(0.05);
   scene["theory"]["c"] = 1000;
   EXPECT_EQ(read_error(scene),
             "blade.json: /theory/c: unknown key 'c'; known: phi_deg, cohesion, delta_deg, adhesion");
