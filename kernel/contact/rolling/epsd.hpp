@@ -15,8 +15,10 @@
 // a constant load and lowered the strength of a direct shear specimen below that of the same spheres
 // without rolling resistance (docs/contact-models.md). c = 0.1 keeps Z springs on one sphere at
 // omega dt below sqrt(0.1 Z), 1.1 for the 12 contacts of the densest packing; the limit, which is
-// what rolling resistance gives a packing, is unchanged. The default is 0 (no cap) because seed 002's
-// lining twin, tuned with the uncapped spring, loses its lining at 10 % of the surcharge with it.
+// what rolling resistance gives a packing, is unchanged. The default is 0 (no cap): the cap changes
+// what a scene computes (a lining under its cover of coarse gravel collapsed with it), so scenes that
+// keep the uncapped spring take a smaller time step instead (the lining twin: 0.1 of the critical
+// step, omega dt 0.5 for one contact). The critical step itself does not count the rolling spring.
 #include <algorithm>
 #include <cmath>
 #include <string_view>
