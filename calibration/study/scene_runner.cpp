@@ -30,10 +30,10 @@ const std::vector<std::string>& known_tests() {
 
 bool is_known_test(const std::string& test) { return find_scene(test) != nullptr; }
 
-void check_scene(const nlohmann::json& scene, const std::string& file) { entry_of(scene, file).check(scene, file); }
+void check_scene(const nlohmann::json& scene, const std::string& file) { check_entry(entry_of(scene, file), scene, file); }
 
 nlohmann::json run_scene(const nlohmann::json& scene, const std::string& file) {
-  return entry_of(scene, file).run(scene, file);
+  return run_entry(entry_of(scene, file), scene, file);
 }
 
 std::vector<std::string> measurement_names(const nlohmann::json& scene) {

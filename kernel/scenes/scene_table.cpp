@@ -1,6 +1,7 @@
 #include "kernel/scenes/scene_table.hpp"
 
 #include "kernel/common/input_error.hpp"
+#include "kernel/scenes/coarse_graining_scene.hpp"
 #include "kernel/json/json_reader.hpp"
 #include "kernel/scenes/angle_of_repose.hpp"
 #include "kernel/scenes/confined_compression.hpp"
@@ -64,6 +65,17 @@ std::string scene_names() {
   return list;
 }
 
+void check_entry(const SceneEntry& e, const json& scene, const std::string& file) {
+  e.check(apply_coarse_graining(scene, file).scene, file);
+}
+
+json run_entry(const SceneEntry& e, const json& scene, const std::string& file) {
+  const CoarseGrainedScene cg = apply_coarse_graining(scene, file);
+  json result = e.run(cg.scene, file);
+  if (!cg.record.is_null()) result["coarse_graining"] = cg.record;
+  return result;
+}
+
 json run_scene_file(const json& root, const std::string& file) {
   JsonReader r(file);
   if (!root.is_object()) {
@@ -72,7 +84,7 @@ json run_scene_file(const json& root, const std::string& file) {
   }
   const std::string test = r.string(root, "", "test").value_or("");
   r.throw_if_errors();
-  if (const SceneEntry* e = find_scene(test)) return e->run(root, file);
+  if (const SceneEntry* e = find_scene(test)) return run_entry(*e, root, file);
   throw InputError(input_message(file, "/test", "unknown test '" + test + "'; known: " + scene_names()));
 }
 

@@ -37,6 +37,12 @@ const SceneEntry* find_scene(const std::string& test);
 // "custom, angle_of_repose, ...": the table's names, for "known:" lists.
 std::string scene_names();
 
+// The entry's check and run with the scene's "coarse_graining" block applied first
+// (coarse_graining_scene.hpp); run_entry's result then carries the block's record under
+// "coarse_graining". Every caller of the table goes through these two.
+void check_entry(const SceneEntry& e, const nlohmann::json& scene, const std::string& file);
+nlohmann::json run_entry(const SceneEntry& e, const nlohmann::json& scene, const std::string& file);
+
 // Picks the scene by its "test" key, reads and runs it, and returns the result object `demcal simulate`
 // prints. Throws InputError for bad input.
 nlohmann::json run_scene_file(const nlohmann::json& root, const std::string& file);
