@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <filesystem>
@@ -8,9 +9,12 @@
 #include "app/build_info.hpp"
 #include "app/commands.hpp"
 #include "calibration/campaign/campaign.hpp"
+#include "calibration/campaign/staged_campaign.hpp"
+#include "calibration/study/stages.hpp"
 #include "calibration/study/study.hpp"
 #include "db/store.hpp"
 #include "kernel/common/input_error.hpp"
+#include "kernel/json/json_reader.hpp"
 
 namespace demcal::app {
 
@@ -39,6 +43,21 @@ int positive_flag(const Args& args, std::size_t& k, const std::string& flag) {
   throw InputError(flag + ": expected a whole number >= 1, got '" + v + "'");
 }
 
+// The ranking of the points of `studies` (a study of stages prints its last stage's), best first,
+// ranked from 1.
+std::vector<db::RankingRow> ranking_of(const db::Store& store, const std::vector<std::int64_t>& studies, int top) {
+  std::vector<db::RankingRow> out;
+  for (const db::RankingRow& row : store.ranking(-1)) {
+    db::Statement q = store.connection().prepare("SELECT study_id FROM points WHERE id = ?");
+    q.bind_int64(1, row.point_id);
+    if (!q.step() || std::find(studies.begin(), studies.end(), q.column_int64(0)) == studies.end()) continue;
+    out.push_back(row);
+    out.back().rank = std::int64_t(out.size());  // within the stage, as the stage_ranking view counts
+    if (int(out.size()) >= top) break;
+  }
+  return out;
+}
+
 }  // namespace
 
 int run(const Args& args) {
@@ -58,7 +77,10 @@ int run(const Args& args) {
       throw InputError("usage: demcal run STUDY.json [--db FILE] [--jobs N] [--allow-version-change]; unexpected '" + args[k] + "'");
   }
   if (file.empty()) throw InputError("usage: demcal run STUDY.json [--db FILE] [--jobs N] [--allow-version-change]");
-  const calibration::Study study = calibration::load_study(file);
+  const nlohmann::json root = JsonReader::parse_file(file);
+  const bool staged = calibration::is_staged_study(root);
+  const calibration::StagedStudy stages = staged ? calibration::read_staged_study(root, file) : calibration::StagedStudy{};
+  const calibration::Study study = staged ? calibration::Study{} : calibration::read_study(root, file);
   for (const auto& skipped : study.skipped_combinations) std::cerr << "demcal run: skipped " << skipped << '\n';
   if (db_path.empty()) db_path = std::filesystem::path(file).stem().string() + ".sqlite";
 
@@ -76,10 +98,24 @@ int run(const Args& args) {
   opt.progress_bar = isatty(STDERR_FILENO) != 0;  // a log file or a test gets plain lines
   opt.build = {build::version(), build::commit(), build::results_key()};
   opt.allow_version_change = allow_version_change;
-  const calibration::CampaignReport report = calibration::run_campaign(study, opt);
+  calibration::CampaignReport report;
+  std::vector<std::int64_t> last_stage;
+  if (staged) {
+    calibration::StagedReport r = calibration::run_staged_campaign(stages, opt);
+    report = r.campaign;
+    last_stage = r.last_studies;
+  } else {
+    report = calibration::run_campaign(study, opt);
+  }
   std::cerr << "demcal run: " << report.message << '\n';
   const db::Store store = db::Store::open(db_path, db::OpenMode::read_only);
-  print_ranking_table(std::cout, store.ranking(study.ranking_top));
+  if (staged) {
+    std::cerr << "demcal run: the ranking of the last stage that ran (every stage: sqlite3 " << db_path
+              << " 'select * from stage_ranking')\n";
+    print_ranking_table(std::cout, ranking_of(store, last_stage, stages.ranking_top));
+  } else {
+    print_ranking_table(std::cout, store.ranking(study.ranking_top));
+  }
   if (report.end == calibration::CampaignEnd::interrupted) return 130;
   return 0;
 }

@@ -3,6 +3,7 @@
 #include "app/commands.hpp"
 #include "calibration/study/plan.hpp"
 #include "calibration/study/scene_runner.hpp"
+#include "calibration/study/stages.hpp"
 #include "calibration/study/study.hpp"
 #include "kernel/common/input_error.hpp"
 #include "kernel/json/json_reader.hpp"
@@ -16,6 +17,9 @@ bool is_scene_file(const nlohmann::json& root) {
   return root.is_object() && root.contains("test") && !root.contains("tests");
 }
 
+// Points, trials and the search of one study, for people.
+void describe(const calibration::Study& study);
+
 }  // namespace
 
 int validate(const Args& args) {
@@ -26,7 +30,31 @@ int validate(const Args& args) {
     std::cout << args[0] << ": scene '" << root["test"].get<std::string>() << "' reads as valid\n";
     return 0;
   }
-  const calibration::Study study = calibration::load_study(args[0]);
+  if (calibration::is_staged_study(root)) {
+    const calibration::StagedStudy staged = calibration::read_staged_study(root, args[0]);
+    std::cout << staged.name << ": " << staged.stages.size() << " stage(s)\n";
+    for (const calibration::StageSpec& s : staged.stages) {
+      std::cout << "stage '" << s.name << "': ";
+      describe(s.checked);
+      if (s.from >= 0) {
+        std::cout << "  from stage '" << staged.stages[std::size_t(s.from)].name << "', per combination:";
+        for (const std::string& p : s.fix) std::cout << " fix " << p;
+        for (const std::string& p : s.start) std::cout << " start " << p;
+        std::cout << '\n';
+      }
+    }
+    std::cout << "staged study hash " << staged.hash << '\n';
+    return 0;
+  }
+  const calibration::Study study = calibration::read_study(root, args[0]);
+  describe(study);
+  std::cout << "study hash " << study.hash << '\n';
+  return 0;
+}
+
+namespace {
+
+void describe(const calibration::Study& study) {
   std::cout << study.name << ": " << study.tests.size() << " test scene(s), " << study.combinations.size()
             << " model combination(s), " << study.parameters.size() << " parameter(s) ("
             << study.range_parameters().size() << " with ranges), " << study.targets.size() << " target(s)"
@@ -42,8 +70,8 @@ int validate(const Args& args) {
               << " point(s) per combination, " << plan.points.size() << " point(s), " << plan.trials.size()
               << " trial(s) (" << study.replicates << " replicate(s))\n";
   }
-  std::cout << "study hash " << study.hash << '\n';
-  return 0;
 }
+
+}  // namespace
 
 }  // namespace demcal::app

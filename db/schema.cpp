@@ -235,19 +235,54 @@ GROUP BY results_key, demcal_version, demcal_commit
 ORDER BY MIN(id);
 )sql";
 
+// Version 5: studies of stages (calibration/study/stages.hpp). One row per study a staged campaign
+// ran: a stage without "from" is one study, a stage with one runs a study per model combination,
+// holding the values it took from the best point of its "from" stage. `status` says whether that
+// study finished, so a restart goes straight on to the next stage; `best` keeps each combination's
+// best point, which the next stage takes its values from.
+constexpr const char* kVersion5 = R"sql(
+CREATE TABLE stages (
+  id            INTEGER PRIMARY KEY,
+  staged_name   TEXT NOT NULL,
+  staged_hash   TEXT NOT NULL,
+  stage         TEXT NOT NULL,
+  position      INTEGER NOT NULL CHECK (position >= 0),
+  study_id      INTEGER NOT NULL UNIQUE REFERENCES study(id),
+  from_stage    TEXT,
+  from_point_id INTEGER REFERENCES points(id),
+  inherited     TEXT NOT NULL DEFAULT '{}' CHECK (json_valid(inherited)),
+  status        TEXT NOT NULL CHECK (status IN ('running', 'finished')),
+  best          TEXT CHECK (best IS NULL OR json_valid(best)),
+  updated_at    REAL NOT NULL DEFAULT )sql" DEMCAL_NOW R"sql(
+);
+CREATE INDEX stages_by_hash ON stages(staged_hash, position);
+
+-- The ranking within each stage: the points of its studies, best first.
+CREATE VIEW stage_ranking AS
+SELECT st.position AS stage_position,
+       st.stage AS stage,
+       ROW_NUMBER() OVER (PARTITION BY st.position ORDER BY r.rank) AS stage_rank,
+       r.*
+FROM ranking AS r
+JOIN points AS p ON p.id = r.point_id
+JOIN stages AS st ON st.study_id = p.study_id
+ORDER BY st.position, stage_rank;
+)sql";
+
 #undef DEMCAL_NOW
 
 void migrate_0_to_1(Connection& connection) { connection.exec(kVersion1); }
 void migrate_1_to_2(Connection& connection) { connection.exec(kVersion2); }
 void migrate_2_to_3(Connection& connection) { connection.exec(kVersion3); }
 void migrate_3_to_4(Connection& connection) { connection.exec(kVersion4); }
+void migrate_4_to_5(Connection& connection) { connection.exec(kVersion5); }
 
 using Migration = void (*)(Connection&);
 
 // Entry i takes a store from version i to version i + 1. Version 2 is one more entry here and
 // never an edit of an existing one: files written by older builds must migrate the same way.
-constexpr std::array<Migration, 4> kMigrations = {&migrate_0_to_1, &migrate_1_to_2, &migrate_2_to_3,
-                                                  &migrate_3_to_4};
+constexpr std::array<Migration, 5> kMigrations = {&migrate_0_to_1, &migrate_1_to_2, &migrate_2_to_3,
+                                                  &migrate_3_to_4, &migrate_4_to_5};
 static_assert(kMigrations.size() == kSchemaVersion, "one migration per schema version");
 
 std::int64_t read_pragma_int(Connection& connection, const char* pragma) {

@@ -88,6 +88,9 @@ class Store {
   // --- queries ---------------------------------------------------------------------------------
   // The first `top` rows of the ranking view (all rows when top < 0).
   std::vector<RankingRow> ranking(int top) const;
+  // The ranking's rows of one study's points (a store of a study of stages holds several), in
+  // the ranking's order; `rank` stays the store-wide one.
+  std::vector<RankingRow> study_ranking(const std::string& study_hash, int top) const;
   // Throws when the point does not exist.
   PointDetail show_point(std::int64_t point_id) const;
   std::optional<TrialRecord> trial(std::int64_t trial_id) const;

@@ -16,7 +16,7 @@ struct ExportedRelation {
   const char* order_by;  // fixed row order, so two exports of one store are identical files
 };
 
-constexpr std::array<ExportedRelation, 11> kExported = {{
+constexpr std::array<ExportedRelation, 13> kExported = {{
     {"ranking", "rank"},
     {"study", "id"},
     {"points", "id"},
@@ -28,6 +28,8 @@ constexpr std::array<ExportedRelation, 11> kExported = {{
     {"optimizer_runs", "id"},
     {"fidelity_errors", "point_id, name"},
     {"builds", "first_trial_id"},
+    {"stages", "id"},
+    {"stage_ranking", "stage_position, stage_rank"},
 }};
 
 }  // namespace

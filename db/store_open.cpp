@@ -15,7 +15,7 @@ Store Store::open(const std::string& path, OpenMode mode) {
 
   if (mode == OpenMode::read_only) {
     if (!info.exists) throw DbError(path, "no demcal results store here (missing or empty file)");
-    if (info.schema_version < kSchemaVersion) {
+    if (info.schema_version < kOldestReadableVersion) {
       throw DbError(path, "results store has schema version " +
                               std::to_string(info.schema_version) + "; open it for writing once " +
                               "to upgrade it to version " + std::to_string(kSchemaVersion));

@@ -8,31 +8,50 @@
 
 namespace demcal::db {
 
+namespace {
+
+std::vector<RankingRow> ranking_rows(Statement& select) {
+  std::vector<RankingRow> rows;
+  while (select.step()) {
+    RankingRow row;
+    row.rank = select.column_int64(0);
+    row.point_id = select.column_int64(1);
+    row.normal = select.column_text(2);
+    row.tangential = select.column_text(3);
+    row.adhesion = select.column_text(4);
+    row.rolling = select.column_text(5);
+    row.parameters = column_json(select, 6);
+    row.criteria_passed = static_cast<int>(select.column_int64(7));
+    row.criteria_total = static_cast<int>(select.column_int64(8));
+    row.objective = select.column_optional_double(9);
+    row.replicates = static_cast<int>(select.column_int64(10));
+    row.wall_seconds = select.column_double(11);
+    row.fidelity_level = static_cast<int>(select.column_int64(12));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace
+
 std::vector<RankingRow> Store::ranking(int top) const {
   auto select = connection_.cached(
       "SELECT rank, point_id, normal, tangential, adhesion, rolling, parameters, "
       "criteria_passed, criteria_total, objective, replicates, wall_seconds, fidelity_level "
       "FROM ranking ORDER BY rank LIMIT ?");
   select->bind_int64(1, top < 0 ? -1 : top);  // LIMIT -1 is SQLite for "no limit"
-  std::vector<RankingRow> rows;
-  while (select->step()) {
-    RankingRow row;
-    row.rank = select->column_int64(0);
-    row.point_id = select->column_int64(1);
-    row.normal = select->column_text(2);
-    row.tangential = select->column_text(3);
-    row.adhesion = select->column_text(4);
-    row.rolling = select->column_text(5);
-    row.parameters = column_json(*select, 6);
-    row.criteria_passed = static_cast<int>(select->column_int64(7));
-    row.criteria_total = static_cast<int>(select->column_int64(8));
-    row.objective = select->column_optional_double(9);
-    row.replicates = static_cast<int>(select->column_int64(10));
-    row.wall_seconds = select->column_double(11);
-    row.fidelity_level = static_cast<int>(select->column_int64(12));
-    rows.push_back(std::move(row));
-  }
-  return rows;
+  return ranking_rows(*select);
+}
+
+std::vector<RankingRow> Store::study_ranking(const std::string& study_hash, int top) const {
+  auto select = connection_.cached(
+      "SELECT r.rank, r.point_id, r.normal, r.tangential, r.adhesion, r.rolling, r.parameters, "
+      "r.criteria_passed, r.criteria_total, r.objective, r.replicates, r.wall_seconds, r.fidelity_level "
+      "FROM ranking AS r JOIN points AS p ON p.id = r.point_id JOIN study AS s ON s.id = p.study_id "
+      "WHERE s.hash = ? ORDER BY r.rank LIMIT ?");
+  select->bind_text(1, study_hash);
+  select->bind_int64(2, top < 0 ? -1 : top);
+  return ranking_rows(*select);
 }
 
 PointDetail Store::show_point(std::int64_t point_id) const {

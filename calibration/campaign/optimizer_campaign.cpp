@@ -124,7 +124,7 @@ class StoreEvaluator : public Evaluator {
       write_outcome(c_.store, c_.study, done->task.point, done->task.trial, done->outcome, c_.options.build);
       ++c_.finished;
       ++c_.ran;
-      const auto best = c_.store.ranking(1);
+      const auto best = c_.store.study_ranking(c_.study.hash, 1);
       c_.progress.trial_done(done->task.trial, done->outcome,
                              best.empty() ? std::nullopt : std::optional<db::RankingRow>(best[0]));
     }

@@ -68,7 +68,7 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
       write_outcome(store, study, done->task.point, done->task.trial, done->outcome, opt.build);
       ++finished;
       ++report.ran;
-      const auto best = store.ranking(1);
+      const auto best = store.study_ranking(study.hash, 1);
       progress.trial_done(done->task.trial, done->outcome,
                           best.empty() ? std::nullopt : std::optional<db::RankingRow>(best[0]));
     }

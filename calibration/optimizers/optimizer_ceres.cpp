@@ -88,7 +88,7 @@ OptimizerResult least_squares_ceres(const OptimizerSpec& spec, int dims, int res
   const int reserve = spec.max_evaluations > 2 * dims + 1 ? 2 * dims : 0;
   CountingEvaluator solve_counter(evaluator, spec.max_evaluations - reserve);
   bool stopped = false;
-  std::vector<double> x(std::size_t(dims), 0.5);
+  std::vector<double> x = spec.start_unit.empty() ? std::vector<double>(std::size_t(dims), 0.5) : spec.start_unit;
 
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;

@@ -84,7 +84,7 @@ OptimizerResult minimise_nlopt(const OptimizerSpec& spec, int dims, Evaluator& e
   }
   nlopt_srand(static_cast<unsigned long>(seed));
 
-  std::vector<double> x(std::size_t(dims), 0.5);
+  std::vector<double> x = spec.start_unit.empty() ? std::vector<double>(std::size_t(dims), 0.5) : spec.start_unit;
   double minf = HUGE_VAL;
   const nlopt_result code = nlopt_optimize(opt.get(), x.data(), &minf);
 

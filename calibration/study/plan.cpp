@@ -56,6 +56,7 @@ Eigen::MatrixXd design_values(const Study& study) {
 std::string tests_hash(const Study& study) {
   nlohmann::json tests = nlohmann::json::array();
   for (const TestSpec& t : study.tests) tests.push_back({{"name", t.name}, {"scene", t.scene}});
+  if (!study.staged_hash.empty()) return content_hash({{"tests", tests}, {"staged", study.staged_hash}, {"stage", study.name}});
   return content_hash(tests);
 }
 

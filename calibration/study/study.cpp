@@ -379,10 +379,30 @@ std::string nlopt_algorithms() {
   return join(names);
 }
 
+// "start": {"NAME": value}: each a range parameter's value inside its range, in unit coordinates.
+std::vector<double> start_point(JsonReader& r, const json& start, const Study& s) {
+  const std::vector<const Parameter*> ranges = s.range_parameters();
+  std::vector<double> unit(ranges.size(), 0.5);
+  std::string names;
+  for (const Parameter* p : ranges) names += (names.empty() ? "" : ", ") + p->name;
+  for (const auto& [name, v] : start.items()) {
+    const std::string at = "/optimizer/start/" + name;
+    const auto it = std::find_if(ranges.begin(), ranges.end(), [&](const Parameter* p) { return p->name == name; });
+    if (it == ranges.end()) {
+      r.error(at, "expected the name of a parameter with a range (" + names + "), got '" + name + "'");
+      continue;
+    }
+    const doe::ParameterRange& range = (*it)->range;
+    const double value = r.in_range(start, "/optimizer/start", name, range.low, range.high, false, false, range.low);
+    unit[std::size_t(it - ranges.begin())] = range.to_unit(value);
+  }
+  return unit;
+}
+
 void read_optimizer(JsonReader& r, const json& root, Study& s) {
   const json* o = r.member(root, "", "optimizer", json::value_t::object, false);
   if (!o) return;
-  r.known_keys(*o, "/optimizer", {"method", "max_evaluations", "xtol_rel", "ftol_rel", "relative_step"});
+  r.known_keys(*o, "/optimizer", {"method", "max_evaluations", "xtol_rel", "ftol_rel", "relative_step", "start"});
   OptimizerSpec spec;
   spec.method = r.string(*o, "/optimizer", "method").value_or("");
   if (spec.method.starts_with("nlopt:")) {
@@ -399,6 +419,8 @@ void read_optimizer(JsonReader& r, const json& root, Study& s) {
   spec.relative_step = r.in_range(*o, "/optimizer", "relative_step", 0, 1, true, false, 0.05);
   if (s.range_parameters().empty())
     r.error("/optimizer", "an optimizer needs at least one parameter with a range (low, high)");
+  if (const json* start = r.member(*o, "/optimizer", "start", json::value_t::object, false))
+    spec.start_unit = start_point(r, *start, s);
   if (root.contains("design")) r.error("/optimizer", "expected either \"design\" or \"optimizer\", got both");
   // The criterion's bands pass or fail; only targets give an optimiser a value to minimise.
   if (!root.contains("targets") || !root["targets"].is_array() || root["targets"].empty())

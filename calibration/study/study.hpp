@@ -56,6 +56,10 @@ struct OptimizerSpec {
   int max_evaluations = 100;
   std::optional<double> xtol_rel, ftol_rel;
   double relative_step = 0.05;  // ceres numeric derivatives: DEM output is noisy
+  // Where the search starts, in unit coordinates of range_parameters() (one per range parameter);
+  // empty: the centre of every range. From "start": {"NAME": value} (a stage that starts from an
+  // earlier stage's best point writes it); a range parameter it does not name starts at its centre.
+  std::vector<double> start_unit;
 };
 
 // A measured value a point should reproduce: value +- tolerance, or a closed range.
@@ -101,6 +105,10 @@ struct Study {
   int ranking_top = 10;
   Budget budget;
   int jobs = 0;  // 0: as many as cores allow
+  // The study of stages this study is a stage of (its hash, stages.hpp); empty for a study on its
+  // own. A stage's points hash with it, so two stages never share a point, and the store may hold
+  // the other stages' studies beside it.
+  std::string staged_hash;
 
   std::vector<const Parameter*> range_parameters() const;
 };

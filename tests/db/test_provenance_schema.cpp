@@ -67,7 +67,7 @@ TEST(ProvenanceSchema, MigratesAVersion3StoreKeepingItsTrials) {
     store.ensure_trial(point, 1, 0, 7, "t1");
     finish_next(store, {}, 2.5);
     // Take it back to what a version-3 build wrote.
-    store.connection().exec("DROP VIEW builds; ALTER TABLE trials DROP COLUMN demcal_version; "
+    store.connection().exec("DROP VIEW stage_ranking; DROP TABLE stages; DROP VIEW builds; ALTER TABLE trials DROP COLUMN demcal_version; "
                             "ALTER TABLE trials DROP COLUMN demcal_commit; ALTER TABLE trials DROP COLUMN results_key; "
                             "PRAGMA user_version = 3");
   }

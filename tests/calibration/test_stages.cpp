@@ -1,0 +1,324 @@
+// Studies of stages (calibration/study/stages.hpp, calibration/campaign/staged_campaign.hpp) on the
+// sliding-sphere twin of test_optimizer_campaign.cpp: a sphere launched at 1 m/s slides on a plane
+// and slows at mu g, so its mean speed over 0.04 s fixes the friction. Stage 1 finds the friction
+// with BOBYQA; stage 2 takes it from stage 1's best point, fixed or as its optimiser's start. The
+// checks are exact: stage 2's points must carry stage 1's best value itself, and a resumed run must
+// leave stage 1's trials as they were.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <streambuf>
+
+#include <unistd.h>
+
+#include "calibration/campaign/staged_campaign.hpp"
+#include "calibration/scoring/measurements.hpp"
+#include "calibration/study/scene_runner.hpp"
+#include "db/store.hpp"
+#include "study_fixture.hpp"
+
+namespace demcal::calibration {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+fs::path fresh_db(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("demcal_stages_test_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);
+  return p;
+}
+
+// As test_optimizer_campaign.cpp's twin: one sphere at its static Hertz overlap, launched along x.
+json sliding_sphere() {
+  const double r = 0.005, rho = 2500, young = 5e7, nu = 0.25, g = 9.81;
+  const double m = rho * 4.0 / 3.0 * M_PI * r * r * r;
+  const double e_star = young / (2.0 * (1.0 - nu * nu));
+  const double overlap = std::pow(m * g / (4.0 / 3.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
+  json scene = testing::tiny_scene(0.04);
+  scene["interactions"][0]["restitution"] = 0.3;
+  scene["particles"] = json::array(
+      {{{"material", "glass"}, {"radius", r}, {"position", {0, 0, r - overlap}}, {"velocity", {1.0, 0, 0}}}});
+  return scene;
+}
+
+json speed_target(double value) {
+  return json::array({{{"name", "speed"}, {"measurement", "particles.mean_speed"}, {"value", value}, {"tolerance", 0.002}}});
+}
+
+// Stage "slide": BOBYQA over the friction for a speed of 0.91 m/s (mu about 0.23). Stage "settle":
+// the friction fixed at slide's best, the restitution at two levels.
+json staged_study() {
+  json s;
+  s["name"] = "chain";
+  s["models"] = {{"normal", {"hertz"}}, {"tangential", {"mindlin"}}};
+  s["tests"] = json::array({sliding_sphere()});
+  json slide;
+  slide["name"] = "slide";
+  slide["parameters"] = {{"friction", {{"path", "/interactions/0/friction"}, {"low", 0.1}, {"high", 0.5}}}};
+  slide["optimizer"] = {{"method", "nlopt:LN_BOBYQA"}, {"max_evaluations", 8}};
+  slide["targets"] = speed_target(0.91);
+  json settle;
+  settle["name"] = "settle";
+  settle["from"] = "slide";
+  settle["fix"] = {"friction"};
+  settle["parameters"] = {{"friction", {{"path", "/interactions/0/friction"}, {"low", 0.1}, {"high", 0.5}}},
+                          {"restitution", {{"path", "/interactions/0/restitution"}, {"low", 0.2}, {"high", 0.6}}}};
+  settle["design"] = {{"type", "full_factorial"}, {"levels", 2}};
+  settle["targets"] = speed_target(0.91);
+  s["stages"] = json::array({slide, settle});
+  return s;
+}
+
+CampaignOptions options(const fs::path& db) {
+  CampaignOptions o;
+  o.db_path = db.string();
+  o.jobs = 1;
+  o.cores = 1;
+  return o;
+}
+
+// The store's points of the stage `stage`, by the stages table: (point id, parameters).
+std::vector<std::pair<std::int64_t, json>> stage_points(const db::Store& store, const std::string& stage) {
+  db::Statement q = store.connection().prepare(
+      "SELECT p.id, p.parameters FROM points AS p JOIN stages AS st ON st.study_id = p.study_id WHERE st.stage = ? "
+      "ORDER BY p.id");
+  q.bind_text(1, stage);
+  std::vector<std::pair<std::int64_t, json>> out;
+  while (q.step()) out.push_back({q.column_int64(0), json::parse(q.column_text(1))});
+  return out;
+}
+
+double best_of_stage(const db::Store& store, const std::string& stage, const std::string& parameter) {
+  db::Statement q = store.connection().prepare("SELECT best FROM stages WHERE stage = ? AND status = 'finished'");
+  q.bind_text(1, stage);
+  EXPECT_TRUE(q.step()) << stage;
+  return json::parse(q.column_text(0)).at(0).at("parameters").at(parameter).get<double>();
+}
+
+std::string trial_state(const db::Store& store, const std::string& stage) {
+  db::Statement q = store.connection().prepare(
+      "SELECT group_concat(t.id || ':' || t.attempts || ':' || t.finished_at, ',') FROM trials AS t "
+      "JOIN points AS p ON p.id = t.point_id JOIN stages AS st ON st.study_id = p.study_id WHERE st.stage = ?");
+  q.bind_text(1, stage);
+  return q.step() ? q.column_text(0) : "";
+}
+
+std::int64_t finished_trials(const db::Store& store, const std::string& stage) {
+  db::Statement q = store.connection().prepare(
+      "SELECT count(*) FROM trials AS t JOIN points AS p ON p.id = t.point_id JOIN stages AS st ON st.study_id = p.study_id "
+      "WHERE st.stage = ? AND t.status NOT IN ('pending', 'running')");
+  q.bind_text(1, stage);
+  return q.step() ? q.column_int64(0) : -1;
+}
+
+TEST(Stages, TheSecondStageHoldsTheFirstStagesBestPoint) {
+  const fs::path db = fresh_db("chain.sqlite");
+  const StagedStudy st = read_staged_study(staged_study(), "chain.json");
+  const StagedReport r = run_staged_campaign(st, options(db));
+  ASSERT_EQ(r.campaign.end, CampaignEnd::finished) << r.campaign.message;
+  const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+  // Stage 1's best is the first of its ranking; it is the optimiser's best as well.
+  const double best = best_of_stage(store, "slide", "friction");
+  EXPECT_EQ(best, store.optimizer_runs().at(0).result.at("best").at("friction").get<double>());
+  EXPECT_NEAR(best, 0.23, 0.03);  // (1 - 0.91) / (g 0.04): the sliding law, to the optimiser's few steps
+  const auto settle = stage_points(store, "settle");
+  ASSERT_EQ(settle.size(), 2u);
+  for (const auto& [id, parameters] : settle) EXPECT_EQ(parameters.at("friction").get<double>(), best) << id;
+  EXPECT_NE(settle[0].second.at("restitution"), settle[1].second.at("restitution"));
+  // The stage row says where the value came from.
+  db::Statement q = store.connection().prepare("SELECT from_stage, from_point_id, inherited FROM stages WHERE stage = 'settle'");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.column_text(0), "slide");
+  EXPECT_EQ(json::parse(q.column_text(2)).at("fix").at("friction").get<double>(), best);
+  const auto slide = stage_points(store, "slide");
+  EXPECT_TRUE(std::any_of(slide.begin(), slide.end(), [&](const auto& p) { return p.first == q.column_int64(1); }));
+  // Both stages rank in the stage_ranking view, each from 1.
+  db::Statement v = store.connection().prepare("SELECT stage, min(stage_rank), count(*) FROM stage_ranking GROUP BY stage ORDER BY stage");
+  ASSERT_TRUE(v.step());
+  EXPECT_EQ(v.column_text(0), "settle");
+  EXPECT_EQ(v.column_int64(1), 1);
+  EXPECT_EQ(v.column_int64(2), 2);
+  ASSERT_TRUE(v.step());
+  EXPECT_EQ(v.column_text(0), "slide");
+}
+
+TEST(Stages, AStartingStageBeginsItsSearchAtTheEarlierBest) {
+  const fs::path db = fresh_db("start.sqlite");
+  json j = staged_study();
+  json& settle = j["stages"][1];
+  settle.erase("fix");
+  settle.erase("design");
+  settle["start"] = {"friction"};
+  settle["parameters"].erase("restitution");
+  settle["optimizer"] = {{"method", "nlopt:LN_BOBYQA"}, {"max_evaluations", 3}};
+  const StagedReport r = run_staged_campaign(read_staged_study(j, "chain.json"), options(db));
+  ASSERT_EQ(r.campaign.end, CampaignEnd::finished) << r.campaign.message;
+  const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+  const double best = best_of_stage(store, "slide", "friction");
+  const auto runs = store.optimizer_runs();
+  ASSERT_EQ(runs.size(), 2u);
+  const json& history = runs[1].result.at("history");
+  ASSERT_FALSE(history.empty());
+  const auto first = store.show_point(history[0].at("point_id").get<std::int64_t>());
+  // The unit coordinate round trip (value -> unit -> value) may move the last bit.
+  EXPECT_NEAR(first.point.record.parameters.at("friction").get<double>(), best, 1e-12);
+}
+
+// A stream that raises `stop` when the runner announces stage 2: Ctrl-C arriving between the stages.
+class StopAtSecondStage : public std::stringbuf {
+ public:
+  explicit StopAtSecondStage(std::atomic<bool>& stop) : stop_(stop) {}
+  int sync() override {
+    if (str().find("stage 2/2") != std::string::npos) stop_ = true;
+    return 0;
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    const std::streamsize out = std::stringbuf::xsputn(s, n);
+    if (str().find("stage 2/2") != std::string::npos) stop_ = true;
+    return out;
+  }
+
+ private:
+  std::atomic<bool>& stop_;
+};
+
+TEST(Stages, AnInterruptionBetweenStagesResumesWithoutRerunningTheFirst) {
+  const fs::path db = fresh_db("resume.sqlite");
+  const StagedStudy st = read_staged_study(staged_study(), "chain.json");
+  std::atomic<bool> stop{false};
+  StopAtSecondStage buf(stop);
+  std::ostream log(&buf);
+  CampaignOptions first = options(db);
+  first.stop = &stop;
+  first.log = &log;
+  const StagedReport interrupted = run_staged_campaign(st, first);
+  EXPECT_EQ(interrupted.campaign.end, CampaignEnd::interrupted) << interrupted.campaign.message;
+  std::string slide_before;
+  std::int64_t slide_trials = 0;
+  {
+    const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+    slide_before = trial_state(store, "slide");
+    slide_trials = std::int64_t(stage_points(store, "slide").size());
+    EXPECT_GT(slide_trials, 2);
+    EXPECT_EQ(finished_trials(store, "settle"), 0);  // stage 2 ran nothing
+  }
+  std::ostringstream again_log;
+  CampaignOptions again = options(db);
+  again.log = &again_log;
+  const StagedReport resumed = run_staged_campaign(st, again);
+  ASSERT_EQ(resumed.campaign.end, CampaignEnd::finished) << resumed.campaign.message;
+  EXPECT_EQ(resumed.campaign.ran, 2);  // the two settle trials, nothing of slide
+  EXPECT_NE(again_log.str().find("stage 1/2 'slide' (chain/slide): finished in an earlier run, not run again"),
+            std::string::npos)
+      << again_log.str();
+  const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+  EXPECT_EQ(trial_state(store, "slide"), slide_before);  // same trials, each claimed once, finished when they were
+  const double best = best_of_stage(store, "slide", "friction");
+  for (const auto& [id, parameters] : stage_points(store, "settle")) EXPECT_EQ(parameters.at("friction").get<double>(), best);
+}
+
+TEST(Stages, ABudgetStopInALaterStageResumesThere) {
+  const fs::path db = fresh_db("budget.sqlite");
+  json j = staged_study();
+  j["stages"][1]["budget"] = {{"max_trials", 1}};  // its own trials: stage 1's do not count
+  const StagedReport first = run_staged_campaign(read_staged_study(j, "chain.json"), options(db));
+  EXPECT_EQ(first.campaign.end, CampaignEnd::budget) << first.campaign.message;
+  {
+    const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+    EXPECT_EQ(store.trial_counts().pending, 1);
+  }
+  j["stages"][1]["budget"] = {{"max_trials", 10}};  // a budget is no part of the study's identity
+  const StagedReport second = run_staged_campaign(read_staged_study(j, "chain.json"), options(db));
+  EXPECT_EQ(second.campaign.end, CampaignEnd::finished) << second.campaign.message;
+  EXPECT_EQ(second.campaign.ran, 1);
+}
+
+TEST(Stages, AStoreOfAnotherStudyIsRefused) {
+  const fs::path db = fresh_db("other.sqlite");
+  const Study plain = read_study(testing::tiny_study(), "tiny.json");
+  run_campaign(plain, options(db));
+  try {
+    run_staged_campaign(read_staged_study(staged_study(), "chain.json"), options(db));
+    FAIL() << "expected a refusal";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), db.string() + ": holds the results of another study ('tiny', or an earlier version of "
+                                                   "this one); give a new --db FILE");
+  }
+}
+
+std::string staged_errors(const json& j) {
+  try {
+    read_staged_study(j, "chain.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Stages, BadStagesAreRefusedWithTheirPaths) {
+  EXPECT_EQ(staged_errors(staged_study()), "");
+  json j = staged_study();
+  j["stages"][1]["from"] = "bulk";
+  EXPECT_EQ(staged_errors(j), "chain.json: /stages/1/from: expected the name of an earlier stage (slide), got 'bulk'");
+  j = staged_study();
+  j["stages"][1]["fix"] = {"rolling_friction"};
+  EXPECT_EQ(staged_errors(j),
+            "chain.json: /stages/1/fix/0: expected a parameter of stage 'slide', got 'rolling_friction'\n"
+            "chain.json: /stages/1/fix/0: expected a parameter this stage declares (its \"path\" under \"parameters\"), "
+            "got 'rolling_friction'");
+  j = staged_study();
+  j["stages"][1]["start"] = {"restitution"};
+  EXPECT_EQ(staged_errors(j),
+            "chain.json: /stages/1/start/0: expected a parameter of stage 'slide', got 'restitution'\n"
+            "chain.json: /stages/1/start/0: \"start\" sets where an optimiser starts: this stage has no \"optimizer\" "
+            "(hold it with \"fix\")");
+  j = staged_study();
+  j["stages"][1].erase("fix");
+  EXPECT_EQ(staged_errors(j), "chain.json: /stages/1: a stage with \"from\" takes values from it: expected \"fix\" "
+                              "and/or \"start\" (lists of parameter names)");
+  j = staged_study();
+  j["stages"][0]["targets"][0]["measurement"] = "particles.mean_sped";
+  EXPECT_EQ(staged_errors(j).rfind("chain.json: /stages/0/targets/0/measurement: ", 0), 0u) << staged_errors(j);
+  j = staged_study();
+  j["replicates"] = 0;  // a default: the message points at the top level
+  EXPECT_EQ(staged_errors(j).rfind("chain.json: /replicates: ", 0), 0u) << staged_errors(j);
+  j = staged_study();
+  j["stages"][1]["name"] = "slide";
+  EXPECT_EQ(staged_errors(j).rfind("chain.json: /stages/1/name: expected a name no other stage has, got 'slide' again", 0), 0u)
+      << staged_errors(j);
+  j = staged_study();
+  j["stages"] = json::array();
+  EXPECT_EQ(staged_errors(j), "chain.json: /stages: expected a non-empty list of stages, got []");
+}
+
+}  // namespace
+}  // namespace demcal::calibration
+
+namespace demcal::calibration {
+namespace {
+
+// An optimizer's "start" (what a stage with "start" writes): range parameters only, inside their range,
+// kept in unit coordinates of the range.
+TEST(OptimizerStart, NamesRangeParametersInsideTheirRanges) {
+  json j = testing::tiny_study();  // friction in [0.2, 0.6], restitution fixed
+  j.erase("design");
+  j["optimizer"] = {{"method", "nlopt:LN_BOBYQA"}, {"start", {{"friction", 0.3}}}};
+  const Study s = read_study(j, "study.json");
+  ASSERT_EQ(s.optimizer->start_unit.size(), 1u);
+  EXPECT_NEAR(s.optimizer->start_unit[0], 0.25, 1e-15);
+  j["optimizer"]["start"] = {{"restitution", 0.5}};
+  EXPECT_EQ(testing::study_errors(j),
+            "study.json: /optimizer/start/restitution: expected the name of a parameter with a range (friction), got "
+            "'restitution'");
+  j["optimizer"]["start"] = {{"friction", 0.7}};
+  EXPECT_EQ(testing::study_errors(j).rfind("study.json: /optimizer/start/friction: ", 0), 0u) << testing::study_errors(j);
+}
+
+}  // namespace
+}  // namespace demcal::calibration
