@@ -32,7 +32,10 @@ CampaignReport run_screen_campaign(const Study& study, const CampaignOptions& op
   bool promoted_before = false;
   {
     db::Store store = db::Store::open(opt.db_path, db::OpenMode::create_or_open);
-    db::Statement q = store.connection().prepare("SELECT count(*) FROM points WHERE fidelity_level = 0");
+    // This study's points only: a store of a study of stages holds the other stages' too.
+    db::Statement q = store.connection().prepare(
+        "SELECT count(*) FROM points AS p JOIN study AS s ON s.id = p.study_id WHERE p.fidelity_level = 0 AND s.hash = ?");
+    q.bind_text(1, study.hash);
     promoted_before = q.step() && q.column_int64(0) > 0;
   }
   CampaignReport first;
@@ -47,7 +50,7 @@ CampaignReport run_screen_campaign(const Study& study, const CampaignOptions& op
   std::map<std::int64_t, std::size_t> index;  // screen point id -> index into base
   {
     const db::Store store = db::Store::open(opt.db_path, db::OpenMode::read_only);
-    ids = promoted_point_ids(store.ranking(-1), spec);
+    ids = promoted_point_ids(store.study_ranking(study.hash, -1), spec);
     for (std::size_t i = 0; i < base.size(); ++i) {
       db::Statement q = store.connection().prepare("SELECT id FROM points WHERE hash = ?");
       q.bind_text(1, screen.points[i].hash);

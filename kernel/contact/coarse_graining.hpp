@@ -24,7 +24,7 @@ namespace demcal::contact {
 struct CoarseGrainingRule {
   std::string_view key;     // the parameter's JSON key on a material or an interaction block
   int exponent;             // the value is multiplied by s^exponent
-  std::string_view why;     // the rule and where it comes from, for `demcal models` and the docs
+  std::string_view why;     // the rule and where it comes from (docs/contact-models.md has the same table)
 };
 
 // One row per parameter any material or contact sub-model declares (a test keeps it complete).

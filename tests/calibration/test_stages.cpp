@@ -239,6 +239,29 @@ TEST(Stages, ABudgetStopInALaterStageResumesThere) {
   EXPECT_EQ(second.campaign.ran, 1);
 }
 
+// A screen stage after another: its screen runs on its own points, though the store already holds
+// level-0 points of the first stage, and it promotes its own best.
+TEST(Stages, AScreenStageScreensItsOwnPoints) {
+  const fs::path db = fresh_db("screen.sqlite");
+  json j = staged_study();
+  j["stages"][1]["fidelity"] = json::parse(R"({"mode": "screen",
+    "levels": [{"name": "reference", "patches": []},
+               {"name": "short", "patches": [{"path": "/duration", "multiply": 0.5}]}],
+    "screen": {"level": "short", "promote": {"best": 1}}})");
+  const StagedReport r = run_staged_campaign(read_staged_study(j, "chain.json"), options(db));
+  ASSERT_EQ(r.campaign.end, CampaignEnd::finished) << r.campaign.message;
+  const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+  db::Statement q = store.connection().prepare(
+      "SELECT p.fidelity_level, count(*) FROM points AS p JOIN stages AS st ON st.study_id = p.study_id "
+      "WHERE st.stage = 'settle' GROUP BY 1 ORDER BY 1");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.column_int64(0), 0);
+  EXPECT_EQ(q.column_int64(1), 1);  // the one promoted
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.column_int64(0), 1);
+  EXPECT_EQ(q.column_int64(1), 2);  // both screened
+}
+
 TEST(Stages, AStoreOfAnotherStudyIsRefused) {
   const fs::path db = fresh_db("other.sqlite");
   const Study plain = read_study(testing::tiny_study(), "tiny.json");
