@@ -157,7 +157,8 @@ int export_results(const Args& args) {
   if (args.size() != 3 || args[1] != "--csv") throw InputError("usage: demcal export DB --csv DIR");
   open_store(args[0]).export_csv(args[2]);
   std::cerr << "demcal export: wrote ranking.csv, study.csv, points.csv, trials.csv, measurements.csv, series.csv, "
-               "scores.csv, point_scores.csv, optimizer_runs.csv, fidelity_errors.csv and builds.csv (those the store has) to "
+               "scores.csv, point_scores.csv, optimizer_runs.csv, fidelity_errors.csv, builds.csv, stages.csv and "
+               "stage_ranking.csv (those the store has) to "
             << args[2] << '\n';
   return 0;
 }
