@@ -148,15 +148,17 @@ TEST(Stages, TheSecondStageHoldsTheFirstStagesBestPoint) {
   EXPECT_EQ(v.column_text(0), "slide");
 }
 
-TEST(Stages, AStartingStageBeginsItsSearchAtTheEarlierBest) {
-  const fs::path db = fresh_db("start.sqlite");
+class StartingStage : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(StartingStage, BeginsItsSearchAtTheEarlierBest) {
+  const fs::path db = fresh_db("start_" + std::string(GetParam() == "ceres" ? "ceres" : "nlopt") + ".sqlite");
   json j = staged_study();
   json& settle = j["stages"][1];
   settle.erase("fix");
   settle.erase("design");
   settle["start"] = {"friction"};
   settle["parameters"].erase("restitution");
-  settle["optimizer"] = {{"method", "nlopt:LN_BOBYQA"}, {"max_evaluations", 3}};
+  settle["optimizer"] = {{"method", GetParam()}, {"max_evaluations", 8}};  // ceres: 3 for its first batch, 2 kept back
   const StagedReport r = run_staged_campaign(read_staged_study(j, "chain.json"), options(db));
   ASSERT_EQ(r.campaign.end, CampaignEnd::finished) << r.campaign.message;
   const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
@@ -169,6 +171,9 @@ TEST(Stages, AStartingStageBeginsItsSearchAtTheEarlierBest) {
   // The unit coordinate round trip (value -> unit -> value) may move the last bit.
   EXPECT_NEAR(first.point.record.parameters.at("friction").get<double>(), best, 1e-12);
 }
+
+INSTANTIATE_TEST_SUITE_P(Stages, StartingStage, ::testing::Values("nlopt:LN_BOBYQA", "ceres"),
+                         [](const auto& info) { return info.param == "ceres" ? std::string("ceres") : std::string("bobyqa"); });
 
 // A stream that raises `stop` when the runner announces stage 2: Ctrl-C arriving between the stages.
 class StopAtSecondStage : public std::stringbuf {
