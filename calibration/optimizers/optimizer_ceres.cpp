@@ -89,7 +89,10 @@ class StopCallback : public ceres::IterationCallback {
 OptimizerResult least_squares_ceres(const OptimizerSpec& spec, int dims, int residuals, Evaluator& evaluator) {
   const int reserve = spec.max_evaluations > 2 * dims + 1 ? 2 * dims : 0;
   CountingEvaluator solve_counter(evaluator, spec.max_evaluations - reserve);
-  const StartSearch found = find_usable_start(solve_counter, dims, residuals, spec.relative_step);
+  const Eigen::VectorXd first = spec.start_unit.empty()
+                                    ? Eigen::VectorXd::Constant(dims, 0.5)
+                                    : Eigen::Map<const Eigen::VectorXd>(spec.start_unit.data(), dims).eval();
+  const StartSearch found = find_usable_start(solve_counter, dims, residuals, spec.relative_step, first);
   if (!found.start) {
     OptimizerResult result;
     solve_counter.fill(result);

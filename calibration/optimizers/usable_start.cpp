@@ -24,9 +24,10 @@ bool contains(const std::vector<Eigen::VectorXd>& points, const Eigen::VectorXd&
 
 }  // namespace
 
-StartSearch find_usable_start(CountingEvaluator& counter, int dims, int residuals, double step) {
+StartSearch find_usable_start(CountingEvaluator& counter, int dims, int residuals, double step,
+                              const Eigen::VectorXd& first) {
   StartSearch s;
-  const Eigen::VectorXd centre = Eigen::VectorXd::Constant(dims, 0.5);
+  const Eigen::VectorXd& centre = first;  // the centre of the box unless the optimizer has a "start"
   std::vector<Eigen::VectorXd> batch{centre};
   for (const Eigen::VectorXd& p : difference_points(centre, step)) batch.push_back(p);
   const int per_batch = 2 * dims + 1;

@@ -5,8 +5,8 @@
 // start is found first, on the NLopt methods' penalty path: every failed point is recorded with
 // failure_penalty() and its reason, and the search goes on.
 //
-// Candidates, in order: the centre of the unit box with its difference points (the batch Ceres asks
-// for first, so nothing is evaluated twice), then the unscrambled Sobol sequence after its first
+// Candidates, in order: the first point (the centre of the unit box, or the optimizer's "start") with
+// its difference points (the batch Ceres asks for first, so nothing is evaluated twice), then the unscrambled Sobol sequence after its first
 // point (the centre), in batches of 2 x dims + 1 points (one parallel batch, as Ceres' own). Of a
 // batch the usable point of lowest objective is the start; the first batch with one ends the search.
 #include <optional>
@@ -26,8 +26,9 @@ struct StartSearch {
 };
 
 // `residuals` is the length a usable Evaluation's residual vector has; `step` the difference step in
-// unit coordinates. The chosen start is not recorded in `counter` (the fit records it when it asks
-// for it); every other evaluated point is.
-StartSearch find_usable_start(CountingEvaluator& counter, int dims, int residuals, double step);
+// unit coordinates; `first` the point tried first. The chosen start is not recorded in `counter` (the
+// fit records it when it asks for it); every other evaluated point is.
+StartSearch find_usable_start(CountingEvaluator& counter, int dims, int residuals, double step,
+                              const Eigen::VectorXd& first);
 
 }  // namespace demcal::calibration
