@@ -210,7 +210,7 @@ std::vector<std::string> draft_force_measurement_names(const json& scene) {
     for (const char* s : kStatistics) names.push_back(std::string(c) + "." + s);
   for (const char* a : kDraftAngleNames) names.emplace_back(a);
   for (const char* k : {"travel", "steady_start_travel", "steady_samples", "stopped_on_precision",
-                        "relative_standard_error_Rx", "bulk_density", "porosity", "surface_height", "particles_removed"})
+                        "relative_standard_error_Rx", "Rx_drift", "Rx_drift_t", "bulk_density", "porosity", "surface_height", "particles_removed"})
     names.emplace_back(k);
   if (is_wide_blade(scene)) {
     names.emplace_back("draft_per_width");
@@ -359,6 +359,11 @@ json draft_measurements(const DraftTrace& tr, int first, double travel, const Be
   m["steady_samples"] = int(tr.series[0].size()) - first;
   m["stopped_on_precision"] = tr.converged ? 1 : 0;
   m["relative_standard_error_Rx"] = st[0].mean != 0.0 ? st[0].standard_error / std::abs(st[0].mean) : 0.0;
+  // A trend left in the window (steady_window.hpp): a tool pushing a growing wedge of soil, or a bin
+  // too short for the flow to settle, shows here even when the standard error is small.
+  const WindowDrift drift = window_drift(tr.series[0], first, kBatch);
+  m["Rx_drift"] = drift.relative;
+  m["Rx_drift_t"] = drift.t;
   m["bulk_density"] = bed.metrics.bulk_density;
   m["porosity"] = bed.metrics.porosity;
   m["surface_height"] = bed.metrics.surface_height;

@@ -46,4 +46,33 @@ SteadyWindow steady_window(const std::vector<double>& x, int batch) {
   return w;
 }
 
+WindowDrift window_drift(const std::vector<double>& x, int first, int batch) {
+  WindowDrift d;
+  const int m = first >= 0 && first < int(x.size()) ? (int(x.size()) - first) / batch : 0;
+  if (m < 3) return d;
+  std::vector<double> b(m, 0.0);
+  for (int k = 0; k < m; ++k) {
+    for (int j = 0; j < batch; ++j) b[k] += x[size_t(first) + size_t(k) * batch + j];
+    b[k] /= batch;
+  }
+  const double centre = 0.5 * (m - 1);
+  double mean = 0.0, sxx = 0.0, sxy = 0.0;
+  for (int k = 0; k < m; ++k) mean += b[k];
+  mean /= m;
+  for (int k = 0; k < m; ++k) {
+    sxx += (k - centre) * (k - centre);
+    sxy += (k - centre) * (b[k] - mean);
+  }
+  const double slope = sxy / sxx;  // per batch
+  double residual = 0.0;
+  for (int k = 0; k < m; ++k) {
+    const double e = b[k] - mean - slope * (k - centre);
+    residual += e * e;
+  }
+  d.relative = mean != 0.0 ? slope * m / std::abs(mean) : 0.0;
+  const double se = std::sqrt(residual / (m - 2) / sxx);
+  d.t = se > 0.0 ? slope / se : 0.0;
+  return d;
+}
+
 }  // namespace demcal

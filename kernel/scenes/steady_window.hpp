@@ -17,4 +17,16 @@ struct SteadyWindow {
 
 SteadyWindow steady_window(const std::vector<double>& samples, int batch = 5);
 
+// A trend left in a window: the least-squares line through the batch means of samples[first..]. MSER
+// finds where the start-up bias stops paying for itself, not that the signal has stopped rising: a
+// force that keeps climbing slowly gives a window, a small standard error and a mean below the value
+// it is heading for. `relative` is the change the line predicts over the window, over |mean|;
+// `t` the slope over its standard error. Batch means of a force trace are correlated, so t overstates
+// the evidence: read `relative` against the precision asked for, and t only as "clearly there".
+struct WindowDrift {
+  double relative = 0.0;
+  double t = 0.0;  // 0 when fewer than three batches
+};
+WindowDrift window_drift(const std::vector<double>& samples, int first, int batch = 5);
+
 }  // namespace demcal
