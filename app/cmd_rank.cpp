@@ -49,7 +49,37 @@ db::Store open_store(const std::string& path) {
   return db::Store::open(path, db::OpenMode::read_only);
 }
 
+// The study ids of stage `name` in a store of a study of stages; an error naming the stages there is.
+std::vector<std::int64_t> stage_studies(const db::Store& store, const std::string& path, const std::string& name) {
+  db::Statement has = store.connection().prepare("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'stages'");
+  if (!has.step()) throw InputError(path + ": --stage: this store holds no stages (a study without \"stages\")");
+  std::vector<std::int64_t> ids;
+  db::Statement q = store.connection().prepare("SELECT study_id FROM stages WHERE stage = ? ORDER BY study_id");
+  q.bind_text(1, name);
+  while (q.step()) ids.push_back(q.column_int64(0));
+  if (!ids.empty()) return ids;
+  std::string known;
+  db::Statement all = store.connection().prepare("SELECT stage FROM stages GROUP BY stage ORDER BY MIN(position)");
+  while (all.step()) known += (known.empty() ? "" : ", ") + all.column_text(0);
+  throw InputError(path + ": --stage: no stage named '" + name + "'; the store's stages: " +
+                   (known.empty() ? std::string("none yet") : known));
+}
+
 }  // namespace
+
+std::vector<db::RankingRow> ranking_of_studies(const db::Store& store, const std::vector<std::int64_t>& studies, int top) {
+  std::vector<db::RankingRow> out;
+  db::Statement q = store.connection().prepare("SELECT study_id FROM points WHERE id = ?");
+  for (const db::RankingRow& row : store.ranking(-1)) {
+    q.reset();
+    q.bind_int64(1, row.point_id);
+    if (!q.step() || std::find(studies.begin(), studies.end(), q.column_int64(0)) == studies.end()) continue;
+    out.push_back(row);
+    out.back().rank = std::int64_t(out.size());
+    if (top >= 1 && int(out.size()) >= top) break;
+  }
+  return out;
+}
 
 void print_ranking_table(std::ostream& out, const std::vector<db::RankingRow>& rows) {
   const std::vector<std::string> head{"rank", "point", "normal", "tangential", "adhesion", "rolling",
@@ -74,7 +104,7 @@ void print_ranking_table(std::ostream& out, const std::vector<db::RankingRow>& r
 }
 
 int rank(const Args& args) {
-  std::string path, format = "table";
+  std::string path, format = "table", stage;
   int top = -1;
   for (std::size_t k = 0; k < args.size(); ++k) {
     if (args[k] == "--top" && k + 1 < args.size()) {
@@ -84,16 +114,19 @@ int rank(const Args& args) {
         top = 0;
       }
       if (top < 1) throw InputError("--top: expected a whole number >= 1, got '" + args[k] + "'");
+    } else if (args[k] == "--stage" && k + 1 < args.size()) {
+      stage = args[++k];
     } else if (args[k] == "--csv" || args[k] == "--json") {
       format = args[k].substr(2);
     } else if (path.empty() && !args[k].starts_with("--")) {
       path = args[k];
     } else {
-      throw InputError("usage: demcal rank DB [--top N] [--csv|--json]; unexpected '" + args[k] + "'");
+      throw InputError("usage: demcal rank DB [--top N] [--stage NAME] [--csv|--json]; unexpected '" + args[k] + "'");
     }
   }
-  if (path.empty()) throw InputError("usage: demcal rank DB [--top N] [--csv|--json]");
-  const auto rows = open_store(path).ranking(top);
+  if (path.empty()) throw InputError("usage: demcal rank DB [--top N] [--stage NAME] [--csv|--json]");
+  const db::Store store = open_store(path);
+  const auto rows = stage.empty() ? store.ranking(top) : ranking_of_studies(store, stage_studies(store, path, stage), top);
   if (format == "json") {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& r : rows) list.push_back(row_json(r));

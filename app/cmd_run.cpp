@@ -45,19 +45,6 @@ int positive_flag(const Args& args, std::size_t& k, const std::string& flag) {
 
 // The ranking of the points of `studies` (a study of stages prints its last stage's), best first,
 // ranked from 1.
-std::vector<db::RankingRow> ranking_of(const db::Store& store, const std::vector<std::int64_t>& studies, int top) {
-  std::vector<db::RankingRow> out;
-  for (const db::RankingRow& row : store.ranking(-1)) {
-    db::Statement q = store.connection().prepare("SELECT study_id FROM points WHERE id = ?");
-    q.bind_int64(1, row.point_id);
-    if (!q.step() || std::find(studies.begin(), studies.end(), q.column_int64(0)) == studies.end()) continue;
-    out.push_back(row);
-    out.back().rank = std::int64_t(out.size());  // within the stage, as the stage_ranking view counts
-    if (int(out.size()) >= top) break;
-  }
-  return out;
-}
-
 }  // namespace
 
 int run(const Args& args) {
@@ -112,7 +99,7 @@ int run(const Args& args) {
   if (staged) {
     std::cerr << "demcal run: the ranking of the last stage that ran (every stage: sqlite3 " << db_path
               << " 'select * from stage_ranking')\n";
-    print_ranking_table(std::cout, ranking_of(store, last_stage, stages.ranking_top));
+    print_ranking_table(std::cout, ranking_of_studies(store, last_stage, stages.ranking_top));
   } else {
     print_ranking_table(std::cout, store.ranking(study.ranking_top));
   }

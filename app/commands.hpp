@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "db/records.hpp"
+#include "db/store.hpp"
 
 namespace demcal::app {
 
@@ -26,5 +27,9 @@ int version(const Args& args);  // `demcal --version`
 
 // The ranking as an aligned table for people (run and rank print it).
 void print_ranking_table(std::ostream& out, const std::vector<db::RankingRow>& rows);
+
+// The ranking's rows of the points of `studies` (a stage's studies), ranked among themselves as the
+// stage_ranking view counts; at most `top` rows (all when top < 1).
+std::vector<db::RankingRow> ranking_of_studies(const db::Store& store, const std::vector<std::int64_t>& studies, int top);
 
 }  // namespace demcal::app
