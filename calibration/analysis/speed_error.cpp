@@ -1,5 +1,7 @@
 #include "calibration/analysis/speed_error.hpp"
 
+#include "calibration/analysis/student_t.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -53,6 +55,17 @@ Stats stats_of(const std::vector<double>& v) {
     s.standard_error = std::sqrt(ss / double(v.size() - 1) / double(v.size()));
   }
   return s;
+}
+
+// Half-width of the two-sided `confidence` t-interval of (mean_s - mean_r) / |mean_r|, with Welch's
+// degrees of freedom; empty unless both have two values (and a spread or an exact zero is meant).
+std::optional<double> welch_half_width(const Stats& s, const Stats& r, double confidence) {
+  if (!s.standard_error || !r.standard_error || r.mean == 0) return std::nullopt;
+  const double vs = *s.standard_error * *s.standard_error, vr = *r.standard_error * *r.standard_error;
+  const double v = vs + vr;
+  if (v == 0.0) return 0.0;
+  const double dof = v * v / (vs * vs / (s.n - 1) + vr * vr / (r.n - 1));
+  return student_t_quantile(0.5 + 0.5 * confidence, dof) * std::sqrt(v) / std::abs(r.mean);
 }
 
 std::string level_name(const std::vector<std::string>& names, int level) {
@@ -124,6 +137,7 @@ SpeedErrorAnalysis speed_error(const std::vector<LevelTrial>& trials, const std:
         const Stats r = stats_of(ref->second);
         if (r.mean == 0) continue;
         const double e = std::abs(s.mean - r.mean) / std::abs(r.mean);
+        if (!row.error || e >= *row.error) row.error_interval = welch_half_width(s, r, 0.95);
         row.error = std::max(row.error.value_or(0.0), e);
         if (r.standard_error)
           row.reference_noise = std::max(row.reference_noise.value_or(0.0), *r.standard_error / std::abs(r.mean));
@@ -229,6 +243,7 @@ json to_json(const SpeedErrorAnalysis& a) {
                       {"mean", opt(r.mean)},
                       {"error", opt(r.error)},
                       {"reference_noise", opt(r.reference_noise)},
+                      {"error_interval_95", opt(r.error_interval)},
                       {"pareto", r.pareto}});
     out["measurements"].push_back({{"measurement", m.measurement},
                                    {"levels", rows},
@@ -256,7 +271,7 @@ std::string general(double v) {
 
 void print_speed_error(std::ostream& out, const SpeedErrorAnalysis& a) {
   out << "speed against error, per measurement; error = |mean - mean(level 0)| / |mean(level 0)|, the largest over "
-         "the design points; noise = standard error of level 0 / |mean(level 0)|; * = on the Pareto front of wall "
+         "the design points; noise = standard error of level 0 / |mean(level 0)|; +-95 % = half-width of the 95 % t-interval of that difference (Welch, from the replicates); * = on the Pareto front of wall "
          "time against error\n";
   if (!a.note.empty()) out << a.note << '\n';
   std::string not_comparable;
@@ -270,19 +285,23 @@ void print_speed_error(std::ostream& out, const SpeedErrorAnalysis& a) {
     out << '\n' << m.measurement << '\n';
     out << "  " << std::left << std::setw(6) << "level" << std::setw(18) << "name" << std::right << std::setw(7)
         << "trials" << std::setw(10) << "wall s" << std::setw(10) << "cpu s" << std::setw(16) << "particle-steps"
-        << std::setw(13) << "mean" << std::setw(10) << "error %" << std::setw(10) << "noise %" << "  front\n";
+        << std::setw(13) << "mean" << std::setw(10) << "error %" << std::setw(10) << "noise %" << std::setw(10) << "+-95 %" << "  front\n";
     for (const LevelRow& r : m.levels)
       out << "  " << std::left << std::setw(6) << r.level << std::setw(18) << r.name << std::right << std::setw(7)
           << r.trials << std::setw(10) << fixed(r.wall_seconds, 3) << std::setw(10) << fixed(r.cpu_seconds, 3)
           << std::setw(16) << general(r.particle_steps) << std::setw(13) << (r.mean ? general(*r.mean) : "-")
-          << std::setw(10) << fixed(r.error, 2, 100) << std::setw(10) << fixed(r.reference_noise, 2, 100) << "  "
+          << std::setw(10) << fixed(r.error, 2, 100) << std::setw(10) << fixed(r.reference_noise, 2, 100)
+          << std::setw(10) << fixed(r.error_interval, 2, 100) << "  "
           << (r.pareto ? "*" : "") << '\n';
     out << "  cheapest within " << fixed(a.max_error, 1, 100) << " %: ";
     if (m.cheapest_within) {
       const auto row = std::find_if(m.levels.begin(), m.levels.end(),
                                     [&](const LevelRow& r) { return r.level == *m.cheapest_within; });
       out << "level " << row->level << " (" << row->name << "), " << fixed(row->wall_seconds, 3) << " s a trial";
-      if (row->level != 0 && row->error && row->reference_noise && *row->error < 2 * *row->reference_noise)
+      if (row->level != 0 && row->error && row->error_interval && *row->error <= *row->error_interval)
+        out << "; its error cannot be told from replicate noise (95 % t-interval +-" << fixed(row->error_interval, 2, 100)
+            << " %)";
+      else if (row->level != 0 && row->error && row->reference_noise && *row->error < 2 * *row->reference_noise)
         out << "; its error is within twice the reference's noise";
     } else {
       out << "none (level 0 has no comparable value)";

@@ -8,7 +8,7 @@
 // the largest over the design points that ran at both levels: "within 5 %" then holds at every
 // point tried, not on average. The reference's noise is its standard error over its replicates,
 // relative to |mean_ref|, the largest over the points: an error below about twice it cannot be
-// told from replicate scatter. Cost is per trial, averaged over the level's complete trials: wall
+// told from replicate scatter; error_interval says so from the replicate counts. Cost is per trial, averaged over the level's complete trials: wall
 // seconds, CPU seconds where stored, and particle-steps (particles x steps of each scene).
 //
 // The Pareto front is the levels that no other level beats on both wall time and error; the
@@ -48,6 +48,10 @@ struct LevelRow {
   double particle_steps = 0;
   std::optional<double> error;            // empty: no point ran at both levels, or mean_ref = 0
   std::optional<double> reference_noise;  // relative standard error of the reference
+  // Half-width of the 95 % t-interval of the relative difference at the point that sets `error`
+  // (Welch's: both levels need two replicates there; the t quantile, not 1.96, for few replicates).
+  // An error below it cannot be told from replicate scatter.
+  std::optional<double> error_interval;
   std::optional<double> mean;             // over the points, for a person to see the values
   bool pareto = false;
 };

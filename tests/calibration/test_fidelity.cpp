@@ -209,6 +209,22 @@ TEST(SpeedError, ErrorIsTheLargestOverPointsOfTheRelativeDifferenceOfMeans) {
   EXPECT_EQ(speed_error(trials, {}, 0.01).measurements[0].cheapest_within, 0);
 }
 
+// Two replicates at each level: Welch's interval of the difference uses the t quantile for the
+// degrees of freedom the two spreads give (here equal spreads, so dof = 2: t = 4.303), not 1.96.
+TEST(SpeedError, ErrorIntervalIsWelchsTIntervalFromTheReplicates) {
+  std::vector<LevelTrial> trials{trial("a", 0, 4.0, 10.0), trial("a", 0, 4.0, 12.0),  // mean 11, se 1
+                                 trial("a", 1, 1.0, 11.5), trial("a", 1, 1.0, 13.5)};  // mean 12.5, se 1
+  const SpeedErrorAnalysis a = speed_error(trials, {}, 0.05);
+  const LevelRow& row = a.measurements[0].levels[1];
+  EXPECT_NEAR(*row.error, 1.5 / 11.0, 1e-12);
+  const double t = 0.95 / std::sqrt(2 * 0.975 * 0.025);  // the 0.975 quantile at 2 degrees of freedom
+  EXPECT_NEAR(*row.error_interval, t * std::sqrt(2.0) / 11.0, 1e-9);
+  EXPECT_LT(*row.error, *row.error_interval);  // 13.6 % against +-55 %: not told from noise
+  // One replicate at the level: no interval.
+  trials.pop_back();
+  EXPECT_FALSE(speed_error(trials, {}, 0.05).measurements[0].levels[1].error_interval);
+}
+
 TEST(SpeedError, SaysSoWithoutAReference) {
   const SpeedErrorAnalysis a = speed_error({trial("a", 1, 1.0, 1.0)}, {}, 0.05);
   EXPECT_TRUE(a.measurements.empty());
