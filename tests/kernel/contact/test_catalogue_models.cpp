@@ -202,24 +202,28 @@ TEST(Epsd, RollingSphereStopsAtTheDistanceOfItsRollingLimit) {
   EXPECT_NEAR(stop / expected, 1.0, 0.02);
 }
 
+// Where a sphere on a slope tilted by `theta_deg` (gravity tilted instead of the plane; static friction
+// 0.8, rolling resistance 0.1 of rolling model R) has rolled to after 1 s [m].
+template <class Rolling>
+double slope_drift(double theta_deg) {
+  Interaction in;
+  in.set(contact::param::restitution, 0.3);
+  in.set(contact::param::friction, 0.8);
+  in.set(contact::param::rolling_friction, 0.1);
+  const double th = theta_deg * kPi / 180.0;
+  const Vec3 g(9.81 * std::sin(th), 0, -9.81 * std::cos(th));
+  Simulation sim = sphere_on_plane(
+      in, contact::combination<contact::normal::Hertz, contact::tangential::Mindlin, contact::adhesion::None, Rolling>(),
+      Vec3::Zero(), g);
+  while (sim.system().time < 1.0) EXPECT_TRUE(sim.step());
+  return sim.system().particles.position(0, 0);
+}
+
 TEST(Epsd, SphereOnSlopeBelowRollingResistanceAngleStays) {
   // On a slope theta with static friction, rolling starts only if tan(theta) > epsilon r_mean / r = epsilon
   // (torque balance about the contact). epsilon = 0.1 holds at 4 deg (tan = 0.07), not at 8 deg.
-  auto drift = [](double theta_deg) {
-    Interaction in;
-    in.set(contact::param::restitution, 0.3);
-    in.set(contact::param::friction, 0.8);
-    in.set(contact::param::rolling_friction, 0.1);
-    const double th = theta_deg * kPi / 180.0;
-    const Vec3 g(9.81 * std::sin(th), 0, -9.81 * std::cos(th));  // tilt gravity instead of the plane
-    Simulation sim = sphere_on_plane(in, contact::combination<contact::normal::Hertz, contact::tangential::Mindlin,
-                                                              contact::adhesion::None, contact::rolling::Epsd>(),
-                                     Vec3::Zero(), g);
-    while (sim.system().time < 1.0) EXPECT_TRUE(sim.step());
-    return sim.system().particles.position(0, 0);
-  };
-  EXPECT_LT(std::abs(drift(4.0)), 1e-4);
-  EXPECT_GT(drift(8.0), 0.05);
+  EXPECT_LT(std::abs(slope_drift<contact::rolling::Epsd>(4.0)), 1e-4);
+  EXPECT_GT(slope_drift<contact::rolling::Epsd>(8.0), 0.05);
 }
 
 TEST(Epsd, SpinOfASpherePinchedBetweenTwoPlatesDiesOutUnderTheStiffnessCap) {
@@ -256,21 +260,8 @@ TEST(ConstantTorque, SphereOnSlopeBelowRollingResistanceAngleStays) {
   // The same slope for constant_torque: against a wall R* = r, so rolling starts only if tan(theta) >
   // mu_r. mu_r = 0.1 holds at 4 deg and not at 8; "holds" is the epsd test's bound (0.1 mm in 1 s, a
   // fraction 1e-2 of the radius).
-  auto drift = [](double theta_deg) {
-    Interaction in;
-    in.set(contact::param::restitution, 0.3);
-    in.set(contact::param::friction, 0.8);
-    in.set(contact::param::rolling_friction, 0.1);
-    const double th = theta_deg * kPi / 180.0;
-    const Vec3 g(9.81 * std::sin(th), 0, -9.81 * std::cos(th));
-    Simulation sim = sphere_on_plane(in, contact::combination<contact::normal::Hertz, contact::tangential::Mindlin,
-                                                              contact::adhesion::None, contact::rolling::ConstantTorque>(),
-                                     Vec3::Zero(), g);
-    while (sim.system().time < 1.0) EXPECT_TRUE(sim.step());
-    return sim.system().particles.position(0, 0);
-  };
-  EXPECT_LT(std::abs(drift(4.0)), 1e-4) << "crept at 4 deg";
-  EXPECT_GT(drift(8.0), 0.05);
+  EXPECT_LT(std::abs(slope_drift<contact::rolling::ConstantTorque>(4.0)), 1e-4) << "crept at 4 deg";
+  EXPECT_GT(slope_drift<contact::rolling::ConstantTorque>(8.0), 0.05);
 }
 
 TEST(Combinations, MindlinAndJkrNeedHertzAndTheRestAreValid) {
