@@ -5,15 +5,26 @@
 
 namespace demcal {
 
-SteadyWindow steady_window(const std::vector<double>& x, int batch) {
-  SteadyWindow w;
-  const int nb = int(x.size()) / batch;
-  if (nb < 4) return w;
-  std::vector<double> b(nb, 0.0);
-  for (int k = 0; k < nb; ++k) {
-    for (int j = 0; j < batch; ++j) b[k] += x[size_t(k) * batch + j];
+namespace {
+
+// Means of the whole batches of `batch` samples from x[first] on (a partial last batch is left out).
+std::vector<double> batch_means(const std::vector<double>& x, int first, int batch) {
+  const int m = first >= 0 && first < int(x.size()) ? (int(x.size()) - first) / batch : 0;
+  std::vector<double> b(m, 0.0);
+  for (int k = 0; k < m; ++k) {
+    for (int j = 0; j < batch; ++j) b[k] += x[size_t(first) + size_t(k) * batch + j];
     b[k] /= batch;
   }
+  return b;
+}
+
+}  // namespace
+
+SteadyWindow steady_window(const std::vector<double>& x, int batch) {
+  SteadyWindow w;
+  const std::vector<double> b = batch_means(x, 0, batch);
+  const int nb = int(b.size());
+  if (nb < 4) return w;
   int best = 0;
   double best_value = std::numeric_limits<double>::infinity();
   for (int d = 0; d <= nb - 2; ++d) {
@@ -48,13 +59,9 @@ SteadyWindow steady_window(const std::vector<double>& x, int batch) {
 
 WindowDrift window_drift(const std::vector<double>& x, int first, int batch) {
   WindowDrift d;
-  const int m = first >= 0 && first < int(x.size()) ? (int(x.size()) - first) / batch : 0;
+  const std::vector<double> b = batch_means(x, first, batch);
+  const int m = int(b.size());
   if (m < 3) return d;
-  std::vector<double> b(m, 0.0);
-  for (int k = 0; k < m; ++k) {
-    for (int j = 0; j < batch; ++j) b[k] += x[size_t(first) + size_t(k) * batch + j];
-    b[k] /= batch;
-  }
   const double centre = 0.5 * (m - 1);
   double mean = 0.0, sxx = 0.0, sxy = 0.0;
   for (int k = 0; k < m; ++k) mean += b[k];
