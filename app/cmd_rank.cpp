@@ -107,6 +107,8 @@ int rank(const Args& args) {
   std::string path, format = "table", stage;
   int top = -1;
   for (std::size_t k = 0; k < args.size(); ++k) {
+    if ((args[k] == "--top" || args[k] == "--stage") && k + 1 == args.size())
+      throw InputError(args[k] + ": expected " + (args[k] == "--top" ? "a number" : "a stage name") + " after it");
     if (args[k] == "--top" && k + 1 < args.size()) {
       try {
         top = std::stoi(args[++k]);
