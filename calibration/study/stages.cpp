@@ -80,6 +80,7 @@ json stage_json(const StagedStudy& staged, const json& defaults, const StageSpec
     const auto v = values.find(name);
     if (v == values.end() || !out.contains("parameters") || !out["parameters"].contains(name)) continue;
     json& p = out["parameters"][name];
+    if (!p.is_object()) continue;  // the stage's study reader names what is wrong with it
     for (const char* key : {"low", "high", "scale"}) p.erase(key);
     p["value"] = v->second;
   }

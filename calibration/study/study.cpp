@@ -31,6 +31,10 @@ nlohmann::json ModelCombination::to_json() const {
   return {{"normal", normal}, {"tangential", tangential}, {"adhesion", adhesion}, {"rolling", rolling}};
 }
 
+bool Parameter::patches(const std::string& test) const {
+  return tests.empty() || std::find(tests.begin(), tests.end(), test) != tests.end();
+}
+
 std::vector<const Parameter*> Study::range_parameters() const {
   std::vector<const Parameter*> out;
   for (const Parameter& p : parameters)
@@ -248,13 +252,14 @@ void read_parameters(JsonReader& r, const json& root, Study& s) {
                       json_type_name(p));
       continue;
     }
-    r.known_keys(p, at, {"path", "value", "low", "high", "scale"});
+    r.known_keys(p, at, {"path", "value", "low", "high", "scale", "test"});
     Parameter q;
     q.name = name;
     if (!p.contains("path"))
       r.error(at + "/path", "missing; expected a JSON pointer into the scene, e.g. \"/interactions/0/friction\"");
     else
       q.paths = string_list(r, p["path"], at + "/path");
+    if (p.contains("test")) q.tests = string_list(r, p["test"], at + "/test");
     const bool fixed = p.contains("value");
     const bool ranged = p.contains("low") || p.contains("high");
     if (fixed && ranged) {
@@ -614,9 +619,19 @@ void check_measurements(JsonReader& r, Study& s) {
 // combination and with the parameters at both ends of their ranges: what the campaign will run.
 void check_scenes(JsonReader& r, const Study& s) {
   bool pointers_ok = true;
+  std::vector<std::string> names;
+  for (const TestSpec& t : s.tests) names.push_back(t.name);
+  for (const Parameter& p : s.parameters)
+    for (std::size_t i = 0; i < p.tests.size(); ++i)
+      if (std::find(names.begin(), names.end(), p.tests[i]) == names.end()) {
+        pointers_ok = false;
+        r.error(key_path("/parameters", p.name) + "/test" + (p.tests.size() > 1 ? "/" + std::to_string(i) : ""),
+                "unknown test '" + p.tests[i] + "'; known: " + join(names));
+      }
   for (const Parameter& p : s.parameters)
     for (std::size_t i = 0; i < p.paths.size(); ++i)
       for (const TestSpec& t : s.tests) {
+        if (!p.patches(t.name)) continue;
         const std::string problem = pointer_problem(t.scene, p.paths[i]);
         if (problem.empty()) continue;
         pointers_ok = false;
@@ -633,7 +648,7 @@ void check_scenes(JsonReader& r, const Study& s) {
   std::set<std::string> reported;
   auto try_scene = [&](const TestSpec& t, const ModelCombination& c, const std::map<std::string, double>& v) {
     try {
-      check_scene(patched_scene(t.scene, c, s.parameters, v, 0), t.file);
+      check_scene(patched_scene(t.scene, t.name, c, s.parameters, v, 0), t.file);
     } catch (const InputError& e) {
       std::istringstream lines(e.what());
       for (std::string line; std::getline(lines, line);)
@@ -680,7 +695,7 @@ void check_level_scenes(JsonReader& r, const Study& s) {
     const std::string at = "/fidelity/levels/" + std::to_string(k);
     bool applies = true;
     for (const TestSpec& t : s.tests) {
-      const json scene = patched_scene(t.scene, s.combinations.front(), s.parameters, low, 0);
+      const json scene = patched_scene(t.scene, t.name, s.combinations.front(), s.parameters, low, 0);
       for (std::size_t i = 0; i < level.patches.size(); ++i) {
         const LevelPatch& patch = level.patches[i];
         if (!patch.test.empty() && patch.test != t.name) continue;

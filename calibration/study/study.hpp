@@ -34,9 +34,13 @@ struct ModelCombination {
 
 struct Parameter {
   std::string name;
-  std::vector<std::string> paths;  // JSON pointers set in every test scene
+  std::vector<std::string> paths;  // JSON pointers set in each test scene it patches
   std::optional<double> value;     // a fixed value; otherwise `range` is designed over
   doe::ParameterRange range;
+  // The tests whose scenes it is set in ("test": a name or a list); empty: every test. The
+  // soil-steel friction of a plow must not reach the frictionless walls of a shear box.
+  std::vector<std::string> tests;
+  bool patches(const std::string& test) const;
 };
 
 struct DesignSpec {

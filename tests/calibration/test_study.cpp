@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "calibration/study/plan.hpp"
+#include "calibration/study/scene_patch.hpp"
 #include "calibration/study/scene_runner.hpp"
 #include "kernel/contact/registry.hpp"
 #include "study_fixture.hpp"
@@ -90,6 +91,33 @@ TEST(Study, ParameterPointerOutsideTheScene) {
                              "not an object or array");
   s["parameters"]["friction"]["path"] = {"/interactions/0/friction", "/interaction/0/friction"};
   EXPECT_EQ(study_errors(s), "study.json: /parameters/friction/path/1: '/interaction' does not exist in the scene");
+}
+
+TEST(Study, AParameterCanBeLimitedToSomeTests) {
+  // Scene "steel" has a second interaction (a tool's) that scene "box" does not: a parameter on it
+  // must name its test, and then leaves the other scene as written.
+  auto s = tiny_study();
+  nlohmann::json steel = testing::tiny_scene();
+  steel["materials"]["steel"] = {{"density", 7800}, {"young", 2e8}, {"poisson", 0.3}};
+  steel["interactions"].push_back({{"between", {"glass", "steel"}}, {"restitution", 0.5}, {"friction", 0.4}});
+  steel["walls"][0]["material"] = "glass";
+  s["tests"] = nlohmann::json::array({{{"name", "box"}, {"scene", testing::tiny_scene()}}, {{"name", "steel"}, {"scene", steel}}});
+  s["targets"][0]["measurement"] = "box.walls.floor.mean_force.z";
+  s["parameters"]["steel_friction"] = {{"path", "/interactions/1/friction"}, {"value", 0.1}};
+  EXPECT_EQ(study_errors(s), "study.json: /parameters/steel_friction/path: '/interactions/1' is not an element of "
+                             "the 1-element array at '/interactions' (study.json)");
+  s["parameters"]["steel_friction"]["test"] = "steel";
+  ASSERT_EQ(study_errors(s), "");
+  const Study study = read_study(s, "study.json");
+  const std::map<std::string, double> values{{"friction", 0.3}, {"restitution", 0.5}, {"steel_friction", 0.1}};
+  const auto box = patched_scene(study.tests[0].scene, "box", study.combinations[0], study.parameters, values, 0);
+  const auto tool = patched_scene(study.tests[1].scene, "steel", study.combinations[0], study.parameters, values, 0);
+  EXPECT_EQ(box["interactions"].size(), 1u);
+  EXPECT_DOUBLE_EQ(tool["interactions"][1]["friction"].get<double>(), 0.1);
+  EXPECT_DOUBLE_EQ(box["interactions"][0]["friction"].get<double>(), 0.3);  // the unlimited one reaches both
+  EXPECT_DOUBLE_EQ(tool["interactions"][0]["friction"].get<double>(), 0.3);
+  s["parameters"]["steel_friction"]["test"] = {"steel", "plow"};
+  EXPECT_EQ(study_errors(s), "study.json: /parameters/steel_friction/test/1: unknown test 'plow'; known: box, steel");
 }
 
 TEST(Study, UnknownMeasurementInATarget) {
