@@ -169,11 +169,15 @@ struct BuildRow {
 // analysis wants them: one row per point with at least one complete trial.
 struct PointMeasurements {
   std::int64_t point_id = 0;
+  std::int64_t study_id = 0;
+  std::string normal, tangential, adhesion, rolling;
   nlohmann::json parameters;
   int fidelity_level = 0;
   int complete_trials = 0;
   std::map<std::string, double> means;         // names whose every value was NULL are absent
   std::map<std::string, std::int64_t> counts;  // finite values behind each mean
+  // Sample standard deviation over the complete trials, for names with two or more values.
+  std::map<std::string, double> standard_deviations;
 };
 
 // What an optimiser did on one model combination of an optimizer study (table optimizer_runs).

@@ -1,5 +1,6 @@
 // Read-only queries: ranking, per-point detail, counts and the accessors analysis needs.
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "db/store.hpp"
@@ -186,7 +187,8 @@ std::vector<PointMeasurements> Store::point_measurement_means() const {
   std::vector<PointMeasurements> points;
   {
     auto select = connection_.cached(
-        "SELECT p.id, p.parameters, p.fidelity_level, c.n FROM points AS p "
+        "SELECT p.id, p.parameters, p.fidelity_level, c.n, p.study_id, p.normal, p.tangential, p.adhesion, "
+        "p.rolling FROM points AS p "
         "JOIN (SELECT point_id, count(*) AS n FROM trials WHERE status = 'complete' "
         "GROUP BY point_id) AS c ON c.point_id = p.id ORDER BY p.id");
     while (select->step()) {
@@ -195,20 +197,35 @@ std::vector<PointMeasurements> Store::point_measurement_means() const {
       point.parameters = column_json(*select, 1);
       point.fidelity_level = static_cast<int>(select->column_int64(2));
       point.complete_trials = static_cast<int>(select->column_int64(3));
+      point.study_id = select->column_int64(4);
+      point.normal = select->column_text(5);
+      point.tangential = select->column_text(6);
+      point.adhesion = select->column_text(7);
+      point.rolling = select->column_text(8);
       points.push_back(std::move(point));
     }
   }
+  // The measurement_means view's rows, with the mean square for the standard deviation (the
+  // values are forces, angles and times, far from where the one-pass formula loses digits).
   auto means = connection_.cached(
-      "SELECT point_id, name, mean, count FROM measurement_means "
-      "WHERE mean IS NOT NULL ORDER BY point_id, name");
+      "SELECT t.point_id, m.name, AVG(m.value), COUNT(m.value), AVG(m.value * m.value) "
+      "FROM measurements AS m JOIN trials AS t ON t.id = m.trial_id "
+      "WHERE t.status = 'complete' AND m.value IS NOT NULL GROUP BY t.point_id, m.name "
+      "ORDER BY t.point_id, m.name");
   std::size_t index = 0;
   while (means->step()) {
     const std::int64_t point_id = means->column_int64(0);
     while (index < points.size() && points[index].point_id < point_id) ++index;
     if (index == points.size()) break;
     const std::string name = means->column_text(1);
-    points[index].means[name] = means->column_double(2);
-    points[index].counts[name] = means->column_int64(3);
+    const double mean = means->column_double(2);
+    const std::int64_t n = means->column_int64(3);
+    points[index].means[name] = mean;
+    points[index].counts[name] = n;
+    if (n >= 2) {
+      const double variance = (means->column_double(4) - mean * mean) * double(n) / double(n - 1);
+      points[index].standard_deviations[name] = std::sqrt(std::max(0.0, variance));
+    }
   }
   return points;
 }

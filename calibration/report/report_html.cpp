@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "calibration/analysis/speed_error.hpp"
+#include "calibration/report/report_parameters.hpp"
 #include "calibration/report/report_speed_error.hpp"
 #include "calibration/report/svg_plot.hpp"
 
@@ -336,7 +337,8 @@ void traces_section(std::ostringstream& o, const db::Store& store, const std::ve
 std::string report_html(const db::Store& store, const ReportOptions& options) {
   const std::vector<db::RankingRow> rows =
       options.studies.empty() ? store.ranking(-1) : store.ranking_of_studies(options.studies, -1);
-  std::vector<db::PointMeasurements> means = store.point_measurement_means();
+  const std::vector<db::PointMeasurements> all_means = store.point_measurement_means();
+  std::vector<db::PointMeasurements> means = all_means;  // the shown points'
   if (!options.studies.empty()) {
     std::set<std::int64_t> shown;
     for (const db::RankingRow& r : rows) shown.insert(r.point_id);
@@ -359,6 +361,7 @@ std::string report_html(const db::Store& store, const ReportOptions& options) {
   counts_section(o, store);
   ranking_section(o, rows, options.top);
   matrix_section(o, store, rows);
+  calibrated_parameters_section(o, store, rows, all_means, options.top);  // earlier stages fitted them
   cost_section(o, rows);
   o << speed_error_html(speed_error_of_store(store, options.max_error), criteria, options.max_speed_error_plots);
   response_section(o, means, rows, criteria, options.max_measurements,

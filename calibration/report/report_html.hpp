@@ -1,7 +1,8 @@
 #pragma once
 // `demcal report DB --html FILE`: one self-contained HTML page (inline CSS and SVG, no scripts, no
 // network) of a campaign's store: the counts, the ranking, a pass/fail matrix of the model
-// combinations (each at its best point) against every criterion, cost against objective, with
+// combinations (each at its best point) against every criterion, the calibrated parameters of the
+// ranked points with their uncertainty (report_parameters.hpp), cost against objective, with
 // several fidelity levels the speed against error of each level (calibration/report/report_speed_error.hpp),
 // the response of each measurement to each varied parameter (each fidelity level apart), the failed
 // and unstable trials with their reasons, and the stored force traces of the best points.

@@ -63,6 +63,12 @@ TEST_F(StoreQueries, MeasurementValuesAndMeansUseCompleteFiniteValuesOnly) {
   EXPECT_EQ(means[0].counts.at("angle_of_repose"), 2);
   EXPECT_EQ(means[0].parameters["youngs_modulus"], 1e7);
   EXPECT_DOUBLE_EQ(means[1].means.at("angle_of_repose"), 40.0);
+  // The sample standard deviation of 30 and 32 (the NaN and the failed trial's 90 left out); one
+  // value has none.
+  EXPECT_NEAR(means[0].standard_deviations.at("angle_of_repose"), std::sqrt(2.0), 1e-12);
+  EXPECT_FALSE(means[1].standard_deviations.count("angle_of_repose"));
+  EXPECT_GT(means[0].study_id, 0);
+  EXPECT_FALSE(means[0].normal.empty());
 }
 
 TEST_F(StoreQueries, ShowPointGathersTrialsMeasurementsAndScores) {
