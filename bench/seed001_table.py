@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Seed 001's contact-model table from a store of studies/seed001_fast.json or seed001_overnight.json.
 
-One row per model combination of the stage (default: 'table', each combination's calibrated point
-run on several packings): its rank in the stage, the calibrated parameters, the friction angle and
+One row per ranked point of the stage (default: 'table', each combination's calibrated point run on
+several packings; a draft stage lists every point its searches evaluated): its rank in the stage,
+the soil's sliding and rolling friction, the soil-steel friction and the adhesion parameter, the friction angle and
 the plow forces as mean +- the 95 % t-interval half-width over the replicates, seed 001's angles,
 the scores passed, and the errors of Rx, Ry, Rz against the soil channel's 612.71, 182.075 and
 125.78 N (Rz is negative in demcal's axes: the body is drawn down). Reads the store read-only, so it
@@ -60,7 +61,7 @@ def main():
         sys.exit(f"{args.db}: {e}")
     if not rows:
         sys.exit(f"{args.db}: no ranked point of stage '{args.stage}' yet")
-    head = ["rank", "combination", "friction", "rolling", "adhesion parameter", "phi_peak [deg]", "Rx [N]", "Ry [N]",
+    head = ["rank", "combination", "friction", "rolling", "steel friction", "adhesion parameter", "phi_peak [deg]", "Rx [N]", "Ry [N]",
             "Rz [N]", "upsilon", "psi", "xi", "passed", "Rx error", "Ry error", "Rz error", "replicates"]
     out = []
     for rank, point, normal, tangential, adhesion, parameters, passed, total in rows:
@@ -84,7 +85,8 @@ def main():
         errors = [f"{100 * (means[k] - v) / abs(v):+.0f} %" if means[k] is not None else "-" for k, v in MEASURED.items()]
         number = ".".join(str(NUMBER[m]) for m in (normal, tangential, adhesion))
         out.append([str(rank), f"{number} {normal} + {tangential} + {adhesion}", f"{p.get('friction', float('nan')):.3f}",
-                    f"{p.get('rolling_friction', float('nan')):.3f}", adhesion_text,
+                    f"{p.get('rolling_friction', float('nan')):.3f}", f"{p.get('steel_friction', float('nan')):.3f}",
+                    adhesion_text,
                     text(*stats["shear.phi_peak_deg"], 1), text(*stats["plow.Rx.mean"]), text(*stats["plow.Ry.mean"]),
                     text(*stats["plow.Rz.mean"]), *angles, f"{passed}/{total}", *errors,
                     str(len(values.get("plow.Rx.mean", [])))])
