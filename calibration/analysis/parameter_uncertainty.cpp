@@ -86,7 +86,7 @@ std::vector<ParameterUncertainty> parameter_uncertainty(const std::vector<FreePa
     u.value = at.parameters.count(f.name) ? at.parameters.at(f.name) : std::nan("");
     const double x_best = coordinate(f, u.value);
     double information = 0.0;  // sum (g / s)^2 over the value targets [1 / x^2]
-    bool any_range = false;
+    bool any_range = false, out_of_reach = false;
     double dx_low = -std::numeric_limits<double>::infinity(), dx_high = -dx_low;
     for (std::size_t k = 0; k < targets.size(); ++k) {
       const TargetBound& t = targets[k];
@@ -107,8 +107,15 @@ std::vector<ParameterUncertainty> parameter_uncertainty(const std::vector<FreePa
         if (!at.means.count(t.measurement)) continue;
         any_range = true;
         const double y = at.means.at(t.measurement);
-        if (g == 0.0) {
-          if (y < *t.low || y > *t.high) dx_low = std::numeric_limits<double>::infinity();
+        // No response: what the slope moves it by over the whole of the bounds is rounding (a
+        // fit of constant values leaves a slope of a few ulps, not 0).
+        const double width = std::abs(coordinate(f, f.high) - coordinate(f, f.low));
+        if (std::abs(g) * width <= 1e-12 * std::max(1.0, std::abs(y))) {
+          if (y < *t.low || y > *t.high) {
+            u.notes.push_back(t.measurement + " is out of its range and does not respond to it at these points");
+            any_range = false;
+            out_of_reach = true;
+          }
           continue;
         }
         const double a = (*t.low - y) / g, b = (*t.high - y) / g;
@@ -120,7 +127,7 @@ std::vector<ParameterUncertainty> parameter_uncertainty(const std::vector<FreePa
       const double sx = 1.0 / std::sqrt(information);
       u.standard_error = f.log_scale ? u.value * sx : sx;
     }
-    if (any_range) {
+    if (any_range && !out_of_reach) {
       const double x_lo = std::min(coordinate(f, f.low), coordinate(f, f.high));
       const double x_hi = std::max(coordinate(f, f.low), coordinate(f, f.high));
       const double lo = std::max(x_lo, x_best + dx_low), hi = std::min(x_hi, x_best + dx_high);

@@ -101,5 +101,21 @@ TEST(ParameterUncertainty, ABestPointOutOfEveryRangeSaysSo) {
   EXPECT_NE(u[0].notes.back().find("no value within its bounds"), std::string::npos);
 }
 
+TEST(ParameterUncertainty, ARangeTargetThatDoesNotRespondSaysSo) {
+  // A plow's steel friction does not reach the shear box: phi stays 20 deg at every point.
+  std::vector<ResponsePoint> points;
+  for (double f : {0.15, 0.3, 0.0}) points.push_back({{{"steel", f}}, {{"phi", 20.0}}});
+  const auto u = parameter_uncertainty({{"steel", 0.0, 0.6, false}}, {{"phi", {}, 10.0, 16.0}}, points, 0, {});
+  EXPECT_FALSE(u[0].admissible_low);
+  ASSERT_EQ(u[0].notes.size(), 1u);
+  EXPECT_NE(u[0].notes[0].find("does not respond"), std::string::npos);
+  // In range and unresponsive: the whole of its bounds.
+  for (auto& p : points) p.means["phi"] = 12.0;
+  const auto v = parameter_uncertainty({{"steel", 0.0, 0.6, false}}, {{"phi", {}, 10.0, 16.0}}, points, 0, {});
+  ASSERT_TRUE(v[0].admissible_low);
+  EXPECT_DOUBLE_EQ(*v[0].admissible_low, 0.0);
+  EXPECT_DOUBLE_EQ(*v[0].admissible_high, 0.6);
+}
+
 }  // namespace
 }  // namespace demcal::calibration
