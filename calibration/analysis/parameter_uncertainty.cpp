@@ -195,15 +195,14 @@ std::map<std::string, double> numeric_parameters(const nlohmann::json& j) {
 
 bool same_value(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(b)}); }
 
-}  // namespace
-
-std::vector<StageUncertainty> calibrated_parameters(const db::Store& store, const db::RankingRow& row,
-                                                    const std::vector<db::PointMeasurements>& means) {
+// One ranked point's figures, against the store's studies read once by the caller.
+std::vector<StageUncertainty> row_uncertainty(const std::vector<StoredStudy>& studies, const db::RankingRow& row,
+                                              const std::vector<db::PointMeasurements>& means) {
   std::vector<StageUncertainty> out;
   const auto own = std::find_if(means.begin(), means.end(), [&](const db::PointMeasurements& m) { return m.point_id == row.point_id; });
   if (own == means.end()) return out;
   const std::map<std::string, double> row_values = numeric_parameters(row.parameters);
-  for (const StoredStudy& study : stored_studies(store)) {
+  for (const StoredStudy& study : studies) {
     if (study.free.empty() || study.targets.empty()) continue;
     std::vector<ResponsePoint> points;
     std::vector<const db::PointMeasurements*> sources;
@@ -237,6 +236,17 @@ std::vector<StageUncertainty> calibrated_parameters(const db::Store& store, cons
     s.parameters = parameter_uncertainty(study.free, study.targets, points, *best, noise);
     out.push_back(std::move(s));
   }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<StageUncertainty>> calibrated_parameters(const db::Store& store,
+                                                                 const std::vector<db::RankingRow>& rows,
+                                                                 const std::vector<db::PointMeasurements>& means) {
+  const std::vector<StoredStudy> studies = stored_studies(store);
+  std::vector<std::vector<StageUncertainty>> out;
+  for (const db::RankingRow& row : rows) out.push_back(row_uncertainty(studies, row, means));
   return out;
 }
 

@@ -66,7 +66,9 @@ struct StageUncertainty {
   int points = 0;  // of the combination in that study, with complete trials
   std::vector<ParameterUncertainty> parameters;
 };
-std::vector<StageUncertainty> calibrated_parameters(const db::Store& store, const db::RankingRow& row,
-                                                    const std::vector<db::PointMeasurements>& means);
+// One entry per row, in order (the store's studies are read once).
+std::vector<std::vector<StageUncertainty>> calibrated_parameters(const db::Store& store,
+                                                                 const std::vector<db::RankingRow>& rows,
+                                                                 const std::vector<db::PointMeasurements>& means);
 
 }  // namespace demcal::calibration

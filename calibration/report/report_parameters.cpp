@@ -1,5 +1,7 @@
 #include "calibration/report/report_parameters.hpp"
 
+#include <algorithm>
+
 #include "calibration/analysis/parameter_uncertainty.hpp"
 #include "calibration/report/svg_plot.hpp"
 
@@ -9,9 +11,11 @@ void calibrated_parameters_section(std::ostringstream& o, const db::Store& store
                                    const std::vector<db::PointMeasurements>& means, int top) {
   std::ostringstream table;
   int lines = 0;
-  for (int k = 0; k < int(rows.size()) && k < top; ++k) {
-    const db::RankingRow& r = rows[k];
-    for (const StageUncertainty& s : calibrated_parameters(store, r, means))
+  const std::vector<db::RankingRow> shown(rows.begin(), rows.begin() + std::min<std::ptrdiff_t>(rows.size(), std::max(top, 0)));
+  const std::vector<std::vector<StageUncertainty>> figures = calibrated_parameters(store, shown, means);
+  for (std::size_t k = 0; k < shown.size(); ++k) {
+    const db::RankingRow& r = shown[k];
+    for (const StageUncertainty& s : figures[k])
       for (const ParameterUncertainty& p : s.parameters) {
         std::string notes;
         for (const std::string& n : p.notes) notes += (notes.empty() ? "" : "; ") + n;
