@@ -223,7 +223,10 @@ StagedStudy read_staged_study(const json& root, const std::string& file) {
       st.stages.push_back(spec);
       continue;
     }
-    if (!from.empty()) {
+    // A source stage that did not read has said so: checks against its (empty) study would only
+    // repeat that as a list of missing combinations and parameters.
+    const bool sources_read = std::all_of(from.begin(), from.end(), [](const StageSpec* f) { return !f->checked.hash.empty(); });
+    if (!from.empty() && sources_read) {
       const std::string from_text = from_stages_text(st, spec);
       for (std::size_t i = 0; i < spec.fix.size() + spec.start.size(); ++i) {
         const bool fixed = i < spec.fix.size();

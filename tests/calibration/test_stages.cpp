@@ -314,6 +314,9 @@ TEST(Stages, BadStagesAreRefusedWithTheirPaths) {
   j = staged_study();
   j["stages"][0]["targets"][0]["measurement"] = "particles.mean_sped";
   EXPECT_EQ(staged_errors(j).rfind("chain.json: /stages/0/targets/0/measurement: ", 0), 0u) << staged_errors(j);
+  // Only that: the stage after it takes from a stage that did not read, and does not list what it lacks.
+  EXPECT_EQ(staged_errors(j).find("is not one of"), std::string::npos) << staged_errors(j);
+  EXPECT_EQ(staged_errors(j).find("expected a parameter of stage"), std::string::npos) << staged_errors(j);
   j = staged_study();
   j["replicates"] = 0;  // a default: the message points at the top level
   EXPECT_EQ(staged_errors(j).rfind("chain.json: /replicates: ", 0), 0u) << staged_errors(j);
