@@ -170,6 +170,7 @@ System with_model(const System& bed, const BedSpec& spec, const contact::ModelCh
   in.set(contact::param::adhesion_force, 1e-3);
   in.set(contact::param::cohesion_energy_density, 1e3);
   in.set(contact::param::surface_energy, 0.01);
+  in.set(contact::param::moisture_content, 0.01);  // capillary: pendular bridges, V/R^3 about 0.02
   s.materials.set_interaction(0, 0, in);
   s.settings.time_step = spec.step_factor * critical_time_step(s).seconds;
   return s;

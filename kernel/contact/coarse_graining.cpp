@@ -51,6 +51,15 @@ const std::vector<CoarseGrainingRule>& coarse_graining_rules() {
       {"surface_energy", 1,
        "x s (derived): jkr's pull-off 1.5 pi gamma R* must grow as s^2; with E* kept the whole JKR curve is then "
        "self-similar: a_c and delta_c x s"},
+      // Capillary bridges.
+      {"surface_tension", 1,
+       "x s (derived): capillary's pull 2 pi R gamma cos(theta) F*(V / R^3, S sqrt(R / V)) must grow as s^2; with "
+       "V x s^3 (moisture kept) the force curve is then self-similar, the rupture distance x s"},
+      {"contact_angle", 0, "kept (dimensionless)"},
+      {"moisture_content", 0, "kept: the liquid per particle grows as its volume, s^3, so V / R^3 stays"},
+      {"bridged_fraction", 0, "kept (dimensionless)"},
+      {"bridges_per_particle", 0, "kept: a particle's coordination does not change with its size"},
+      {"liquid_density", 0, "kept: with the solid density kept, the liquid's volume fraction stays"},
       // Parallel bonds.
       {"bond_normal_stiffness", -1,
        "x 1 / s (derived): S_n [N/m^3] times the bond area (x s^2) times the stretch (x s) gives a bond force "

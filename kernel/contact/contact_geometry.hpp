@@ -52,6 +52,7 @@ struct AdhesionInput {
   double r_eff;          // [m]
   double elastic_force;  // the normal model's spring force at max(overlap, 0) [N]
   double repulsive;      // the normal model's total force clamped at >= 0 [N]
+  double r_i, r_j;       // radii [m]; a wall: r_j = 0 (a law that needs the pair's own radii, capillary)
 };
 
 struct AdhesionResult {

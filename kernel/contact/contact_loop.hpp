@@ -46,8 +46,20 @@ class ContactLoop final : public ForceEngine {
       }
     if constexpr (Adhesion::kActsBeyondContact) {
       const double r_max = s.particles.size() > 0 ? s.particles.radius.maxCoeff() : 0.0;
-      for (const auto& a : adhesion_) reach_ = std::max(reach_, Adhesion::reach(a, r_max));
+      for (const auto& a : adhesion_) reach_ = std::max(reach_, largest_reach(a, r_max));
     }
+  }
+
+  // How far beyond contact a touching pair of radii r_i, r_j holds: reach(params, r_i, r_j) for a law
+  // that depends on each radius (capillary), reach(params, R*) otherwise.
+  DEMCAL_FORCE_INLINE static double pair_reach(const typename Adhesion::Params& a, double r_i, double r_j) {
+    if constexpr (requires { Adhesion::reach(a, r_i, r_j); }) return Adhesion::reach(a, r_i, r_j);
+    else return Adhesion::reach(a, r_i * r_j / (r_i + r_j));
+  }
+  // An upper bound of the reach over the scene's spheres (largest radius r_max), for the neighbour search.
+  static double largest_reach(const typename Adhesion::Params& a, double r_max) {
+    if constexpr (requires { Adhesion::reach(a, r_max, r_max); }) return Adhesion::reach(a, r_max, r_max);
+    else return Adhesion::reach(a, r_max);
   }
 
   int history_stride() const override { return kStride; }
@@ -120,16 +132,23 @@ class ContactLoop final : public ForceEngine {
                                                  const PlainVec3& n, double r_i, double r_j, double r_ci, double r_cj,
                                                  double r_eff, double m_eff, double inv_inertia_sum,
                                                  const PlainVec3& v_rel, const PlainVec3& w_rel, double dt,
-                                                 double* history) {
+                                                 double* history, bool wall = false) {
     const double v_n = v_rel.dot(n);
     const PlainVec3 v_t = v_rel - v_n * n;
     // Adhesion beyond contact can hand the loop a negative overlap; the normal laws see only >= 0.
-    const NormalResult nr = Normal::force(k.normal, {pressed, v_n, r_i, r_j, r_eff, m_eff}, history);
+    NormalResult nr = Normal::force(k.normal, {pressed, v_n, r_i, r_j, r_eff, m_eff}, history);
+    if constexpr (Adhesion::kActsBeyondContact) {
+      // Surfaces apart: no contact force (a linear dashpot would still act at zero overlap).
+      const bool apart = overlap < 0.0;
+      nr.force = apart ? 0.0 : nr.force;
+      nr.elastic_force = apart ? 0.0 : nr.elastic_force;
+      nr.stiffness = apart ? 0.0 : nr.stiffness;
+    }
     double normal_force = nr.force;
     double load = std::max(nr.force, 0.0);
     if constexpr (Adhesion::kActive) {
-      const AdhesionResult ar =
-          Adhesion::force(k.adhesion, {overlap, r_eff, nr.elastic_force, load}, history + kAdhesionAt);
+      const AdhesionResult ar = Adhesion::force(
+          k.adhesion, {overlap, r_eff, nr.elastic_force, load, r_i, wall ? 0.0 : r_j}, history + kAdhesionAt);
       normal_force += ar.force;
       load = ar.friction_load;
     }
@@ -206,7 +225,7 @@ class ContactLoop final : public ForceEngine {
     double hold = r_sum;
     if constexpr (Adhesion::kActsBeyondContact) {
       const auto& ap = adhesion_[a.row_material + P.material[j]];
-      if (L.touching[k]) hold += Adhesion::reach(ap, a.r * r_j / r_sum);
+      if (L.touching[k]) hold += pair_reach(ap, a.r, r_j);
       else if constexpr (Adhesion::kBond)
         if (time_ >= ap.time && time_ < ap.time + dt) hold += ap.gap;
     }
@@ -593,7 +612,7 @@ class ContactLoop final : public ForceEngine {
     for (int q = 0; q < kStride; ++q) h[q] = B.history[q][e];
     const Outcome o = contact_law(k, overlap, overlap, PlainVec3(B.nx[e], B.ny[e], B.nz[e]), r, r, r_c, r_c, r,
                                   B.m_eff[e], B.inv_I[e], PlainVec3(B.vx[e], B.vy[e], B.vz[e]),
-                                  PlainVec3(B.wx[e], B.wy[e], B.wz[e]), dt, h);
+                                  PlainVec3(B.wx[e], B.wy[e], B.wz[e]), dt, h, true);
     for (int q = 0; q < kStride; ++q) B.history[q][e] = h[q];
     B.fx[e] = o.force.x(), B.fy[e] = o.force.y(), B.fz[e] = o.force.z();
     B.tx[e] = o.torque_i.x(), B.ty[e] = o.torque_i.y(), B.tz[e] = o.torque_i.z();

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "kernel/contact/adhesion/bonded.hpp"
+#include "kernel/contact/adhesion/capillary.hpp"
 #include "kernel/contact/adhesion/constant.hpp"
 #include "kernel/contact/adhesion/jkr.hpp"
 #include "kernel/contact/adhesion/linear_cohesion.hpp"
@@ -35,7 +36,8 @@ using NormalModels = ModelList<normal::Hertz, normal::LinearSpringDashpot, norma
 using TangentialModels = ModelList<tangential::Mindlin, tangential::LinearSpringCoulomb,
                                    tangential::MindlinDeresiewicz, tangential::Coulomb>;
 using AdhesionModels =
-    ModelList<adhesion::None, adhesion::Constant, adhesion::LinearCohesion, adhesion::Jkr, adhesion::Bonded>;
+    ModelList<adhesion::None, adhesion::Constant, adhesion::LinearCohesion, adhesion::Jkr, adhesion::Bonded,
+             adhesion::Capillary>;
 using RollingModels = ModelList<rolling::None, rolling::ConstantTorque, rolling::Epsd>;
 
 template <Slot S>

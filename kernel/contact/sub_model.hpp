@@ -12,11 +12,16 @@
 //   tangential_damping() normal models: the coefficient c of the dashpot -c sqrt(m* k_t) v_t that a
 //                       tangential spring whose stiffness follows the normal one (linear_spring_coulomb)
 //                       takes, so that its damping is the normal dashpot's
+//   reach()             models acting beyond contact: how far past contact a touching pair still
+//                       interacts, reach(params, R*) or, where it depends on each radius, reach(params, r_i, r_j)
+//   out_of_range()      optional: why a material's interaction with itself lies outside the law's range
+//                       of validity ("" when inside); the scene is then refused (scene_common.cpp)
 // and is listed once in its slot's list in kernel/contact/models.hpp. The registry, the parsing of
 // interaction blocks, the combination and 2D rules, the compiled loops, the critical step and
 // `demcal models` all follow from those declarations.
 #include <array>
 #include <limits>
+#include <string>
 #include <string_view>
 
 #include "kernel/materials/material.hpp"
@@ -70,6 +75,7 @@ struct SubModel {
   static constexpr bool kBond = false;
   // Rolling models: needs the tangential model's stiffness (Tangential::stiffness).
   static constexpr bool kNeedsTangentialStiffness = false;
+  static std::string out_of_range(const PairProperties&) { return ""; }
 };
 
 }  // namespace demcal::contact

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "kernel/common/input_error.hpp"
+#include "kernel/contact/models.hpp"
 #include "kernel/contact/registry.hpp"
 #include "kernel/sim/time_step.hpp"
 
@@ -77,6 +78,28 @@ void read_interactions(JsonReader& r, const json& root, MaterialTable& table) {
   }
 }
 
+namespace {
+// Each material's interaction with itself inside the range of validity of every chosen sub-model
+// (out_of_range() in the sub-model headers), reported at the interaction's JSON path.
+void check_model_ranges(JsonReader& r, const json& root, const MaterialTable& table, const contact::ModelChoice& m) {
+  const json* list = root.contains("interactions") && root["interactions"].is_array() ? &root["interactions"] : nullptr;
+  if (!list) return;
+  for (size_t k = 0; k < list->size(); ++k) {
+    const json& e = (*list)[k];
+    if (!e.is_object() || !e.contains("between") || !e["between"].is_array() || e["between"].size() != 2) continue;
+    const json& between = e["between"];
+    if (!between[0].is_string() || between[0] != between[1]) continue;
+    const int a = table.find(between[0].get<std::string>());
+    if (a < 0 || !table.has_interaction(a, a)) continue;
+    const PairProperties p = make_pair_properties(table.material(a), table.material(a), table.interaction(a, a));
+    auto check = [&]<class M>() { return M::out_of_range(p); };
+    for (const std::string& w : {contact::visit_model(m.normal, check), contact::visit_model(m.tangential, check),
+                                 contact::visit_model(m.adhesion, check), contact::visit_model(m.rolling, check)})
+      if (!w.empty()) r.error("/interactions/" + std::to_string(k), w);
+  }
+}
+}  // namespace
+
 contact::ModelChoice read_model(JsonReader& r, const json& root) {
   contact::ModelChoice choice;
   const json& model = r.object_or_empty(root, "", "model");
@@ -121,6 +144,7 @@ SceneCommon read_common(JsonReader& r, const json& root) {
   read_materials(r, root, c.materials);
   read_interactions(r, root, c.materials);
   c.model = read_model(r, root);
+  if (r.ok()) check_model_ranges(r, root, c.materials, c.model);
   c.time_step = read_time_step(r, root);
   c.gravity = r.vec3(root, "", "gravity", Vec3(0.0, 0.0, -9.81));
   if (const json* w = r.member(root, "", "watchdog", json::value_t::object, false)) {

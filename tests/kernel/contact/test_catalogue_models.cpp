@@ -135,7 +135,7 @@ TEST(Jkr, PairPulledApartSlowlyPullsOffAndSeparatesAtDeltaC) {
 }
 
 TEST(SimpleAdhesion, ConstantAndLinearCohesionForceLaws) {
-  const contact::AdhesionInput in{2e-6, 0.004, 0.3, 0.35};
+  const contact::AdhesionInput in{2e-6, 0.004, 0.3, 0.35, 0.008, 0.008};
   const auto c = contact::adhesion::Constant::force({0.02}, in, nullptr);
   EXPECT_DOUBLE_EQ(c.force, -0.02);
   EXPECT_DOUBLE_EQ(c.friction_load, 0.35);
@@ -273,8 +273,8 @@ TEST(Combinations, MindlinAndJkrNeedHertzAndTheRestAreValid) {
   EXPECT_NE(contact::invalid_combination_reason(contact::combination<contact::normal::HystereticLinearSpring,
                                                                      contact::tangential::Coulomb,
                                                                      contact::adhesion::Jkr>()), "");
-  // hertz: 4 tangential x 5 adhesion; each linear normal: 2 tangential x 4 adhesion; all x 3 rolling.
-  EXPECT_EQ(contact::valid_combinations().size(), size_t((20 + 8 + 8) * 3));
+  // hertz: 4 tangential x 6 adhesion; each linear normal: 2 tangential x 5 adhesion; all x 3 rolling.
+  EXPECT_EQ(contact::valid_combinations().size(), size_t((24 + 10 + 10) * 3));
 }
 
 // Every valid combination runs a small drop without going unstable: each compiled loop is exercised.
@@ -287,6 +287,7 @@ TEST(Combinations, EveryValidCombinationRunsADrop) {
     in.set(contact::param::adhesion_force, 1e-4);
     in.set(contact::param::cohesion_energy_density, 1e3);
     in.set(contact::param::surface_energy, 0.01);
+    in.set(contact::param::moisture_content, 0.01);
     System s = testing::one_material_system(kSoft, in, c, Vec3(0, 0, -9.81));
     testing::add_plane(s, Vec3::Zero(), Vec3::UnitZ());
     for (int k = 0; k < 4; ++k)

@@ -177,8 +177,8 @@ TEST(CoarseGraining, ConstantAndLinearCohesionKeepForcePerContactArea) {
   const auto l_ref = params_at<LinearCohesion>(values, 1.0);
   for (double s : kFactors) {
     const double r = s * kR0, overlap = 1e-3 * r;
-    const contact::AdhesionInput in{overlap, 0.5 * r, 1.0, 1.0};
-    const contact::AdhesionInput in_ref{1e-3 * kR0, 0.5 * kR0, 1.0, 1.0};
+    const contact::AdhesionInput in{overlap, 0.5 * r, 1.0, 1.0, r, r};
+    const contact::AdhesionInput in_ref{1e-3 * kR0, 0.5 * kR0, 1.0, 1.0, kR0, kR0};
     const double c = Constant::force(params_at<Constant>(values, s), in, nullptr).force;
     const double c0 = Constant::force(c_ref, in_ref, nullptr).force;
     EXPECT_NEAR(c / (s * s), c0, 1e-12 * std::abs(c0)) << "constant, s " << s;
@@ -213,6 +213,31 @@ TEST(CoarseGraining, JkrKeepsPullOffForcePerContactArea) {
     if (s > 1.0) {
       const auto wrong = params_at<Jkr>(values, s, "surface_energy");
       EXPECT_GT(std::abs(least_force(wrong, 0.5 * s * kR0) / (s * s) - pull_ref), 0.4 * -pull_ref);
+    }
+  }
+}
+
+// Capillary: the bridge's pull per contact area at the same gap per radius, and the rupture distance
+// per radius.
+TEST(CoarseGraining, CapillaryKeepsBridgeForcePerContactArea) {
+  using contact::adhesion::Capillary;
+  const std::map<std::string, double> values{{"surface_tension", 0.072}, {"moisture_content", 0.01},
+                                             {"contact_angle", 0.3}, {"bridges_per_particle", 5.0}};
+  const auto ref = params_at<Capillary>(values, 1.0);
+  auto pull = [](const Capillary::Params& p, double r, double gap) {
+    return Capillary::force(p, {-gap, 0.5 * r, 0.0, 0.0, r, r}, nullptr).force;
+  };
+  const double sc_ref = Capillary::rupture_distance(ref, kR0, kR0);
+  for (double s : kFactors) {
+    const auto p = params_at<Capillary>(values, s);
+    for (double g : {0.0, 0.2, 0.7}) {
+      const double f0 = pull(ref, kR0, g * sc_ref);
+      EXPECT_NEAR(pull(p, s * kR0, g * s * sc_ref) / (s * s), f0, 1e-12 * std::abs(f0)) << "s " << s << " gap " << g;
+    }
+    EXPECT_NEAR(Capillary::rupture_distance(p, s * kR0, s * kR0) / s, sc_ref, 1e-12 * sc_ref);
+    if (s > 1.0) {
+      const auto wrong = params_at<Capillary>(values, s, "surface_tension");
+      EXPECT_GT(std::abs(pull(wrong, s * kR0, 0.0) / (s * s) - pull(ref, kR0, 0.0)), 0.4 * std::abs(pull(ref, kR0, 0.0)));
     }
   }
 }

@@ -19,7 +19,7 @@ using namespace contact;
 TEST(Registry, ListsEveryModelOfEverySlotInListOrder) {
   EXPECT_EQ(known_models(Slot::Normal), "hertz, linear_spring_dashpot, hysteretic_linear_spring");
   EXPECT_EQ(known_models(Slot::Tangential), "mindlin, linear_spring_coulomb, mindlin_deresiewicz, coulomb");
-  EXPECT_EQ(known_models(Slot::Adhesion), "none, constant, linear_cohesion, jkr, bonded");
+  EXPECT_EQ(known_models(Slot::Adhesion), "none, constant, linear_cohesion, jkr, bonded, capillary");
   EXPECT_EQ(known_models(Slot::Rolling), "none, constant_torque, epsd");
   EXPECT_EQ(model_registry().size(), size_t(NormalModels::kSize + TangentialModels::kSize + AdhesionModels::kSize +
                                             RollingModels::kSize));

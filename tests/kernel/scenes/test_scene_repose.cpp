@@ -1,5 +1,6 @@
 // The lifting-cylinder repose test on a tiny bed (about 900 spheres in a cylinder of 10 diameters):
-// frictionless spheres without rolling resistance slump to a low heap, frictional ones stand steeper.
+// frictionless spheres without rolling resistance slump to a low heap, frictional ones stand steeper,
+// and wet ones (capillary bridges) steeper than dry ones.
 #include <gtest/gtest.h>
 
 #include "kernel/scenes/scene_table.hpp"
@@ -42,6 +43,23 @@ TEST(AngleOfRepose, FrictionRaisesTheAngle) {
     EXPECT_TRUE(rough["cost"].contains(key)) << key;
   EXPECT_GT(rough["time_step"].get<double>(), 0.0);
   testing::expect_declared_measurements(repose_scene(0.5, 0.1), rough);
+}
+
+// Capillary bridges (moisture 2 %) on the same spheres at the same friction stand a steeper heap than
+// dry ones. The surface tension is seven times water's, so that a bridge pulls about as hard as a
+// sphere weighs (water's bridges between 1 cm spheres pull 0.15 of the weight, and raise this heap by
+// about 1 degree, within its packing noise). Measured: 24.9 deg dry, 34.0 deg wet.
+TEST(AngleOfRepose, WetSpheresStandSteeperThanDryOnes) {
+  nlohmann::json dry = repose_scene(0.3, 0.05);
+  dry["model"]["adhesion"] = "capillary";
+  nlohmann::json wet = dry;
+  wet["interactions"][0]["moisture_content"] = 0.02;
+  wet["interactions"][0]["surface_tension"] = 0.5;
+  const nlohmann::json dry_heap = run_scene_file(dry, "dry.json"), wet_heap = run_scene_file(wet, "wet.json");
+  ASSERT_EQ(dry_heap["status"], "complete") << dry_heap.dump(1);
+  ASSERT_EQ(wet_heap["status"], "complete") << wet_heap.dump(1);
+  EXPECT_GT(wet_heap["measurements"]["repose_angle_deg"].get<double>(),
+            dry_heap["measurements"]["repose_angle_deg"].get<double>() + 4.0);
 }
 
 TEST(AngleOfRepose, UnknownKeyIsAnError) {
