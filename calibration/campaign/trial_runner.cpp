@@ -35,9 +35,9 @@ TrialOutcome run_trial(const Study& study, const PlannedPoint& point, int thread
   for (const TestSpec& t : study.tests) {
     const std::string label = t.name.empty() ? std::string() : t.name + ": ";
     try {
-      nlohmann::json scene = patched_scene(t.scene, t.name, point.models, study.parameters, point.values, threads, seed);
+      nlohmann::json scene = patched_scene(t, point.models, study.parameters, point.values, threads, seed);
       // A level's patches go on after the parameters, so a "multiply" scales the point's value.
-      if (study.fidelity) scene = apply_level(scene, study.fidelity->levels.at(std::size_t(point.fidelity_level)), t.name);
+      if (study.fidelity) scene = apply_level(scene, study.fidelity->levels.at(std::size_t(point.fidelity_level)), t.base);
       const nlohmann::json result = run_scene(scene, t.file);
       for (const auto& [name, v] : scene_measurements(result))
         out.measurements[t.name.empty() ? name : t.name + "." + name] = v;

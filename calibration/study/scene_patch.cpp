@@ -46,15 +46,21 @@ std::string pointer_problem(const json& scene, const std::string& pointer) {
   return "";
 }
 
-json patched_scene(const json& scene, const std::string& test, const ModelCombination& models,
-                   const std::vector<Parameter>& parameters,
+json patched_scene(const TestSpec& test, const ModelCombination& models, const std::vector<Parameter>& parameters,
                    const std::map<std::string, double>& values, int threads, std::int64_t seed) {
-  json out = scene;
+  json out = test.scene;
   out["model"] = models.to_json();
   for (const Parameter& p : parameters) {
-    const auto v = values.find(p.name);
-    if (v == values.end() || !p.patches(test)) continue;
-    for (const std::string& path : p.paths) out[json::json_pointer(path)] = v->second;
+    if (!p.patches(test.base)) continue;
+    double value = 0.0;
+    if (p.relation) {
+      value = p.value_under(test, values);
+    } else {
+      const auto v = values.find(p.name);
+      if (v == values.end()) continue;
+      value = v->second;
+    }
+    for (const std::string& path : p.paths) out[json::json_pointer(path)] = value;
   }
   // VTK frames and CSV series are for people looking at one run, and parallel trials would
   // overwrite each other's files. The custom scene's contact episodes feed contacts.*.

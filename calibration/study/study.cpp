@@ -35,10 +35,28 @@ bool Parameter::patches(const std::string& test) const {
   return tests.empty() || std::find(tests.begin(), tests.end(), test) != tests.end();
 }
 
+const std::vector<std::string>& Relation::coefficients(const std::string& form) {
+  static const std::vector<std::string> linear{"a", "b"}, quadratic{"a", "b", "c"}, none;
+  if (form == "linear" || form == "power") return linear;
+  return form == "quadratic" ? quadratic : none;
+}
+
+double Relation::value(const std::map<std::string, double>& c, double x) const {
+  if (form == "power") return c.at("a") * std::pow(x, c.at("b"));
+  const double linear = c.at("a") + c.at("b") * x;
+  return form == "quadratic" ? linear + c.at("c") * x * x : linear;
+}
+
+double Parameter::value_under(const TestSpec& test, const std::map<std::string, double>& values) const {
+  std::map<std::string, double> c;
+  for (const std::string& k : Relation::coefficients(relation->form)) c[k] = values.at(name + "." + k);
+  return relation->value(c, test.condition_values.at(relation->of));
+}
+
 std::vector<const Parameter*> Study::range_parameters() const {
   std::vector<const Parameter*> out;
   for (const Parameter& p : parameters)
-    if (!p.value) out.push_back(&p);
+    if (!p.value && !p.relation) out.push_back(&p);
   return out;
 }
 
@@ -66,6 +84,14 @@ std::string num(double v) {
 }
 
 // JSON pointers escape '/' and '~' inside keys.
+// "/i" for entry i of a list of several, "" for a lone entry (its path is the list's own).
+std::string list_index(std::size_t size, std::size_t i) {
+  if (size <= 1) return "";
+  std::string out = "/";
+  out += std::to_string(i);
+  return out;
+}
+
 std::string key_path(const std::string& path, const std::string& key) {
   std::string k;
   for (char c : key) k += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
@@ -134,6 +160,7 @@ void read_tests(JsonReader& r, const json& root, const std::string& file, Study&
     if (t.contains("scene")) {
       r.known_keys(t, at, {"scene", "name"});
       if (t.contains("name")) spec.name = r.string(t, at, "name").value_or(spec.name);
+      spec.base = spec.name;
       const json& scene = t["scene"];
       if (scene.is_string()) {
         const fs::path p = dir / scene.get<std::string>();
@@ -153,6 +180,7 @@ void read_tests(JsonReader& r, const json& root, const std::string& file, Study&
     } else {
       spec.scene = t;
     }
+    spec.base = spec.name;
     const auto test = spec.scene.find("test");
     if (test == spec.scene.end() || !test->is_string())
       r.error(spec.file == file ? at + "/test" : at + "/scene",
@@ -242,6 +270,78 @@ void read_models(JsonReader& r, const json& root, Study& s) {
   }
 }
 
+// A fixed value or a low/high range (with its scale) of parameter `name` from `p` at `at`, or nothing
+// after reporting what is wrong.
+std::optional<Parameter> value_or_range(JsonReader& r, const json& p, const std::string& at, const std::string& name) {
+  Parameter q;
+  q.name = name;
+  const bool fixed = p.contains("value");
+  const bool ranged = p.contains("low") || p.contains("high");
+  if (fixed && ranged) {
+    r.error(at, "expected either \"value\" or \"low\" and \"high\", got both");
+    return std::nullopt;
+  }
+  if (!fixed && !ranged) {
+    r.error(at, "expected \"value\" (fixed) or \"low\" and \"high\" (a range), got neither");
+    return std::nullopt;
+  }
+  if (fixed) {
+    q.value = r.number(p, at, "value");
+    if (!q.value) return std::nullopt;
+    return q;
+  }
+  const auto lo = r.number(p, at, "low");
+  const auto hi = r.number(p, at, "high");
+  const std::string scale = r.string(p, at, "scale", "linear").value_or("linear");
+  if (scale != "linear" && scale != "log") r.error(at + "/scale", "expected \"linear\" or \"log\", got \"" + scale + "\"");
+  if (!lo || !hi) return std::nullopt;
+  if (!(*lo < *hi)) {
+    r.error(at, "expected low < high, got low " + num(*lo) + ", high " + num(*hi));
+    return std::nullopt;
+  }
+  if (scale == "log" && !(*lo > 0)) {
+    r.error(at + "/low", "a log-scale range needs low > 0, got " + num(*lo));
+    return std::nullopt;
+  }
+  q.range = {name, *lo, *hi, scale == "log"};
+  return q;
+}
+
+// "relation": {"form", "of", "coefficients": {"a": {"low", "high"} or {"value"}, ...}} of parameter
+// q: each coefficient becomes a parameter "NAME.a" of its own (with no path: q is what is written).
+void read_relation(JsonReader& r, const json& rel, const std::string& at, Parameter& q, Study& s) {
+  if (!rel.is_object()) {
+    r.error(at, "expected {\"form\": \"linear\", \"of\": \"CONDITION_VALUE\", \"coefficients\": {...}}, got " +
+                    json_type_name(rel));
+    return;
+  }
+  r.known_keys(rel, at, {"form", "of", "coefficients"});
+  Relation relation;
+  relation.form = r.string(rel, at, "form").value_or("");
+  relation.of = r.string(rel, at, "of").value_or("");
+  const std::vector<std::string>& names = Relation::coefficients(relation.form);
+  if (!relation.form.empty() && names.empty())
+    r.error(at + "/form", "unknown form '" + relation.form + "'; known: linear (a + b x), quadratic (a + b x + c x^2), "
+                          "power (a x^b)");
+  const json* coefficients = r.member(rel, at, "coefficients", json::value_t::object, true);
+  q.relation = relation;
+  if (!coefficients || names.empty()) return;
+  r.known_keys(*coefficients, at + "/coefficients", names);
+  for (const std::string& k : names) {
+    const std::string c_at = at + "/coefficients/" + k;
+    if (!coefficients->contains(k)) {
+      r.error(c_at, "missing; a " + relation.form + " relation takes coefficients " + join(names));
+      continue;
+    }
+    if (!(*coefficients)[k].is_object()) {
+      r.error(c_at, "expected {\"low\", \"high\"} or {\"value\"}, got " + json_type_name((*coefficients)[k]));
+      continue;
+    }
+    r.known_keys((*coefficients)[k], c_at, {"value", "low", "high", "scale"});
+    if (auto c = value_or_range(r, (*coefficients)[k], c_at, q.name + "." + k)) s.parameters.push_back(std::move(*c));
+  }
+}
+
 void read_parameters(JsonReader& r, const json& root, Study& s) {
   const json* params = r.member(root, "", "parameters", json::value_t::object, false);
   if (!params) return;
@@ -252,7 +352,7 @@ void read_parameters(JsonReader& r, const json& root, Study& s) {
                       json_type_name(p));
       continue;
     }
-    r.known_keys(p, at, {"path", "value", "low", "high", "scale", "test"});
+    r.known_keys(p, at, {"path", "value", "low", "high", "scale", "test", "relation"});
     Parameter q;
     q.name = name;
     if (!p.contains("path"))
@@ -260,36 +360,18 @@ void read_parameters(JsonReader& r, const json& root, Study& s) {
     else
       q.paths = string_list(r, p["path"], at + "/path");
     if (p.contains("test")) q.tests = string_list(r, p["test"], at + "/test");
-    const bool fixed = p.contains("value");
-    const bool ranged = p.contains("low") || p.contains("high");
-    if (fixed && ranged) {
-      r.error(at, "expected either \"value\" or \"low\" and \"high\", got both");
+    if (p.contains("relation")) {
+      if (p.contains("value") || p.contains("low") || p.contains("high") || p.contains("scale"))
+        r.error(at, "a parameter with a \"relation\" takes its values from the relation's coefficients: drop "
+                    "\"value\", \"low\", \"high\" and \"scale\"");
+      read_relation(r, p["relation"], at + "/relation", q, s);
+      s.parameters.push_back(std::move(q));
       continue;
     }
-    if (!fixed && !ranged) {
-      r.error(at, "expected \"value\" (fixed) or \"low\" and \"high\" (a range), got neither");
-      continue;
-    }
-    if (fixed) {
-      q.value = r.number(p, at, "value");
-      if (!q.value) continue;
-    } else {
-      const auto lo = r.number(p, at, "low");
-      const auto hi = r.number(p, at, "high");
-      const std::string scale = r.string(p, at, "scale", "linear").value_or("linear");
-      if (scale != "linear" && scale != "log")
-        r.error(at + "/scale", "expected \"linear\" or \"log\", got \"" + scale + "\"");
-      if (!lo || !hi) continue;
-      if (!(*lo < *hi)) {
-        r.error(at, "expected low < high, got low " + num(*lo) + ", high " + num(*hi));
-        continue;
-      }
-      if (scale == "log" && !(*lo > 0)) {
-        r.error(at + "/low", "a log-scale range needs low > 0, got " + num(*lo));
-        continue;
-      }
-      q.range = {name, *lo, *hi, scale == "log"};
-    }
+    const auto v = value_or_range(r, p, at, name);
+    if (!v) continue;
+    q.value = v->value;
+    q.range = v->range;
     s.parameters.push_back(std::move(q));
   }
 }
@@ -463,9 +545,31 @@ void read_objective(JsonReader& r, const json& root) {
                           "sum_squared_errors (seed 002 eq. 21)");
 }
 
+// One {"measurement", "value", "tolerance"} or {"measurement", "range"} target at `at`.
+Target read_target(JsonReader& r, const json& t, const std::string& at) {
+  r.known_keys(t, at, {"name", "measurement", "value", "tolerance", "range"});
+  Target target;
+  target.json_path = at + "/measurement";
+  target.measurement = r.string(t, at, "measurement").value_or("");
+  target.name = r.string(t, at, "name", target.measurement).value_or(target.measurement);
+  const bool has_value = t.contains("value"), has_range = t.contains("range");
+  if (has_value == has_range) {
+    r.error(at, std::string("expected either \"value\" with \"tolerance\" or \"range\": [low, high], got ") +
+                    (has_value ? "both" : "neither"));
+  } else if (has_value) {
+    target.value = r.number(t, at, "value");
+    target.tolerance = r.number(t, at, "tolerance");
+    if (target.tolerance && !(*target.tolerance >= 0))
+      r.error(at + "/tolerance", "expected a number >= 0, got " + num(*target.tolerance));
+  } else if (const auto b = band(r, t["range"], at + "/range")) {
+    target.low = b->first;
+    target.high = b->second;
+  }
+  return target;
+}
+
 void read_targets(JsonReader& r, const json& root, Study& s) {
   const json* targets = r.member(root, "", "targets", json::value_t::array, false);
-  std::set<std::string> names;
   for (std::size_t i = 0; targets && i < targets->size(); ++i) {
     const std::string at = "/targets/" + std::to_string(i);
     const json& t = (*targets)[i];
@@ -478,29 +582,87 @@ void read_targets(JsonReader& r, const json& root, Study& s) {
       read_csv_targets(r, t, at, s);
       continue;
     }
-    r.known_keys(t, at, {"name", "measurement", "value", "tolerance", "range"});
-    Target target;
-    target.json_path = at + "/measurement";
-    target.measurement = r.string(t, at, "measurement").value_or("");
-    target.name = r.string(t, at, "name", target.measurement).value_or(target.measurement);
-    const bool has_value = t.contains("value"), has_range = t.contains("range");
-    if (has_value == has_range) {
-      r.error(at, std::string("expected either \"value\" with \"tolerance\" or \"range\": [low, high], got ") +
-                      (has_value ? "both" : "neither"));
-    } else if (has_value) {
-      target.value = r.number(t, at, "value");
-      target.tolerance = r.number(t, at, "tolerance");
-      if (target.tolerance && !(*target.tolerance >= 0))
-        r.error(at + "/tolerance", "expected a number >= 0, got " + num(*target.tolerance));
-    } else if (const auto b = band(r, t["range"], at + "/range")) {
-      target.low = b->first;
-      target.high = b->second;
-    }
-    s.targets.push_back(target);
+    s.targets.push_back(read_target(r, t, at));
   }
-  for (std::size_t i = 0; i < s.targets.size(); ++i)
-    if (!s.targets[i].name.empty() && !names.insert(s.targets[i].name).second)
-      r.error("/targets", "duplicate target name '" + s.targets[i].name + "'");
+}
+
+// Target names must be unique over the study's and its conditions' targets.
+void check_target_names(JsonReader& r, const Study& s) {
+  std::set<std::string> names;
+  for (const Target& t : s.targets)
+    if (!t.name.empty() && !names.insert(t.name).second) r.error("/targets", "duplicate target name '" + t.name + "'");
+}
+
+// "conditions": [{"name", "values": {"moisture": 0.21}, "targets": [...]}, ...]. Every test runs once
+// per condition, named CONDITION (a lone test) or CONDITION.TEST, so its measurements read
+// "CONDITION.NAME"; a condition's targets name the measurements as without conditions and are
+// prefixed with the condition. A relation's "of" must be a value of every condition.
+void read_conditions(JsonReader& r, const json& root, Study& s) {
+  const json* list = r.member(root, "", "conditions", json::value_t::array, false);
+  if (list) {
+    if (list->empty()) r.error("/conditions", "expected at least one condition, got []");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const std::string at = "/conditions/" + std::to_string(i);
+      const json& c = (*list)[i];
+      if (!c.is_object()) {
+        r.error(at, "expected {\"name\", \"values\": {...}, \"targets\": [...]}, got " + json_type_name(c));
+        continue;
+      }
+      r.known_keys(c, at, {"name", "values", "targets"});
+      Condition condition;
+      condition.name = r.string(c, at, "name").value_or("");
+      if (!condition.name.empty() && (condition.name.find('.') != std::string::npos || !names.insert(condition.name).second))
+        r.error(at + "/name", condition.name.find('.') != std::string::npos
+                                  ? "expected a name without '.' (it prefixes measurement names), got '" + condition.name + "'"
+                                  : "duplicate condition name '" + condition.name + "'");
+      if (const json* values = r.member(c, at, "values", json::value_t::object, true))
+        for (const auto& [key, v] : values->items()) {
+          if (const auto x = r.number(*values, at + "/values", key)) condition.values[key] = *x;
+        }
+      if (const json* targets = r.member(c, at, "targets", json::value_t::array, false))
+        for (std::size_t k = 0; k < targets->size(); ++k) {
+          const std::string t_at = at + "/targets/" + std::to_string(k);
+          if (!(*targets)[k].is_object() || (*targets)[k].contains("csv")) {
+            r.error(t_at, "expected {\"measurement\", \"value\", \"tolerance\"} or {\"measurement\", \"range\"}, got " +
+                              ((*targets)[k].is_object() ? std::string("a csv target (not taken under conditions)")
+                                                         : json_type_name((*targets)[k])));
+            continue;
+          }
+          Target t = read_target(r, (*targets)[k], t_at);
+          t.measurement = condition.name + "." + t.measurement;
+          t.name = condition.name + "." + t.name;
+          s.targets.push_back(t);
+        }
+      s.conditions.push_back(condition);
+    }
+  }
+  for (const Parameter& p : s.parameters) {
+    if (!p.relation || p.relation->of.empty()) continue;
+    const std::string at = key_path("/parameters", p.name) + "/relation/of";
+    if (s.conditions.empty()) r.error(at, "a relation needs \"conditions\" whose values give '" + p.relation->of + "'");
+    for (std::size_t i = 0; i < s.conditions.size(); ++i) {
+      const Condition& c = s.conditions[i];
+      if (c.values.count(p.relation->of)) continue;
+      std::string known;
+      for (const auto& [k, v] : c.values) known += (known.empty() ? "" : ", ") + k;
+      r.error(at, "condition '" + c.name + "' (/conditions/" + std::to_string(i) + ") has no value '" + p.relation->of +
+                      "'; it has: " + (known.empty() ? "none" : known));
+    }
+  }
+  // Each test once per condition (only when every test read: a missing one would misname the rest).
+  const json* tests = root.contains("tests") && root["tests"].is_array() ? &root["tests"] : nullptr;
+  if (s.conditions.empty() || !tests || s.tests.size() != tests->size()) return;
+  std::vector<TestSpec> expanded;
+  for (const Condition& c : s.conditions)
+    for (const TestSpec& t : s.tests) {
+      TestSpec copy = t;
+      copy.name = t.base.empty() ? c.name : c.name + "." + t.base;
+      copy.condition = c.name;
+      copy.condition_values = c.values;
+      expanded.push_back(std::move(copy));
+    }
+  s.tests = std::move(expanded);
 }
 
 void read_criterion(JsonReader& r, const json& root, Study& s) {
@@ -598,7 +760,8 @@ std::string nearest_name(const std::string& name, const std::set<std::string>& k
 // declares each scene's names, so a misspelt one is refused here, not left without a value by every trial).
 void check_measurements(JsonReader& r, Study& s) {
   // A test that did not read would make every name of it look unknown.
-  if (!s.json["tests"].is_array() || s.tests.size() != s.json["tests"].size()) return;
+  const std::size_t copies = std::max<std::size_t>(1, s.conditions.size());
+  if (!s.json["tests"].is_array() || s.tests.size() != s.json["tests"].size() * copies) return;
   std::set<std::string> known;
   for (const TestSpec& t : s.tests)
     for (const std::string& m : measurement_names(t.scene)) known.insert(t.name.empty() ? m : t.name + "." + m);
@@ -620,35 +783,37 @@ void check_measurements(JsonReader& r, Study& s) {
 void check_scenes(JsonReader& r, const Study& s) {
   bool pointers_ok = true;
   std::vector<std::string> names;
-  for (const TestSpec& t : s.tests) names.push_back(t.name);
+  for (const TestSpec& t : s.tests)
+    if (std::find(names.begin(), names.end(), t.base) == names.end()) names.push_back(t.base);
   for (const Parameter& p : s.parameters)
     for (std::size_t i = 0; i < p.tests.size(); ++i)
       if (std::find(names.begin(), names.end(), p.tests[i]) == names.end()) {
         pointers_ok = false;
-        r.error(key_path("/parameters", p.name) + "/test" + (p.tests.size() > 1 ? "/" + std::to_string(i) : ""),
+        r.error(key_path("/parameters", p.name) + "/test" + list_index(p.tests.size(), i),
                 "unknown test '" + p.tests[i] + "'; known: " + join(names));
       }
   for (const Parameter& p : s.parameters)
     for (std::size_t i = 0; i < p.paths.size(); ++i)
       for (const TestSpec& t : s.tests) {
-        if (!p.patches(t.name)) continue;
+        if (!p.patches(t.base)) continue;
         const std::string problem = pointer_problem(t.scene, p.paths[i]);
         if (problem.empty()) continue;
         pointers_ok = false;
         const std::string at =
-            key_path("/parameters", p.name) + "/path" + (p.paths.size() > 1 ? "/" + std::to_string(i) : "");
+            key_path("/parameters", p.name) + "/path" + list_index(p.paths.size(), i);
         r.error(at, problem + (s.tests.size() > 1 || t.file != s.file ? " (" + t.file + ")" : ""));
       }
   if (!pointers_ok || !r.ok() || s.combinations.empty()) return;
   std::map<std::string, double> low, high;
   for (const Parameter& p : s.parameters) {
+    if (p.relation) continue;  // from its coefficients'
     low[p.name] = p.value ? *p.value : p.range.low;
     high[p.name] = p.value ? *p.value : p.range.high;
   }
   std::set<std::string> reported;
   auto try_scene = [&](const TestSpec& t, const ModelCombination& c, const std::map<std::string, double>& v) {
     try {
-      check_scene(patched_scene(t.scene, t.name, c, s.parameters, v, 0), t.file);
+      check_scene(patched_scene(t, c, s.parameters, v, 0), t.file);
     } catch (const InputError& e) {
       std::istringstream lines(e.what());
       for (std::string line; std::getline(lines, line);)
@@ -673,7 +838,8 @@ void check_fidelity(JsonReader& r, const json& root, const Study& s) {
     r.error("/fidelity/screen", "a screen promotes the best points, so the study needs \"targets\" or a \"criterion\" "
                                 "to rank them by, got neither");
   std::vector<std::string> names;
-  for (const TestSpec& t : s.tests) names.push_back(t.name);
+  for (const TestSpec& t : s.tests)
+    if (std::find(names.begin(), names.end(), t.base) == names.end()) names.push_back(t.base);
   for (std::size_t k = 0; k < s.fidelity->levels.size(); ++k)
     for (std::size_t i = 0; i < s.fidelity->levels[k].patches.size(); ++i) {
       const LevelPatch& patch = s.fidelity->levels[k].patches[i];
@@ -688,28 +854,29 @@ void check_fidelity(JsonReader& r, const json& root, const Study& s) {
 void check_level_scenes(JsonReader& r, const Study& s) {
   if (!s.fidelity || s.combinations.empty()) return;
   std::map<std::string, double> low;
-  for (const Parameter& p : s.parameters) low[p.name] = p.value ? *p.value : p.range.low;
+  for (const Parameter& p : s.parameters)
+    if (!p.relation) low[p.name] = p.value ? *p.value : p.range.low;
   std::set<std::string> reported;
   for (std::size_t k = 0; k < s.fidelity->levels.size(); ++k) {
     const FidelityLevel& level = s.fidelity->levels[k];
     const std::string at = "/fidelity/levels/" + std::to_string(k);
     bool applies = true;
     for (const TestSpec& t : s.tests) {
-      const json scene = patched_scene(t.scene, t.name, s.combinations.front(), s.parameters, low, 0);
+      const json scene = patched_scene(t, s.combinations.front(), s.parameters, low, 0);
       for (std::size_t i = 0; i < level.patches.size(); ++i) {
         const LevelPatch& patch = level.patches[i];
-        if (!patch.test.empty() && patch.test != t.name) continue;
+        if (!patch.test.empty() && patch.test != t.base) continue;
         for (std::size_t j = 0; j < patch.paths.size(); ++j) {
           const std::string problem = level_patch_problem(scene, patch, patch.paths[j]);
           if (problem.empty()) continue;
           applies = false;
-          r.error(at + "/patches/" + std::to_string(i) + "/path" + (patch.paths.size() > 1 ? "/" + std::to_string(j) : ""),
+          r.error(at + "/patches/" + std::to_string(i) + "/path" + list_index(patch.paths.size(), j),
                   problem + (s.tests.size() > 1 || t.file != s.file ? " (" + t.file + ")" : ""));
         }
       }
       if (!applies) continue;
       try {
-        check_scene(apply_level(scene, level, t.name), t.file);
+        check_scene(apply_level(scene, level, t.base), t.file);
       } catch (const InputError& e) {
         std::istringstream lines(e.what());
         for (std::string line; std::getline(lines, line);)
@@ -733,7 +900,8 @@ Study read_study(const json& root, const std::string& file) {
     r.throw_if_errors();
   }
   r.known_keys(root, "", {"name", "description", "tests", "models", "parameters", "design", "optimizer", "replicates",
-                          "targets", "objective", "criterion", "ranking", "budget", "jobs", "fidelity"});
+                          "targets", "objective", "criterion", "ranking", "budget", "jobs", "fidelity",
+                          "conditions"});
   s.name = r.string(root, "", "name", fs::path(file).stem().string()).value_or("study");
   if (root.contains("description")) r.string(root, "", "description");
   read_tests(r, root, file, s);
@@ -745,6 +913,8 @@ Study read_study(const json& root, const std::string& file) {
     r.error("/design", "missing; parameters with ranges need a \"design\" or an \"optimizer\"");
   s.replicates = int(integer(r, root, "", "replicates", 1, 1).value_or(1));
   read_targets(r, root, s);
+  read_conditions(r, root, s);
+  check_target_names(r, s);
   read_objective(r, root);
   read_criterion(r, root, s);
   if (const json* rank = r.member(root, "", "ranking", json::value_t::object, false)) {

@@ -21,10 +21,35 @@ namespace demcal::calibration {
 
 // One virtual test a point is scored on.
 struct TestSpec {
-  std::string name;      // prefix of its measurements ("<name>.walls.tool...") when several tests
+  std::string name;      // prefix of its measurements ("<name>.walls.tool...") when several tests or
+                         // conditions: "CONDITION" or "CONDITION.TEST" under conditions
+  std::string base;      // the test's name as the study gives it ("" for a lone test): what a
+                         // parameter's and a fidelity patch's "test" name
   std::string file;      // the scene's own file (the study file for inline scenes): paths inside
                          // the scene, such as STL walls, are relative to it
   nlohmann::json scene;  // as written; models and parameters are applied per point
+  // The condition this copy of the test runs under (empty without conditions) and its values.
+  std::string condition;
+  std::map<std::string, double> condition_values;
+};
+
+// A state of the material the tests run at (a soil's moisture, say): every test runs once per
+// condition, each condition with its own targets, and a parameter may follow a condition's values
+// through a relation.
+struct Condition {
+  std::string name;
+  std::map<std::string, double> values;
+};
+
+// A parameter written as a function of one condition value x: linear a + b x, quadratic
+// a + b x + c x^2, power a x^b. Its coefficients are parameters of their own ("NAME.a", ...), fixed
+// or searched like any other.
+struct Relation {
+  std::string form;  // linear | quadratic | power
+  std::string of;    // the condition value x
+  // The coefficients a form takes, in order.
+  static const std::vector<std::string>& coefficients(const std::string& form);
+  double value(const std::map<std::string, double>& coefficients, double x) const;
 };
 
 struct ModelCombination {
@@ -41,6 +66,10 @@ struct Parameter {
   // soil-steel friction of a plow must not reach the frictionless walls of a shear box.
   std::vector<std::string> tests;
   bool patches(const std::string& test) const;
+  // Set in each condition from its coefficients (parameters "NAME.a", ...); no value or range of its own.
+  std::optional<Relation> relation;
+  // The relation's value for `test`'s condition, from a point's values of the coefficients.
+  double value_under(const TestSpec& test, const std::map<std::string, double>& values) const;
 };
 
 struct DesignSpec {
@@ -103,7 +132,8 @@ struct Study {
   std::optional<DesignSpec> design;
   std::optional<OptimizerSpec> optimizer;
   int replicates = 1;
-  std::vector<Target> targets;
+  std::vector<Target> targets;  // a condition's targets included, their measurements "CONDITION.NAME"
+  std::vector<Condition> conditions;
   std::optional<CriterionSpec> criterion;
   std::optional<FidelitySpec> fidelity;  // levels of the same tests (fidelity.hpp)
   int ranking_top = 10;

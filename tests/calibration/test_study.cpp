@@ -110,8 +110,8 @@ TEST(Study, AParameterCanBeLimitedToSomeTests) {
   ASSERT_EQ(study_errors(s), "");
   const Study study = read_study(s, "study.json");
   const std::map<std::string, double> values{{"friction", 0.3}, {"restitution", 0.5}, {"steel_friction", 0.1}};
-  const auto box = patched_scene(study.tests[0].scene, "box", study.combinations[0], study.parameters, values, 0);
-  const auto tool = patched_scene(study.tests[1].scene, "steel", study.combinations[0], study.parameters, values, 0);
+  const auto box = patched_scene(study.tests[0], study.combinations[0], study.parameters, values, 0);
+  const auto tool = patched_scene(study.tests[1], study.combinations[0], study.parameters, values, 0);
   EXPECT_EQ(box["interactions"].size(), 1u);
   EXPECT_DOUBLE_EQ(tool["interactions"][1]["friction"].get<double>(), 0.1);
   EXPECT_DOUBLE_EQ(box["interactions"][0]["friction"].get<double>(), 0.3);  // the unlimited one reaches both
@@ -188,7 +188,7 @@ TEST(Study, SeveralMistakesAtOnce) {
   const auto got = lines(study_errors(s));
   const std::vector<std::string> want{
       "study.json: /desing: unknown key 'desing'; known: name, description, tests, models, parameters, design, "
-      "optimizer, replicates, targets, objective, criterion, ranking, budget, jobs, fidelity",
+      "optimizer, replicates, targets, objective, criterion, ranking, budget, jobs, fidelity, conditions",
       "study.json: /design/type: unknown design 'latin'; known: full_factorial, lhs, sobol, ccd, box_behnken, "
       "plackett_burman, list",
       "study.json: /replicates: expected an integer >= 1, got a number (0)",
