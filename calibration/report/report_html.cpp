@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "calibration/analysis/speed_error.hpp"
+#include "calibration/report/report_conditions.hpp"
 #include "calibration/report/report_parameters.hpp"
 #include "calibration/report/report_speed_error.hpp"
 #include "calibration/report/svg_plot.hpp"
@@ -362,6 +363,7 @@ std::string report_html(const db::Store& store, const ReportOptions& options) {
   ranking_section(o, rows, options.top);
   matrix_section(o, store, rows);
   calibrated_parameters_section(o, store, rows, all_means, options.top);  // earlier stages fitted them
+  conditions_section(o, store);
   cost_section(o, rows);
   o << speed_error_html(speed_error_of_store(store, options.max_error), criteria, options.max_speed_error_plots);
   response_section(o, means, rows, criteria, options.max_measurements,

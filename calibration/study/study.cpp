@@ -632,6 +632,7 @@ void read_conditions(JsonReader& r, const json& root, Study& s) {
           Target t = read_target(r, (*targets)[k], t_at);
           t.measurement = condition.name + "." + t.measurement;
           t.name = condition.name + "." + t.name;
+          condition.targets.push_back(s.targets.size());
           s.targets.push_back(t);
         }
       s.conditions.push_back(condition);
@@ -952,5 +953,13 @@ Study read_study(const json& root, const std::string& file) {
 }
 
 Study load_study(const std::string& file) { return read_study(JsonReader::parse_file(file), file); }
+
+StoredConditions stored_conditions(const json& study) {
+  JsonReader r("the stored study");
+  Study s;
+  if (study.is_object()) read_conditions(r, study, s);
+  r.throw_if_errors();
+  return {s.conditions, s.targets};
+}
 
 }  // namespace demcal::calibration

@@ -36,9 +36,11 @@ struct TestSpec {
 // A state of the material the tests run at (a soil's moisture, say): every test runs once per
 // condition, each condition with its own targets, and a parameter may follow a condition's values
 // through a relation.
+struct Target;
 struct Condition {
   std::string name;
   std::map<std::string, double> values;
+  std::vector<std::size_t> targets;  // its targets' indices in Study::targets
 };
 
 // A parameter written as a function of one condition value x: linear a + b x, quadratic
@@ -149,6 +151,15 @@ struct Study {
 
 // Throws InputError listing every mistake, one per line.
 Study read_study(const nlohmann::json& root, const std::string& file);
+
+// A stored study's conditions and targets, read from its JSON alone (its scenes need not be where
+// they were when the campaign ran): what `demcal analyze` ranks each condition by. Empty for a
+// study without conditions; throws InputError for one that does not read.
+struct StoredConditions {
+  std::vector<Condition> conditions;
+  std::vector<Target> targets;  // the conditions' targets, prefixed, indexed by Condition::targets
+};
+StoredConditions stored_conditions(const nlohmann::json& study);
 Study load_study(const std::string& file);
 
 }  // namespace demcal::calibration

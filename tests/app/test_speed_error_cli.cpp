@@ -83,7 +83,7 @@ TEST_F(SpeedErrorCli, RefusesABadMaxError) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out,
             "demcal analyze: --max-error goes with --speed-error; usage: demcal analyze DB [--json] [--speed-error "
-            "[--max-error FRACTION]]\n");
+            "[--max-error FRACTION] | --conditions]\n");
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include "calibration/analysis/condition_analysis.hpp"
 #include "calibration/campaign/campaign.hpp"
 #include "calibration/study/scene_patch.hpp"
 #include "db/store.hpp"
@@ -148,6 +149,31 @@ TEST(Conditions, ACampaignStoresEveryConditionsMeasurementsAndRanksByAllTargets)
   ASSERT_FALSE(means.empty());
   EXPECT_TRUE(means.front().means.count("slow.walls.floor.mean_force.z"));
   EXPECT_TRUE(means.front().means.count("fast.walls.floor.mean_force.z"));
+
+  // analyze: each condition's best point by its own target, the friction the relation gave it there,
+  // the line through the two, and the jointly calibrated relation's coefficients.
+  const auto relations = analyze_conditions(store);
+  ASSERT_EQ(relations.size(), 2u);  // one per combination
+  for (const ConditionRelation& r : relations) {
+    EXPECT_EQ(r.parameter, "friction");
+    EXPECT_EQ(r.of, "speed");
+    ASSERT_EQ(r.best.size(), 2u);
+    EXPECT_EQ(r.best[0].condition, "slow");
+    for (const ConditionBest& b : r.best) {
+      // The stored point's coefficient a, put through the relation at the condition's speed.
+      double a = 0.0;
+      for (const auto& m : means)
+        if (m.point_id == b.point_id) a = m.parameters["friction.a"].get<double>();
+      EXPECT_NEAR(b.value, a + 0.5 * b.x, 1e-12);
+    }
+    ASSERT_FALSE(r.fits.empty());
+    EXPECT_EQ(r.fits[0].form, "linear");
+    ASSERT_TRUE(r.fits[0].fitted);
+    EXPECT_EQ(r.fits[0].dof, 0);  // two conditions, two coefficients: through both
+    EXPECT_NEAR(r.fits[0].value(0.2), r.best[0].value, 1e-12);
+    EXPECT_EQ(r.joint_form, "linear");
+    EXPECT_DOUBLE_EQ(r.joint_coefficients.at("b"), 0.5);
+  }
 }
 
 }  // namespace

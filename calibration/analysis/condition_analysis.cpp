@@ -1,0 +1,224 @@
+#include "calibration/analysis/condition_analysis.hpp"
+
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <set>
+
+#include "calibration/scoring/scoring.hpp"
+#include "calibration/study/study.hpp"
+#include "db/store.hpp"
+#include "kernel/common/format.hpp"
+
+namespace demcal::calibration {
+
+namespace {
+
+using nlohmann::json;
+
+struct StoredStudy {
+  std::string name;
+  json parameters;  // as written
+  StoredConditions conditions;
+};
+
+std::map<std::int64_t, StoredStudy> studies_with_conditions(const db::Store& store) {
+  std::map<std::int64_t, StoredStudy> out;
+  db::Statement q = store.connection().prepare("SELECT id, json FROM study ORDER BY id");
+  while (q.step()) {
+    const json study = json::parse(q.column_text(1));
+    if (!study.is_object() || !study.contains("conditions")) continue;
+    StoredStudy s;
+    s.name = study.value("name", std::string("study"));
+    s.parameters = study.value("parameters", json::object());
+    s.conditions = stored_conditions(study);
+    if (!s.conditions.conditions.empty()) out[q.column_int64(0)] = std::move(s);
+  }
+  return out;
+}
+
+// Sum of squared relative errors of `targets` (indices into all) at a point; nullopt when a mean is missing.
+std::optional<double> objective(const std::vector<Target>& all, const std::vector<std::size_t>& targets,
+                                const std::map<std::string, double>& means) {
+  double sum = 0.0;
+  for (std::size_t k : targets) {
+    const auto m = means.find(all[k].measurement);
+    if (m == means.end() || !std::isfinite(m->second)) return std::nullopt;
+    const double e = relative_error(all[k], m->second);
+    sum += e * e;
+  }
+  return sum;
+}
+
+// The parameter's value under condition c at a point: its own, or its relation's there.
+std::optional<double> value_at(const std::string& name, const json& spec, const json& point, const Condition& c) {
+  if (spec.is_object() && spec.contains("relation")) {
+    const json& rel = spec["relation"];
+    Relation r{rel.value("form", std::string()), rel.value("of", std::string())};
+    std::map<std::string, double> coefficients;
+    for (const std::string& k : Relation::coefficients(r.form)) {
+      const std::string key = name + "." + k;
+      if (!point.contains(key) || !point[key].is_number()) return std::nullopt;
+      coefficients[k] = point[key].get<double>();
+    }
+    const auto x = c.values.find(r.of);
+    if (coefficients.empty() || x == c.values.end()) return std::nullopt;
+    return r.value(coefficients, x->second);
+  }
+  if (!point.contains(name) || !point[name].is_number()) return std::nullopt;
+  return point[name].get<double>();
+}
+
+// A parameter the points vary: a range, or a relation with a coefficient range.
+bool searched(const json& spec) {
+  if (!spec.is_object()) return false;
+  if (spec.contains("low") && spec.contains("high")) return true;
+  if (!spec.contains("relation") || !spec["relation"].is_object()) return false;
+  const json& c = spec["relation"].value("coefficients", json::object());
+  for (const auto& [k, v] : c.items())
+    if (v.is_object() && v.contains("low")) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<ConditionRelation> analyze_conditions(const db::Store& store) {
+  std::vector<ConditionRelation> out;
+  const auto studies = studies_with_conditions(store);
+  if (studies.empty()) return out;
+  // Points by study and combination.
+  std::map<std::pair<std::int64_t, std::string>, std::vector<db::PointMeasurements>> groups;
+  for (db::PointMeasurements& m : store.point_measurement_means()) {
+    if (!studies.count(m.study_id) || m.complete_trials == 0) continue;
+    const std::string combination = m.normal + " " + m.tangential + " " + m.adhesion + " " + m.rolling;
+    groups[{m.study_id, combination}].push_back(std::move(m));
+  }
+  for (const auto& [key, points] : groups) {
+    const StoredStudy& study = studies.at(key.first);
+    const auto& conditions = study.conditions.conditions;
+    const auto& targets = study.conditions.targets;
+    // Each condition's best point, and the best by all the conditions' targets.
+    std::vector<const db::PointMeasurements*> best(conditions.size(), nullptr);
+    std::vector<double> best_objective(conditions.size(), std::numeric_limits<double>::infinity());
+    const db::PointMeasurements* joint = nullptr;
+    double joint_objective = std::numeric_limits<double>::infinity();
+    for (const db::PointMeasurements& p : points) {
+      double total = 0.0;
+      bool all = true;
+      for (std::size_t c = 0; c < conditions.size(); ++c) {
+        const auto o = objective(targets, conditions[c].targets, p.means);
+        if (!o) {
+          all = false;
+          continue;
+        }
+        total += *o;
+        if (*o < best_objective[c]) best_objective[c] = *o, best[c] = &p;
+      }
+      if (all && total < joint_objective) joint_objective = total, joint = &p;
+    }
+    for (const auto& [name, spec] : study.parameters.items()) {
+      if (!searched(spec)) continue;
+      // Against every value all conditions give (a relation: its own "of" only).
+      std::set<std::string> xs;
+      for (const auto& [k, v] : conditions.front().values) {
+        bool everywhere = true;
+        for (const Condition& c : conditions) everywhere = everywhere && c.values.count(k);
+        if (everywhere) xs.insert(k);
+      }
+      if (spec.contains("relation")) xs = {spec["relation"].value("of", std::string())};
+      for (const std::string& of : xs) {
+        ConditionRelation rel;
+        rel.study = study.name;
+        rel.combination = key.second;
+        rel.parameter = name;
+        rel.of = of;
+        std::vector<double> x, y;
+        for (std::size_t c = 0; c < conditions.size(); ++c) {
+          if (!best[c] || !conditions[c].values.count(of)) {
+            rel.note += (rel.note.empty() ? "" : "; ") + conditions[c].name + ": no point with every target measured";
+            continue;
+          }
+          const auto v = value_at(name, spec, best[c]->parameters, conditions[c]);
+          if (!v) continue;
+          rel.best.push_back({conditions[c].name, conditions[c].values.at(of), *v, best_objective[c], best[c]->point_id});
+          x.push_back(conditions[c].values.at(of));
+          y.push_back(*v);
+        }
+        rel.fits.push_back(fit_relation("linear", x, y));
+        if (x.size() >= 4) rel.fits.push_back(fit_relation("quadratic", x, y));
+        bool positive = !x.empty();
+        for (std::size_t i = 0; i < x.size(); ++i) positive = positive && x[i] > 0 && y[i] > 0;
+        if (positive) rel.fits.push_back(fit_relation("power", x, y));
+        if (spec.contains("relation") && joint) {
+          rel.joint_form = spec["relation"].value("form", std::string());
+          for (const std::string& k : Relation::coefficients(rel.joint_form)) {
+            const std::string c = name + "." + k;
+            if (joint->parameters.contains(c) && joint->parameters[c].is_number())
+              rel.joint_coefficients[k] = joint->parameters[c].get<double>();
+          }
+        }
+        out.push_back(std::move(rel));
+      }
+    }
+  }
+  return out;
+}
+
+json to_json(const std::vector<ConditionRelation>& relations) {
+  json out = json::array();
+  for (const ConditionRelation& r : relations) {
+    json j = {{"study", r.study}, {"combination", r.combination}, {"parameter", r.parameter}, {"of", r.of}};
+    j["per_condition"] = json::array();
+    for (const ConditionBest& b : r.best)
+      j["per_condition"].push_back({{"condition", b.condition}, {"x", b.x}, {"value", b.value},
+                                    {"objective", b.objective}, {"point_id", b.point_id}});
+    j["fits"] = json::array();
+    for (const RelationFit& f : r.fits) {
+      json jf = {{"form", f.form}, {"fitted", f.fitted}, {"coefficients", f.coefficients},
+                 {"standard_errors", f.standard_errors}, {"dof", f.dof}, {"residual_sd", f.residual_sd}};
+      if (!f.note.empty()) jf["note"] = f.note;
+      j["fits"].push_back(jf);
+    }
+    if (!r.joint_form.empty()) j["joint"] = {{"form", r.joint_form}, {"coefficients", r.joint_coefficients}};
+    if (!r.note.empty()) j["note"] = r.note;
+    out.push_back(j);
+  }
+  return out;
+}
+
+void print_condition_relations(std::ostream& out, const std::vector<ConditionRelation>& relations) {
+  if (relations.empty()) return;
+  out << "\nPer condition (each condition's best point by its own targets) and the relation across them:\n";
+  for (const ConditionRelation& r : relations) {
+    out << "\n" << r.combination << ": " << r.parameter << " against " << r.of << " (" << r.study << ")\n";
+    for (const ConditionBest& b : r.best)
+      out << "  " << b.condition << "  " << r.of << " " << format_g(b.x) << "  " << r.parameter << " " << format_g(b.value)
+          << "  objective " << format_g(b.objective) << "  point " << b.point_id << "\n";
+    if (!r.note.empty()) out << "  " << r.note << "\n";
+    for (const RelationFit& f : r.fits) {
+      out << "  " << f.form << ": ";
+      if (!f.fitted) {
+        out << f.note << "\n";
+        continue;
+      }
+      out << r.parameter << " = " << relation_text(f, r.of);
+      if (f.dof > 0) {
+        out << "  (se";
+        for (double se : f.standard_errors) out << " " << format_g(se);
+        out << "; residual sd " << format_g(f.residual_sd) << "; 95 % band";
+        for (const ConditionBest& b : r.best) out << " " << format_g(f.band_95(b.x));
+        out << " at the conditions)";
+      } else {
+        out << "  (" << f.note << ")";
+      }
+      out << "\n";
+    }
+    if (!r.joint_form.empty()) {
+      out << "  jointly calibrated " << r.joint_form << " relation at the best point by all targets:";
+      for (const auto& [k, v] : r.joint_coefficients) out << " " << k << " = " << format_g(v);
+      out << "\n";
+    }
+  }
+}
+
+}  // namespace demcal::calibration
