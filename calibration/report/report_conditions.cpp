@@ -5,6 +5,7 @@
 
 #include "calibration/analysis/condition_analysis.hpp"
 #include "calibration/report/svg_plot.hpp"
+#include "calibration/study/study.hpp"
 
 namespace demcal::calibration {
 
@@ -13,8 +14,9 @@ void conditions_section(std::ostringstream& o, const db::Store& store) {
   if (relations.empty()) return;
   o << "<h2>Conditions</h2><p class=\"note\">Each condition's own calibration: its best point by its own targets "
        "alone, and the value that point gives the parameter there (for a parameter with a relation, the relation's "
-       "value at that condition). Lines: the relations fitted through those values by least squares; the shaded "
-       "curves bound the linear fit's 95 % confidence band (Student's t over conditions minus coefficients). "
+       "value at that condition). Lines: the relations fitted through those values by least squares, the two "
+       "curves in the linear fit's colour bounding its 95 % confidence band (Student's t over conditions minus "
+       "coefficients), and the study's own relation where it calibrated one over all conditions at once. "
        "<code>demcal analyze DB --conditions</code> prints the same.</p>";
   for (const ConditionRelation& r : relations) {
     std::vector<PlotSeries> series;
@@ -33,7 +35,7 @@ void conditions_section(std::ostringstream& o, const db::Store& store) {
       if (!f.fitted) continue;
       PlotSeries line{f.form + ": " + relation_text(f, r.of), {}, {}, palette_color(k++)};
       line.line = true;
-      PlotSeries upper{"", {}, {}, line.color}, lower{"", {}, {}, line.color};
+      PlotSeries upper{"", {}, {}, line.color}, lower{"", {}, {}, line.color};  // the legend lists the upper
       upper.line = lower.line = true;
       for (int i = 0; i <= 40; ++i) {
         const double x = *lo - 0.05 * span + 1.1 * span * i / 40.0;
@@ -53,8 +55,28 @@ void conditions_section(std::ostringstream& o, const db::Store& store) {
         series.push_back(lower);
       }
     }
+    if (!r.joint_form.empty()) {
+      // The study's own relation, calibrated over every condition at once.
+      Relation joint{r.joint_form, r.of};
+      PlotSeries line{"joint " + r.joint_form + " (the study's best point)", {}, {}, palette_color(k++)};
+      line.line = true;
+      if (joint.coefficients(r.joint_form).size() == r.joint_coefficients.size())
+        for (int i = 0; i <= 40; ++i) {
+          const double x = *lo - 0.05 * span + 1.1 * span * i / 40.0;
+          line.x.push_back(x);
+          line.y.push_back(joint.value(r.joint_coefficients, x));
+        }
+      series.push_back(line);
+    }
     o << "<h3>" << html_escape(r.combination + ": " + r.parameter + " against " + r.of) << "</h3>";
-    o << svg_plot({r.parameter + " per condition (" + r.study + ")", r.of, r.parameter}, series);
+    PlotSpec spec{r.parameter + " per condition (" + r.study + ")", r.of, r.parameter};
+    spec.width = 560;
+    spec.legend = false;
+    o << svg_plot(spec, series);
+    std::vector<PlotSeries> legend;
+    for (const PlotSeries& p : series)
+      if (!p.label.empty()) legend.push_back(p);
+    o << html_legend(legend);
     o << "<table><tr><th>form</th><th>relation</th><th>standard errors</th><th>residual sd</th></tr>";
     for (const RelationFit& f : r.fits) {
       std::string se;

@@ -12,6 +12,7 @@
 
 #include "calibration/analysis/condition_analysis.hpp"
 #include "calibration/campaign/campaign.hpp"
+#include "calibration/report/report_html.hpp"
 #include "calibration/study/scene_patch.hpp"
 #include "db/store.hpp"
 #include "study_fixture.hpp"
@@ -174,6 +175,12 @@ TEST(Conditions, ACampaignStoresEveryConditionsMeasurementsAndRanksByAllTargets)
     EXPECT_EQ(r.joint_form, "linear");
     EXPECT_DOUBLE_EQ(r.joint_coefficients.at("b"), 0.5);
   }
+  // The report draws them: a section with one plot per combination and parameter.
+  const std::string html = report_html(store);
+  const auto section = html.find("<h2>Conditions</h2>");
+  ASSERT_NE(section, std::string::npos);
+  EXPECT_NE(html.find("friction against speed", section), std::string::npos);
+  EXPECT_NE(html.find("<svg class=\"plot\"", section), std::string::npos);
 }
 
 }  // namespace
