@@ -74,11 +74,16 @@ bool cylinder_contact(const Wall& w, const Vec3& c, double radius, double reach,
   const double rho = radial.norm();
   const Vec3 outward = rho > 0.0 ? Vec3(radial / rho) : Vec3(w.axis_dir.unitOrthogonal());
   if (axial >= 0.0 && axial <= w.length) {
-    const double gap = w.cyl_radius - rho;  // distance from the centre to the surface
-    if (gap >= radius + reach || gap <= -radius) return false;
+    // A thin shell: a centre inside the radius touches the inner face, one outside it the outer
+    // face (a sphere below the lower rim and outside it that rises along the shell, say one pulled
+    // onto the rim by a capillary bridge, must not be taken for one inside with an overlap past its
+    // radius). Inside spheres never reach the surface with their centre: the watchdog stops a run
+    // at an overlap of a quarter radius.
+    const double gap = w.cyl_radius - rho;  // signed distance from the centre to the surface, > 0 inside
+    if (std::abs(gap) >= radius + reach) return false;
     out.point = w.point + axial * w.axis_dir + w.cyl_radius * outward;
-    out.normal = -outward;
-    out.distance = gap;
+    out.normal = gap > 0.0 ? Vec3(-outward) : outward;
+    out.distance = std::abs(gap);
     return true;
   }
   const double end = axial < 0.0 ? 0.0 : w.length;

@@ -1,8 +1,8 @@
 #pragma once
-// Walls: infinite planes, finite cylinders (contact on the inside surface and on the rims of the open
-// ends) and triangle meshes, each with a material and a prescribed rigid motion (translation at a
-// velocity plus rotation at an angular speed about an axis through a pivot that translates with the
-// wall, both scaled by one speed factor that may start late and ramp up).
+// Walls: infinite planes, finite cylinders (thin shells: contact on the inner and outer faces and on
+// the rims of the open ends) and triangle meshes, each with a material and a prescribed rigid motion
+// (translation at a velocity plus rotation at an angular speed about an axis through a pivot that
+// translates with the wall, both scaled by one speed factor that may start late and ramp up).
 // Geometry is stored in the wall's body frame (its pose before the motion starts); particles are
 // mapped into it.
 #include <memory>

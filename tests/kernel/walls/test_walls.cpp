@@ -1,5 +1,5 @@
-// Plane and cylinder walls: contact normal and overlap from the geometry (the cylinder's inside surface
-// and the rims of its open ends), and prescribed motion.
+// Plane and cylinder walls: contact normal and overlap from the geometry (the cylinder's inner and
+// outer faces and the rims of its open ends), and prescribed motion.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -34,6 +34,22 @@ TEST(CylinderWall, SphereInsideTouchesInnerSurface) {
   EXPECT_TRUE(out.empty());
   // Beyond the open end: no contact.
   wall_contacts(w, w.pose_at(0), Vec3(0.0, 0.046, 0.12), 0.005, nullptr, 0, scratch, out);
+  EXPECT_TRUE(out.empty());
+}
+
+// The shell has two faces: a sphere just outside the radius, within the cylinder's length, touches
+// the outer face and is pushed outward by its small overlap (not taken for one inside, overlapping by
+// more than its radius).
+TEST(CylinderWall, SphereOutsideTheShellTouchesTheOuterFace) {
+  const Wall w = cylinder(0.05, 0.1);
+  std::vector<geometry::MeshContact> scratch;
+  std::vector<WallContactPoint> out;
+  wall_contacts(w, w.pose_at(0), Vec3(0.0, 0.054, 0.002), 0.005, nullptr, 0, scratch, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(0.005 - out[0].distance, 0.001, 1e-12);
+  EXPECT_NEAR(out[0].normal.y(), 1.0, 1e-12);
+  out.clear();
+  wall_contacts(w, w.pose_at(0), Vec3(0.0, 0.056, 0.05), 0.005, nullptr, 0, scratch, out);
   EXPECT_TRUE(out.empty());
 }
 
