@@ -269,6 +269,25 @@ JOIN stages AS st ON st.study_id = p.study_id
 ORDER BY st.position, stage_rank;
 )sql";
 
+// Version 6: each measurement of a study with conditions beside its condition, the condition's
+// values (JSON) and its name without the condition's prefix ("w21.repose_angle_deg": condition w21,
+// measurement repose_angle_deg). From the stored study's "conditions"; studies without any add no row.
+constexpr const char* kVersion6 = R"sql(
+CREATE VIEW condition_measurements AS
+SELECT m.trial_id AS trial_id,
+       t.point_id AS point_id,
+       json_extract(c.value, '$.name') AS condition,
+       json_extract(c.value, '$.values') AS condition_values,
+       substr(m.name, length(json_extract(c.value, '$.name')) + 2) AS measurement,
+       m.value AS value
+FROM measurements AS m
+JOIN trials AS t ON t.id = m.trial_id
+JOIN points AS p ON p.id = t.point_id
+JOIN study AS s ON s.id = p.study_id
+JOIN json_each(s.json, '$.conditions') AS c
+WHERE substr(m.name, 1, length(json_extract(c.value, '$.name')) + 1) = json_extract(c.value, '$.name') || '.';
+)sql";
+
 #undef DEMCAL_NOW
 
 void migrate_0_to_1(Connection& connection) { connection.exec(kVersion1); }
@@ -276,13 +295,14 @@ void migrate_1_to_2(Connection& connection) { connection.exec(kVersion2); }
 void migrate_2_to_3(Connection& connection) { connection.exec(kVersion3); }
 void migrate_3_to_4(Connection& connection) { connection.exec(kVersion4); }
 void migrate_4_to_5(Connection& connection) { connection.exec(kVersion5); }
+void migrate_5_to_6(Connection& connection) { connection.exec(kVersion6); }
 
 using Migration = void (*)(Connection&);
 
 // Entry i takes a store from version i to version i + 1. Version 2 is one more entry here and
 // never an edit of an existing one: files written by older builds must migrate the same way.
-constexpr std::array<Migration, 5> kMigrations = {&migrate_0_to_1, &migrate_1_to_2, &migrate_2_to_3,
-                                                  &migrate_3_to_4, &migrate_4_to_5};
+constexpr std::array<Migration, 6> kMigrations = {&migrate_0_to_1, &migrate_1_to_2, &migrate_2_to_3,
+                                                  &migrate_3_to_4, &migrate_4_to_5, &migrate_5_to_6};
 static_assert(kMigrations.size() == kSchemaVersion, "one migration per schema version");
 
 std::int64_t read_pragma_int(Connection& connection, const char* pragma) {

@@ -15,7 +15,7 @@ inline constexpr std::int32_t kApplicationId = 0x444D434C;
 
 // The schema version this build writes. Each version has exactly one migration (see schema.cpp)
 // that takes a store from the previous version to it; version 0 is an empty file.
-inline constexpr std::int64_t kSchemaVersion = 5;
+inline constexpr std::int64_t kSchemaVersion = 6;
 // The oldest layout read-only commands (rank, show, export, analyze, report) open as it is: version 5
 // only added the stages table, which they do not need. Older stores are upgraded by opening them for
 // writing once.

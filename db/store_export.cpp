@@ -16,7 +16,7 @@ struct ExportedRelation {
   const char* order_by;  // fixed row order, so two exports of one store are identical files
 };
 
-constexpr std::array<ExportedRelation, 13> kExported = {{
+constexpr std::array<ExportedRelation, 14> kExported = {{
     {"ranking", "rank"},
     {"study", "id"},
     {"points", "id"},
@@ -30,6 +30,7 @@ constexpr std::array<ExportedRelation, 13> kExported = {{
     {"builds", "first_trial_id"},
     {"stages", "id"},
     {"stage_ranking", "stage_position, stage_rank"},
+    {"condition_measurements", "trial_id, condition, measurement"},
 }};
 
 }  // namespace

@@ -151,6 +151,19 @@ TEST(Conditions, ACampaignStoresEveryConditionsMeasurementsAndRanksByAllTargets)
   EXPECT_TRUE(means.front().means.count("slow.walls.floor.mean_force.z"));
   EXPECT_TRUE(means.front().means.count("fast.walls.floor.mean_force.z"));
 
+  // The store's condition_measurements view: every condition's measurements, unprefixed.
+  {
+    db::Statement q = store.connection().prepare(
+        "SELECT condition, count(*), json_extract(condition_values, '$.speed') FROM condition_measurements "
+        "WHERE measurement = 'walls.floor.mean_force.z' GROUP BY condition ORDER BY condition");
+    ASSERT_TRUE(q.step());
+    EXPECT_EQ(q.column_text(0), "fast");
+    EXPECT_EQ(q.column_int64(1), 6);  // one per trial
+    EXPECT_DOUBLE_EQ(q.column_double(2), 0.6);
+    ASSERT_TRUE(q.step());
+    EXPECT_EQ(q.column_text(0), "slow");
+    EXPECT_FALSE(q.step());
+  }
   // analyze: each condition's best point by its own target, the friction the relation gave it there,
   // the line through the two, and the jointly calibrated relation's coefficients.
   const auto relations = analyze_conditions(store);

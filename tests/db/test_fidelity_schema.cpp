@@ -30,7 +30,7 @@ TEST(FidelitySchema, MigratesAVersion2StoreWithoutLosingResults) {
     r.measurements = {{"force", 2.5}};
     store.finish_trial(r);
     // Take it back to what a version-2 build wrote.
-    store.connection().exec("DROP VIEW stage_ranking; DROP TABLE stages; DROP VIEW builds; ALTER TABLE trials DROP COLUMN demcal_version; "
+    store.connection().exec("DROP VIEW condition_measurements; DROP VIEW stage_ranking; DROP TABLE stages; DROP VIEW builds; ALTER TABLE trials DROP COLUMN demcal_version; "
                             "ALTER TABLE trials DROP COLUMN demcal_commit; ALTER TABLE trials DROP COLUMN results_key; "
                             "DROP VIEW fidelity_errors; ALTER TABLE trials DROP COLUMN cpu_seconds; "
                             "ALTER TABLE trials DROP COLUMN particle_steps; PRAGMA user_version = 2");

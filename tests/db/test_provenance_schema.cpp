@@ -31,7 +31,11 @@ TEST(ProvenanceSchema, TrialsStoreTheirBuildAndTheViewGroupsThem) {
   Store store = Store::open(dir.file("v4.sqlite"), OpenMode::create_or_open);
   const std::int64_t study = store.ensure_study("s", {{"name", "s"}}, "h");
   const std::int64_t point = store.ensure_point(study, make_point("p1", 1.0));
-  for (int k = 0; k < 4; ++k) store.ensure_trial(point, k, 0, 7 + k, "t" + std::to_string(k));
+  for (int k = 0; k < 4; ++k) {
+    std::string hash = "t";  // (not "t" + std::to_string(k): GCC 12 warns falsely of a memcpy overlap there)
+    hash += std::to_string(k);
+    store.ensure_trial(point, k, 0, 7 + k, hash);
+  }
   const BuildStamp old_build{"0.1.0", "aaaaaaaaaaaa", "1111111111111111"};
   const BuildStamp new_build{"0.2.0", "bbbbbbbbbbbb-dirty", "2222222222222222"};
   finish_next(store, old_build, 1.0);
@@ -67,7 +71,7 @@ TEST(ProvenanceSchema, MigratesAVersion3StoreKeepingItsTrials) {
     store.ensure_trial(point, 1, 0, 7, "t1");
     finish_next(store, {}, 2.5);
     // Take it back to what a version-3 build wrote.
-    store.connection().exec("DROP VIEW stage_ranking; DROP TABLE stages; DROP VIEW builds; ALTER TABLE trials DROP COLUMN demcal_version; "
+    store.connection().exec("DROP VIEW condition_measurements; DROP VIEW stage_ranking; DROP TABLE stages; DROP VIEW builds; ALTER TABLE trials DROP COLUMN demcal_version; "
                             "ALTER TABLE trials DROP COLUMN demcal_commit; ALTER TABLE trials DROP COLUMN results_key; "
                             "PRAGMA user_version = 3");
   }

@@ -29,7 +29,7 @@ void write_version_4_store(const std::string& path) {
   r.trial_id = trial->id;
   r.measurements = {{"force", 2.5}};
   store.finish_trial(r);
-  store.connection().exec("DROP VIEW stage_ranking; DROP TABLE stages; PRAGMA user_version = 4");
+  store.connection().exec("DROP VIEW condition_measurements; DROP VIEW stage_ranking; DROP TABLE stages; PRAGMA user_version = 4");
 }
 
 TEST(StagesSchema, AVersion4StoreOpensReadOnlyAsItIs) {
@@ -65,8 +65,8 @@ TEST(StagesSchema, AVersion3StoreIsStillRefusedReadOnly) {
   const std::string path = dir.file("v3.sqlite");
   write_version_4_store(path);
   {
-    Store store = Store::open(path, OpenMode::create_or_open);  // back to 5, then down to 3
-    store.connection().exec("DROP VIEW stage_ranking; DROP TABLE stages; DROP VIEW builds; "
+    Store store = Store::open(path, OpenMode::create_or_open);  // back to 6, then down to 3
+    store.connection().exec("DROP VIEW condition_measurements; DROP VIEW stage_ranking; DROP TABLE stages; DROP VIEW builds; "
                             "ALTER TABLE trials DROP COLUMN demcal_version; ALTER TABLE trials DROP COLUMN demcal_commit; "
                             "ALTER TABLE trials DROP COLUMN results_key; PRAGMA user_version = 3");
   }
