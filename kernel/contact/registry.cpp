@@ -22,6 +22,7 @@ ModelInfo info_of() {
           M::kValidIn2d,
           M::kActsBeyondContact,
           M::kNeedsHertzBecause,
+          M::kNot2dBecause,
           std::vector<const ModelParameter*>(M::kParameters.begin(), M::kParameters.end())};
 }
 
@@ -171,7 +172,7 @@ std::string invalid_in_2d_reason(const ModelChoice& m) {
       takes += all ? "any " + std::string(slot_name(slots[k])) + " model" : join_or(ok);
     }
     return std::string(slot_name(s)) + " model '" + std::string(model.name) +
-           "' is 3D-only (Hertzian contact of spheres); 2D discs take " + takes;
+           "' is 3D-only (" + std::string(model.not_2d_because) + "); 2D discs take " + takes;
   }
   return "";
 }

@@ -18,6 +18,7 @@ struct ModelInfo {
   int history_doubles;
   bool vector_law, hertzian, needs_hertz, valid_in_2d, acts_beyond_contact;
   std::string_view needs_hertz_because;
+  std::string_view not_2d_because;  // why a 3D-only model is, for the error message
   std::vector<const ModelParameter*> parameters;
 };
 

@@ -63,8 +63,9 @@ struct SubModel {
   // Needs the Hertz normal model (its contact radius or its spring), and why, for the error message.
   static constexpr bool kNeedsHertz = false;
   static constexpr std::string_view kNeedsHertzBecause = "";
-  // Meaningful for 2D plane-strain discs of unit thickness.
+  // Meaningful for 2D plane-strain discs of unit thickness; if not, why (for the error message).
   static constexpr bool kValidIn2d = true;
+  static constexpr std::string_view kNot2dBecause = "Hertzian contact of spheres";
   // Acts on pairs whose surfaces are apart (the neighbour search must see them: interaction_reach()).
   static constexpr bool kActsBeyondContact = false;
   // Adds to the contact (false for the `none` models, so the loop skips them at compile time).

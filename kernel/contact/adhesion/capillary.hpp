@@ -73,6 +73,7 @@ struct Capillary : SubModel<Slot::Adhesion> {
                                           &param::moisture_content, &param::bridged_fraction,
                                           &param::bridges_per_particle, &param::liquid_density};
   static constexpr bool kValidIn2d = false;
+  static constexpr std::string_view kNot2dBecause = "a liquid bridge between spheres; no plane law is derived";
   static constexpr bool kActsBeyondContact = true;
   static constexpr double kMaxVolumeRatio = 0.1;  // V / R^3 of pendular bridges (see above)
 

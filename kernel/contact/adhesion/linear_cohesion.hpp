@@ -19,7 +19,8 @@ struct LinearCohesion : SubModel<Slot::Adhesion> {
   static constexpr std::string_view kName = "linear_cohesion";
   static constexpr std::string_view kSummary = "EDEM-style cohesion: attraction k_coh * contact area (pi R* d)";
   static constexpr std::array kParameters{&param::cohesion_energy_density};
-  static constexpr bool kValidIn2d = false;  // the contact area of spheres
+  static constexpr bool kValidIn2d = false;
+  static constexpr std::string_view kNot2dBecause = "the contact area of spheres";
   struct Params {
     double energy_density;  // [J/m^3]
   };

@@ -79,7 +79,9 @@ TEST(Registry, Refuses3dOnlyModelsOnDiscsNamingWhatDiscsTake) {
   EXPECT_EQ(invalid_in_2d_reason(ModelChoice{}), "normal model 'hertz' is 3D-only (Hertzian contact of spheres); " + takes);
   EXPECT_EQ(invalid_in_2d_reason(combination<normal::LinearSpringDashpot, tangential::LinearSpringCoulomb,
                                              adhesion::LinearCohesion>()),
-            "adhesion model 'linear_cohesion' is 3D-only (Hertzian contact of spheres); " + takes);
+            "adhesion model 'linear_cohesion' is 3D-only (the contact area of spheres); " + takes);
+  EXPECT_EQ(invalid_in_2d_reason(combination<normal::LinearSpringDashpot, tangential::Coulomb, adhesion::Capillary>()),
+            "adhesion model 'capillary' is 3D-only (a liquid bridge between spheres; no plane law is derived); " + takes);
   EXPECT_EQ(invalid_in_2d_reason(combination<normal::LinearSpringDashpot, tangential::Coulomb, adhesion::Bonded,
                                              rolling::Epsd>()),
             "");
