@@ -59,7 +59,11 @@ int validate(const Args& args) {
 namespace {
 
 void describe(const calibration::Study& study) {
-  std::cout << study.name << ": " << study.tests.size() << " test scene(s), " << study.combinations.size()
+  std::cout << study.name << ": " << study.tests.size() << " test scene(s)";
+  if (!study.conditions.empty())
+    std::cout << " (" << study.tests.size() / study.conditions.size() << " under each of " << study.conditions.size()
+              << " condition(s))";
+  std::cout << ", " << study.combinations.size()
             << " model combination(s), " << study.parameters.size() << " parameter(s) ("
             << study.range_parameters().size() << " with ranges), " << study.targets.size() << " target(s)"
             << (study.criterion ? ", angle-and-ratio criterion" : "") << '\n';
