@@ -42,7 +42,21 @@ void read_materials(JsonReader& r, const json& root, MaterialTable& out) {
   }
 }
 
-void read_interactions(JsonReader& r, const json& root, MaterialTable& table) {
+namespace {
+// Why a material's interaction with itself lies outside the range of validity of a chosen sub-model
+// (out_of_range() in the sub-model headers), one reason a model, or none.
+std::vector<std::string> out_of_range_reasons(const Material& m, const Interaction& in, const contact::ModelChoice& c) {
+  const PairProperties p = make_pair_properties(m, m, in);
+  auto check = [&]<class M>() { return M::out_of_range(p); };
+  std::vector<std::string> out;
+  for (std::string why : {contact::visit_model(c.normal, check), contact::visit_model(c.tangential, check),
+                          contact::visit_model(c.adhesion, check), contact::visit_model(c.rolling, check)})
+    if (!why.empty()) out.push_back(std::move(why));
+  return out;
+}
+}  // namespace
+
+void read_interactions(JsonReader& r, const json& root, MaterialTable& table, const contact::ModelChoice* model) {
   const json* list = r.member(root, "", "interactions", json::value_t::array, true);
   if (!list) return;
   std::vector<std::string> keys{"between"};
@@ -75,30 +89,10 @@ void read_interactions(JsonReader& r, const json& root, MaterialTable& table) {
     for (const ModelParameter* p : contact::interaction_parameters())
       if (e.is_object() && e.contains(p->key)) in.set(*p, read_parameter(r, e, path, *p));
     if (a >= 0 && b >= 0) table.set_interaction(a, b, in);
+    if (model && a >= 0 && a == b)
+      for (const std::string& why : out_of_range_reasons(table.material(a), in, *model)) r.error(path, why);
   }
 }
-
-namespace {
-// Each material's interaction with itself inside the range of validity of every chosen sub-model
-// (out_of_range() in the sub-model headers), reported at the interaction's JSON path.
-void check_model_ranges(JsonReader& r, const json& root, const MaterialTable& table, const contact::ModelChoice& m) {
-  const json* list = root.contains("interactions") && root["interactions"].is_array() ? &root["interactions"] : nullptr;
-  if (!list) return;
-  for (size_t k = 0; k < list->size(); ++k) {
-    const json& e = (*list)[k];
-    if (!e.is_object() || !e.contains("between") || !e["between"].is_array() || e["between"].size() != 2) continue;
-    const json& between = e["between"];
-    if (!between[0].is_string() || between[0] != between[1]) continue;
-    const int a = table.find(between[0].get<std::string>());
-    if (a < 0 || !table.has_interaction(a, a)) continue;
-    const PairProperties p = make_pair_properties(table.material(a), table.material(a), table.interaction(a, a));
-    auto check = [&]<class M>() { return M::out_of_range(p); };
-    for (const std::string& w : {contact::visit_model(m.normal, check), contact::visit_model(m.tangential, check),
-                                 contact::visit_model(m.adhesion, check), contact::visit_model(m.rolling, check)})
-      if (!w.empty()) r.error("/interactions/" + std::to_string(k), w);
-  }
-}
-}  // namespace
 
 contact::ModelChoice read_model(JsonReader& r, const json& root) {
   contact::ModelChoice choice;
@@ -142,9 +136,8 @@ TimeStepSpec read_time_step(JsonReader& r, const json& root) {
 SceneCommon read_common(JsonReader& r, const json& root) {
   SceneCommon c;
   read_materials(r, root, c.materials);
-  read_interactions(r, root, c.materials);
   c.model = read_model(r, root);
-  if (r.ok()) check_model_ranges(r, root, c.materials, c.model);
+  read_interactions(r, root, c.materials, &c.model);
   c.time_step = read_time_step(r, root);
   c.gravity = r.vec3(root, "", "gravity", Vec3(0.0, 0.0, -9.81));
   if (const json* w = r.member(root, "", "watchdog", json::value_t::object, false)) {

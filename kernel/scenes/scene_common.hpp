@@ -28,7 +28,10 @@ struct SceneCommon {
 };
 
 void read_materials(JsonReader& r, const nlohmann::json& root, MaterialTable& out);
-void read_interactions(JsonReader& r, const nlohmann::json& root, MaterialTable& table);
+// model: when given, a material's interaction with itself must lie inside every chosen sub-model's
+// range of validity (out_of_range() in the sub-model headers).
+void read_interactions(JsonReader& r, const nlohmann::json& root, MaterialTable& table,
+                       const contact::ModelChoice* model = nullptr);
 contact::ModelChoice read_model(JsonReader& r, const nlohmann::json& root);
 TimeStepSpec read_time_step(JsonReader& r, const nlohmann::json& root);
 SceneCommon read_common(JsonReader& r, const nlohmann::json& root);

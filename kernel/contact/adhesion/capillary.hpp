@@ -131,12 +131,12 @@ struct Capillary : SubModel<Slot::Adhesion> {
     const double decay = s > 0.0 ? std::exp(f[2] * ln_s + f[3] * ln_s * ln_s) : 0.0;
     return 2.0 * std::numbers::pi * r * p.tension_cos * std::exp(f[0] - f[1] * decay);
   }
+  // The contact loop hands the law only pairs within their reach (rupture_distance), so the law need
+  // not test for rupture itself.
   DEMCAL_FORCE_INLINE static AdhesionResult force(const Params& p, const AdhesionInput& in, double*) {
     const double v = volume(p, in.r_i, in.r_j);
-    const double gap = -in.overlap;
-    const bool bridged = (v > 0.0) & (gap <= p.rupture_factor * std::cbrt(v));
-    const double pulled = pull(p, in.r_eff, v > 0.0 ? v : 1.0, gap);
-    return {bridged ? -pulled : 0.0, in.repulsive};
+    const double pulled = pull(p, in.r_eff, v > 0.0 ? v : 1.0, -in.overlap);
+    return {v > 0.0 ? -pulled : 0.0, in.repulsive};
   }
 };
 
