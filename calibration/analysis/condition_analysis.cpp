@@ -18,7 +18,6 @@ using nlohmann::json;
 
 struct StoredStudy {
   std::string name;
-  json parameters;  // as written
   StoredConditions conditions;
 };
 
@@ -30,7 +29,6 @@ std::map<std::int64_t, StoredStudy> studies_with_conditions(const db::Store& sto
     if (!study.is_object() || !study.contains("conditions")) continue;
     StoredStudy s;
     s.name = study.value("name", std::string("study"));
-    s.parameters = study.value("parameters", json::object());
     s.conditions = stored_conditions(study);
     if (!s.conditions.conditions.empty()) out[q.column_int64(0)] = std::move(s);
   }
@@ -50,33 +48,35 @@ std::optional<double> objective(const std::vector<Target>& all, const std::vecto
   return sum;
 }
 
-// The parameter's value under condition c at a point: its own, or its relation's there.
-std::optional<double> value_at(const std::string& name, const json& spec, const json& point, const Condition& c) {
-  if (spec.is_object() && spec.contains("relation")) {
-    const json& rel = spec["relation"];
-    Relation r{rel.value("form", std::string()), rel.value("of", std::string())};
-    std::map<std::string, double> coefficients;
-    for (const std::string& k : Relation::coefficients(r.form)) {
-      const std::string key = name + "." + k;
-      if (!point.contains(key) || !point[key].is_number()) return std::nullopt;
-      coefficients[k] = point[key].get<double>();
-    }
-    const auto x = c.values.find(r.of);
-    if (coefficients.empty() || x == c.values.end()) return std::nullopt;
-    return r.value(coefficients, x->second);
-  }
-  if (!point.contains(name) || !point[name].is_number()) return std::nullopt;
-  return point[name].get<double>();
+// The point's numeric parameter values.
+std::map<std::string, double> numbers_of(const json& point) {
+  std::map<std::string, double> out;
+  for (const auto& [k, v] : point.items())
+    if (v.is_number()) out[k] = v.get<double>();
+  return out;
 }
 
-// A parameter the points vary: a range, or a relation with a coefficient range.
-bool searched(const json& spec) {
-  if (!spec.is_object()) return false;
-  if (spec.contains("low") && spec.contains("high")) return true;
-  if (!spec.contains("relation") || !spec["relation"].is_object()) return false;
-  const json& c = spec["relation"].value("coefficients", json::object());
-  for (const auto& [k, v] : c.items())
-    if (v.is_object() && v.contains("low")) return true;
+// The parameter's value under condition c at a point: its own, or its relation's there.
+std::optional<double> value_at(const Parameter& p, const std::map<std::string, double>& point, const Condition& c) {
+  if (!p.relation) {
+    const auto v = point.find(p.name);
+    return v == point.end() ? std::nullopt : std::optional<double>(v->second);
+  }
+  for (const std::string& k : Relation::coefficients(p.relation->form))
+    if (!point.count(p.name + "." + k)) return std::nullopt;
+  if (!c.values.count(p.relation->of)) return std::nullopt;
+  TestSpec under;
+  under.condition_values = c.values;
+  return p.value_under(under, point);
+}
+
+// A parameter the points vary and the scenes get: a range, or a relation with a coefficient range
+// (its coefficients, which no scene gets and which have no path, are not fitted on their own).
+bool searched(const Parameter& p, const std::vector<Parameter>& all) {
+  if (p.paths.empty()) return false;
+  if (!p.relation) return !p.value;
+  for (const Parameter& q : all)
+    if (q.name.starts_with(p.name + ".") && !q.value) return true;
   return false;
 }
 
@@ -116,8 +116,9 @@ std::vector<ConditionRelation> analyze_conditions(const db::Store& store) {
       }
       if (all && total < joint_objective) joint_objective = total, joint = &p;
     }
-    for (const auto& [name, spec] : study.parameters.items()) {
-      if (!searched(spec)) continue;
+    const std::vector<Parameter>& parameters = study.conditions.parameters;
+    for (const Parameter& param : parameters) {
+      if (!searched(param, parameters)) continue;
       // Against every value all conditions give (a relation: its own "of" only).
       std::set<std::string> xs;
       for (const auto& [k, v] : conditions.front().values) {
@@ -125,12 +126,12 @@ std::vector<ConditionRelation> analyze_conditions(const db::Store& store) {
         for (const Condition& c : conditions) everywhere = everywhere && c.values.count(k);
         if (everywhere) xs.insert(k);
       }
-      if (spec.contains("relation")) xs = {spec["relation"].value("of", std::string())};
+      if (param.relation) xs = {param.relation->of};
       for (const std::string& of : xs) {
         ConditionRelation rel;
         rel.study = study.name;
         rel.combination = key.second;
-        rel.parameter = name;
+        rel.parameter = param.name;
         rel.of = of;
         std::vector<double> x, y;
         for (std::size_t c = 0; c < conditions.size(); ++c) {
@@ -138,7 +139,7 @@ std::vector<ConditionRelation> analyze_conditions(const db::Store& store) {
             rel.note += (rel.note.empty() ? "" : "; ") + conditions[c].name + ": no point with every target measured";
             continue;
           }
-          const auto v = value_at(name, spec, best[c]->parameters, conditions[c]);
+          const auto v = value_at(param, numbers_of(best[c]->parameters), conditions[c]);
           if (!v) continue;
           rel.best.push_back({conditions[c].name, conditions[c].values.at(of), *v, best_objective[c], best[c]->point_id});
           x.push_back(conditions[c].values.at(of));
@@ -149,13 +150,11 @@ std::vector<ConditionRelation> analyze_conditions(const db::Store& store) {
         bool positive = !x.empty();
         for (std::size_t i = 0; i < x.size(); ++i) positive = positive && x[i] > 0 && y[i] > 0;
         if (positive) rel.fits.push_back(fit_relation("power", x, y));
-        if (spec.contains("relation") && joint) {
-          rel.joint_form = spec["relation"].value("form", std::string());
-          for (const std::string& k : Relation::coefficients(rel.joint_form)) {
-            const std::string c = name + "." + k;
-            if (joint->parameters.contains(c) && joint->parameters[c].is_number())
-              rel.joint_coefficients[k] = joint->parameters[c].get<double>();
-          }
+        if (param.relation && joint) {
+          rel.joint_form = param.relation->form;
+          const std::map<std::string, double> values = numbers_of(joint->parameters);
+          for (const std::string& k : Relation::coefficients(rel.joint_form))
+            if (const auto v = values.find(param.name + "." + k); v != values.end()) rel.joint_coefficients[k] = v->second;
         }
         out.push_back(std::move(rel));
       }

@@ -642,6 +642,15 @@ void read_conditions(JsonReader& r, const json& root, Study& s) {
     if (!p.relation || p.relation->of.empty()) continue;
     const std::string at = key_path("/parameters", p.name) + "/relation/of";
     if (s.conditions.empty()) r.error(at, "a relation needs \"conditions\" whose values give '" + p.relation->of + "'");
+    std::size_t lacking = 0;
+    for (const Condition& c : s.conditions) lacking += c.values.count(p.relation->of) ? 0 : 1;
+    if (lacking > 1 && lacking == s.conditions.size()) {
+      // A misspelt value: one message, not one per condition.
+      std::string known;
+      for (const auto& [k, v] : s.conditions.front().values) known += (known.empty() ? "" : ", ") + k;
+      r.error(at, "no condition has a value '" + p.relation->of + "'; the first has: " + (known.empty() ? "none" : known));
+      continue;
+    }
     for (std::size_t i = 0; i < s.conditions.size(); ++i) {
       const Condition& c = s.conditions[i];
       if (c.values.count(p.relation->of)) continue;
@@ -957,9 +966,12 @@ Study load_study(const std::string& file) { return read_study(JsonReader::parse_
 StoredConditions stored_conditions(const json& study) {
   JsonReader r("the stored study");
   Study s;
-  if (study.is_object()) read_conditions(r, study, s);
+  if (study.is_object()) {
+    read_parameters(r, study, s);
+    read_conditions(r, study, s);
+  }
   r.throw_if_errors();
-  return {s.conditions, s.targets};
+  return {s.conditions, s.targets, s.parameters};
 }
 
 }  // namespace demcal::calibration

@@ -158,6 +158,7 @@ Study read_study(const nlohmann::json& root, const std::string& file);
 struct StoredConditions {
   std::vector<Condition> conditions;
   std::vector<Target> targets;  // the conditions' targets, prefixed, indexed by Condition::targets
+  std::vector<Parameter> parameters;  // as read_study reads them (relations and coefficients included)
 };
 StoredConditions stored_conditions(const nlohmann::json& study);
 Study load_study(const std::string& file);

@@ -96,6 +96,10 @@ TEST(Conditions, BadConditionsAndRelationsNameTheirPath) {
   EXPECT_EQ(study_errors(j), "study.json: /parameters/friction/relation/of: condition 'fast' (/conditions/1) has no "
                              "value 'speed'; it has: moisture");
   j = conditioned_study();
+  j["parameters"]["friction"]["relation"]["of"] = "sped";
+  EXPECT_EQ(study_errors(j), "study.json: /parameters/friction/relation/of: no condition has a value 'sped'; the first "
+                             "has: speed");
+  j = conditioned_study();
   j.erase("conditions");
   j["targets"] = tiny_study()["targets"];
   EXPECT_EQ(study_errors(j), "study.json: /parameters/friction/relation/of: a relation needs \"conditions\" whose "
