@@ -56,6 +56,25 @@ bool uses_gradient(const std::string& method) {
   return method == "ceres" || method.starts_with("nlopt:LD_") || method.starts_with("nlopt:GD_");
 }
 
+// Each complete replicate's residuals on its own (those with every target's value), for the
+// packing noise of a least-squares fit; empty with fewer than two.
+std::vector<Eigen::VectorXd> replicate_residuals(const Study& study, const std::vector<TrialMeasurements>& trials) {
+  std::vector<Eigen::VectorXd> out;
+  for (const TrialMeasurements& m : trials) {
+    if (m.status != db::TrialStatus::complete) continue;
+    Eigen::VectorXd r(Eigen::Index(study.targets.size()));
+    bool whole = true;
+    for (std::size_t k = 0; k < study.targets.size() && whole; ++k) {
+      const auto it = m.values.find(study.targets[k].measurement);
+      whole = it != m.values.end() && std::isfinite(it->second);
+      if (whole) r[Eigen::Index(k)] = target_residual(study.targets[k], it->second);
+    }
+    if (whole) out.push_back(std::move(r));
+  }
+  if (out.size() < 2) out.clear();
+  return out;
+}
+
 // One point's objective and residuals from its stored trials, exactly as a replay sees them.
 Evaluation stored_evaluation(const db::Store& store, const Study& study, std::int64_t point_id) {
   std::vector<TrialMeasurements> trials;
@@ -87,6 +106,7 @@ Evaluation stored_evaluation(const db::Store& store, const Study& study, std::in
   }
   e.objective = scores.summary.objective;
   if (!e.objective) e.reason = reason.empty() ? "no objective" : reason;
+  e.replicate_residuals = replicate_residuals(study, trials);
   return e;
 }
 
@@ -143,7 +163,9 @@ struct OpenRequest {
 struct ParameterReport {
   std::string name;
   double value = 0;
-  std::optional<double> standard_error;
+  std::optional<double> standard_error;          // the tolerances taken as the targets' standard deviations
+  std::optional<double> scatter_standard_error;  // scaled by the fit's residual variance
+  std::optional<double> packing_standard_error;  // what one packing alone moves it by (replicates)
 };
 
 std::vector<ParameterReport> parameter_report(const Study& study, const OptimizerResult& r) {
@@ -158,6 +180,11 @@ std::vector<ParameterReport> parameter_report(const Study& study, const Optimize
       const double su = std::sqrt(std::max(0.0, r.uncertainty.unit_covariance(Eigen::Index(k), Eigen::Index(k))));
       const double slope = range.log_scale ? p.value * std::log(range.high / range.low) : range.high - range.low;
       p.standard_error = su * slope;
+      if (r.uncertainty.degrees_of_freedom > 0)
+        p.scatter_standard_error = *p.standard_error * std::sqrt(r.uncertainty.residual_variance);
+      if (r.uncertainty.replicates >= 2)
+        p.packing_standard_error =
+            std::sqrt(std::max(0.0, r.uncertainty.packing_covariance(Eigen::Index(k), Eigen::Index(k)))) * slope;
     }
     out.push_back(p);
   }
@@ -197,14 +224,26 @@ db::OptimizerRunRecord run_record(const Study& study, const ModelCombination& co
   for (const Parameter* p : study.range_parameters()) names.push_back(p->name);
   rec.result["parameters"] = names;
   if (r.best_unit) {
-    nlohmann::json best = nlohmann::json::object(), errors = nlohmann::json::object();
+    nlohmann::json best = nlohmann::json::object(), errors = nlohmann::json::object(),
+                   scatter_errors = nlohmann::json::object(), packing_errors = nlohmann::json::object();
     for (const ParameterReport& p : parameter_report(study, r)) {
       best[p.name] = p.value;
       if (p.standard_error) errors[p.name] = *p.standard_error;
+      if (p.scatter_standard_error) scatter_errors[p.name] = *p.scatter_standard_error;
+      if (p.packing_standard_error) packing_errors[p.name] = *p.packing_standard_error;
     }
     rec.result["best"] = best;
     if (r.uncertainty.computed) {
       rec.result["standard_errors"] = errors;
+      if (r.uncertainty.degrees_of_freedom > 0) {
+        rec.result["standard_errors_from_scatter"] = scatter_errors;
+        rec.result["residual_variance"] = r.uncertainty.residual_variance;
+        rec.result["degrees_of_freedom"] = r.uncertainty.degrees_of_freedom;
+      }
+      if (r.uncertainty.replicates >= 2) {
+        rec.result["standard_errors_one_packing"] = packing_errors;
+        rec.result["packing_replicates"] = r.uncertainty.replicates;
+      }
       const Eigen::MatrixXd corr = correlation(r.uncertainty.unit_covariance);
       nlohmann::json rows = nlohmann::json::array();
       for (Eigen::Index i = 0; i < corr.rows(); ++i) {
@@ -242,19 +281,33 @@ std::vector<std::string> summary_lines(const Study& study, const ModelCombinatio
     lines.push_back("  standard errors " + r.uncertainty.message);
     return lines;
   }
-  lines.push_back("  standard errors (each target's tolerance taken as its measurement's standard deviation) "
-                  "and correlations:");
+  const bool scatter = r.uncertainty.degrees_of_freedom > 0;
+  const int reps = r.uncertainty.replicates;
+  lines.push_back("  standard errors and correlations; 'std error': each target's tolerance taken as its "
+                  "measurement's standard deviation");
+  if (scatter)
+    lines.push_back("  'scaled': the same scaled by the residuals' scatter at the solution, " +
+                    number_text(std::sqrt(r.uncertainty.residual_variance), 3) + " tolerance(s) rms over " +
+                    std::to_string(r.uncertainty.degrees_of_freedom) + " degree(s) of freedom (independent targets assumed)");
+  if (reps >= 2)
+    lines.push_back("  'one packing': how far one packing alone moves the estimate, from the " + std::to_string(reps) +
+                    " replicates there (the mean of " + std::to_string(reps) + " has 1/sqrt(" + std::to_string(reps) +
+                    ") of it; a target computed on one packing carries all of it)");
   const auto report = parameter_report(study, r);
   const Eigen::MatrixXd corr = correlation(r.uncertainty.unit_covariance);
   std::ostringstream header;
   header << "  " << std::left << std::setw(24) << "parameter" << std::setw(14) << "value" << std::setw(14)
          << "std error";
+  if (scatter) header << std::setw(14) << "scaled";
+  if (reps >= 2) header << std::setw(14) << "one packing";
   for (const auto& p : report) header << std::setw(10) << p.name.substr(0, 9);
   lines.push_back(header.str());
   for (std::size_t i = 0; i < report.size(); ++i) {
     std::ostringstream row;
     row << "  " << std::left << std::setw(24) << report[i].name << std::setw(14) << number_text(report[i].value, 6)
         << std::setw(14) << number_text(*report[i].standard_error, 3);
+    if (scatter) row << std::setw(14) << number_text(*report[i].scatter_standard_error, 3);
+    if (reps >= 2) row << std::setw(14) << number_text(*report[i].packing_standard_error, 3);
     for (std::size_t j = 0; j < report.size(); ++j)
       row << std::setw(10) << number_text(corr(Eigen::Index(i), Eigen::Index(j)), 3);
     lines.push_back(row.str());
@@ -320,7 +373,7 @@ CampaignReport run_optimizer_searches(const std::vector<OptimizerSearch>& search
   for (const OptimizerSearch& s : searches) {
     auto st = std::make_unique<SearchState>();
     st->tests_hash = tests_hash(*s.study);
-    st->seed_key = content_hash({{"tests", st->tests_hash}, {"models", s.combo.to_json()}});
+    if (s.study->common_random_numbers) st->seed_key = common_seed_key(st->tests_hash, s.combo);
     state.push_back(std::move(st));
   }
   const std::string worker = worker_name();

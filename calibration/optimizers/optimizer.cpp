@@ -37,6 +37,11 @@ std::optional<std::vector<Evaluation>> CountingEvaluator::evaluate(const std::ve
   return out;
 }
 
+const Evaluation* CountingEvaluator::find(const Eigen::VectorXd& unit) const {
+  const auto it = seen_.find(key_of(unit));
+  return it == seen_.end() ? nullptr : &it->second;
+}
+
 void CountingEvaluator::record(const Eigen::VectorXd& unit, const Evaluation& e, double value) {
   HistoryEntry h;
   h.unit = unit;

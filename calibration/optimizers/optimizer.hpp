@@ -23,6 +23,10 @@ namespace demcal::calibration {
 struct Evaluation {
   std::optional<double> objective;  // empty: failed (every replicate failed or went unstable)
   Eigen::VectorXd residuals;        // ceres: one per target; empty when failed
+  // ceres: the residuals of each complete replicate on its own (same scaling; their mean is
+  // `residuals` for value targets), from which the fit measures the packing noise; empty with fewer
+  // than two replicates.
+  std::vector<Eigen::VectorXd> replicate_residuals;
   std::string reason;               // why it failed
   std::int64_t point_id = 0;        // the design point in the store; 0 outside a campaign
 };
@@ -61,10 +65,23 @@ struct HistoryEntry {
 };
 
 // Parameter uncertainty from a least-squares fit (ceres::Covariance of the unit coordinates).
+// The covariance takes each residual's tolerance as its standard deviation. Where the residuals at
+// the solution are not the tolerances' size (a target measured on another packing than the trials',
+// a tolerance chosen loosely), residual_variance scales it to the scatter the fit actually has:
+// s^2 = sum r^2 / (m - d), residuals in tolerance units, m residuals, d parameters.
 struct Uncertainty {
   bool computed = false;
   std::string message;              // why it could not be computed
   Eigen::MatrixXd unit_covariance;  // d x d, in unit coordinates
+  int degrees_of_freedom = 0;       // m - d; 0: no scatter estimate
+  double residual_variance = 0;     // s^2 (dimensionless)
+  // What the packing alone does to the estimate, from the replicates at the solution: with S the
+  // covariance of one replicate's residuals about their mean (R replicates, R - 1 degrees of
+  // freedom), one packing moves the parameters by C J^T S J C (unit coordinates, C the covariance
+  // above). This holds for noise correlated across targets (a looser packing moves every marker the
+  // same way), which the scaled covariance cannot see. The mean of R replicates has 1/R of it.
+  int replicates = 0;                  // 0: not computed (fewer than two replicates)
+  Eigen::MatrixXd packing_covariance;  // d x d, one packing's, unit coordinates
 };
 
 struct OptimizerResult {
@@ -97,6 +114,8 @@ class CountingEvaluator {
     exhausted_ = false;
   }
   std::string stop_reason() const { return inner_.stop_reason(); }
+  // What `unit` gave, or nullptr if it was not evaluated.
+  const Evaluation* find(const Eigen::VectorXd& unit) const;
   // Moves the count, history and best point into `result`.
   void fill(OptimizerResult& result) const;
   // The largest finite objective recorded so far, for penalties.

@@ -84,6 +84,24 @@ class StopCallback : public ceres::IterationCallback {
   std::vector<double> accepted_;
 };
 
+// The packing's share of the uncertainty (Uncertainty::packing_covariance) from the replicates'
+// residuals at the solution, J the Jacobian there and `u` already holding C.
+void add_packing_noise(const Evaluation& at, const Eigen::MatrixXd& J, Uncertainty& u) {
+  const auto& reps = at.replicate_residuals;
+  if (reps.size() < 2 || std::any_of(reps.begin(), reps.end(), [&](const Eigen::VectorXd& r) { return r.size() != J.rows(); }))
+    return;
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(J.rows());
+  for (const Eigen::VectorXd& r : reps) mean += r;
+  mean /= double(reps.size());
+  // Each replicate's deviation carried into parameter space by the fit's linear map C J^T: the
+  // covariance of those d-vectors is C J^T S J C, without forming the m x m matrix S.
+  const Eigen::MatrixXd map = u.unit_covariance * J.transpose();
+  Eigen::MatrixXd moved(J.cols(), Eigen::Index(reps.size()));
+  for (std::size_t k = 0; k < reps.size(); ++k) moved.col(Eigen::Index(k)) = map * (reps[k] - mean);
+  u.replicates = int(reps.size());
+  u.packing_covariance = moved * moved.transpose() / double(reps.size() - 1);
+}
+
 }  // namespace
 
 OptimizerResult least_squares_ceres(const OptimizerSpec& spec, int dims, int residuals, Evaluator& evaluator) {
@@ -213,6 +231,10 @@ OptimizerResult least_squares_ceres(const OptimizerSpec& spec, int dims, int res
   covariance.GetCovarianceBlock(x.data(), x.data(), c.data());
   result.uncertainty.computed = true;
   result.uncertainty.unit_covariance = c;
+  result.uncertainty.degrees_of_freedom = std::max(0, crs.num_rows - dims);
+  if (result.uncertainty.degrees_of_freedom > 0)
+    result.uncertainty.residual_variance = 2.0 * final_cost / result.uncertainty.degrees_of_freedom;  // cost = sum r^2 / 2
+  if (const Evaluation* at = solve_counter.find(solution)) add_packing_noise(*at, J, result.uncertainty);
   return result;
 }
 

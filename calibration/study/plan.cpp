@@ -72,6 +72,10 @@ PlannedPoint plan_point(const Study& study, const ModelCombination& combo, const
   return p;
 }
 
+std::string common_seed_key(const std::string& tests_hash, const ModelCombination& combo) {
+  return content_hash({{"tests", tests_hash}, {"models", combo.to_json()}});
+}
+
 std::vector<PlannedTrial> plan_trials(const Study& study, const PlannedPoint& p, std::size_t point,
                                       const std::string& seed_key) {
   std::vector<PlannedTrial> trials;
@@ -106,8 +110,11 @@ PlannedPoint at_level(const Study& study, const PlannedPoint& base, int level) {
 }
 
 void add_trials(const Study& study, Plan& plan) {
-  for (std::size_t i = 0; i < plan.points.size(); ++i)
-    for (PlannedTrial& t : plan_trials(study, plan.points[i], i)) plan.trials.push_back(std::move(t));
+  const std::string tests = study.common_random_numbers ? tests_hash(study) : std::string();
+  for (std::size_t i = 0; i < plan.points.size(); ++i) {
+    const std::string key = study.common_random_numbers ? common_seed_key(tests, plan.points[i].models) : std::string();
+    for (PlannedTrial& t : plan_trials(study, plan.points[i], i, key)) plan.trials.push_back(std::move(t));
+  }
 }
 
 Plan plan_campaign(const Study& study) {

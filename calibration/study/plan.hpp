@@ -51,10 +51,13 @@ std::string tests_hash(const Study& study);
 PlannedPoint plan_point(const Study& study, const ModelCombination& combo, const Eigen::VectorXd& range_values,
                         const std::string& tests_hash);
 
+// The key every point of `combo` shares under common random numbers (Study::common_random_numbers).
+std::string common_seed_key(const std::string& tests_hash, const ModelCombination& combo);
+
 // The point's replicate trials, each with `point` as its index into a Plan's points. Packing
-// seeds come from the point's hash, or from `seed_key` when given: an optimizer gives every point
-// of a combination the same key (common random numbers), so replicate r packs the same way at
-// every point and differences between points are the parameters', not the packing's.
+// seeds come from the point's hash, or from `seed_key` when given: under common random numbers
+// every point of a combination has the same key, so replicate r packs the same way at every point
+// and differences between points are the parameters', not the packing's.
 std::vector<PlannedTrial> plan_trials(const Study& study, const PlannedPoint& p, std::size_t point,
                                       const std::string& seed_key = {});
 

@@ -910,7 +910,7 @@ Study read_study(const json& root, const std::string& file) {
     r.throw_if_errors();
   }
   r.known_keys(root, "", {"name", "description", "tests", "models", "parameters", "design", "optimizer", "replicates",
-                          "targets", "objective", "criterion", "ranking", "budget", "jobs", "fidelity",
+                          "common_random_numbers", "targets", "objective", "criterion", "ranking", "budget", "jobs", "fidelity",
                           "conditions"});
   s.name = r.string(root, "", "name", fs::path(file).stem().string()).value_or("study");
   if (root.contains("description")) r.string(root, "", "description");
@@ -922,6 +922,7 @@ Study read_study(const json& root, const std::string& file) {
   if (!s.range_parameters().empty() && !s.design && !s.optimizer && r.ok())
     r.error("/design", "missing; parameters with ranges need a \"design\" or an \"optimizer\"");
   s.replicates = int(integer(r, root, "", "replicates", 1, 1).value_or(1));
+  s.common_random_numbers = r.boolean(root, "", "common_random_numbers", s.optimizer.has_value());
   read_targets(r, root, s);
   read_conditions(r, root, s);
   check_target_names(r, s);

@@ -134,6 +134,10 @@ struct Study {
   std::optional<DesignSpec> design;
   std::optional<OptimizerSpec> optimizer;
   int replicates = 1;
+  // Replicate r gets the same packing seed at every point of a combination (common random numbers),
+  // so differences between points are the parameters', not the packings'. Always on for an
+  // optimizer (its default); a design's points each draw their own seeds unless it is set.
+  bool common_random_numbers = false;
   std::vector<Target> targets;  // a condition's targets included, their measurements "CONDITION.NAME"
   std::vector<Condition> conditions;
   std::optional<CriterionSpec> criterion;

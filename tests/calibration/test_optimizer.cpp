@@ -194,6 +194,50 @@ TEST(CeresOptimizer, CovarianceIsInverseOfJTJForALinearFit) {
   const Eigen::Vector2d ab = A.colPivHouseholderQr().solve(data);
   EXPECT_NEAR(4.0 * (*r.best_unit)[0], ab[0], 1e-6);
   EXPECT_NEAR(-1.0 + 2.0 * (*r.best_unit)[1], ab[1], 1e-6);
+  // The scatter the fit actually has: the ordinary least-squares s^2 = SSR / (m - p) in sigma units,
+  // which scales the covariance to the usual standard errors of a regression with unknown variance.
+  EXPECT_EQ(r.uncertainty.degrees_of_freedom, 3);
+  const double ssr = ((A * ab - data) / sigma).squaredNorm();
+  EXPECT_NEAR(r.uncertainty.residual_variance, ssr / 3.0, 1e-6 * ssr);
+}
+
+TEST(CeresOptimizer, PackingNoiseIsTheReplicatesDeviationsCarriedThroughTheFit) {
+  // The straight-line fit again, each evaluation with three replicates whose residuals differ from
+  // their mean by fixed deviations: a common shift (a looser packing moving every marker one way)
+  // and a tilt. One packing's covariance is then C J^T S J C with S their sample covariance,
+  // exactly, since the model is linear; the scaled covariance (independent residuals) misses the
+  // common shift's effect on the intercept.
+  const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(5, 0.0, 1.0);
+  const Eigen::VectorXd data = (Eigen::VectorXd(5) << 0.1, 0.55, 1.02, 1.49, 2.1).finished();
+  const double sigma = 0.05;
+  std::vector<Eigen::VectorXd> deviation{Eigen::VectorXd::Constant(5, 3.0), 2.0 * t.array() - 1.0,
+                                         Eigen::VectorXd::Zero(5)};
+  const Eigen::VectorXd centre = (deviation[0] + deviation[1] + deviation[2]) / 3.0;
+  for (Eigen::VectorXd& d : deviation) d -= centre;
+  FunctionEvaluator f([&](const Eigen::VectorXd& u) {
+    const double a = 4.0 * u[0], b = -1.0 + 2.0 * u[1];
+    Evaluation e;
+    e.residuals = ((a * t.array() + b) - data.array()) / sigma;
+    e.objective = e.residuals.squaredNorm();
+    for (const Eigen::VectorXd& d : deviation) e.replicate_residuals.push_back(e.residuals + d);
+    return e;
+  });
+  OptimizerSpec s = spec("ceres", 100, 1e-12);
+  s.ftol_rel = 1e-14;
+  const OptimizerResult r = least_squares_ceres(s, 2, 5, f);
+  ASSERT_TRUE(r.uncertainty.computed) << r.uncertainty.message;
+  ASSERT_EQ(r.uncertainty.replicates, 3);
+  Eigen::MatrixXd J(5, 2);
+  J.col(0) = 4.0 * t / sigma;
+  J.col(1) = Eigen::VectorXd::Constant(5, 2.0 / sigma);
+  const Eigen::MatrixXd C = (J.transpose() * J).inverse();
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(5, 5);
+  for (const Eigen::VectorXd& d : deviation) S += d * d.transpose() / 2.0;  // R - 1 = 2
+  const Eigen::MatrixXd expected = C * J.transpose() * S * J * C;
+  EXPECT_LT((r.uncertainty.packing_covariance - expected).norm(), 1e-8 * expected.norm());
+  // A shift of 3 tolerances at every target moves the intercept by 3 sigma in b: 0.15 in b = 0.075
+  // in unit coordinates, in one of the three replicates; the slope does not see it.
+  EXPECT_GT(r.uncertainty.packing_covariance(1, 1), r.uncertainty.unit_covariance(1, 1));
 }
 
 TEST(CeresOptimizer, RankDeficientJacobianSaysSo) {

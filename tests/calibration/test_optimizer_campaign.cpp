@@ -129,6 +129,23 @@ TEST(TwinExperiment, CeresRecoversTheFrictionWithAStandardError) {
   EXPECT_DOUBLE_EQ(run.result["correlation"][0][0].get<double>(), 1.0);
 }
 
+TEST(TwinExperiment, CeresStoresThePackingNoiseOfItsReplicates) {
+  // Two replicates of a scene of explicit particles are the same run, so the packing moves the
+  // estimate by nothing; one target for one parameter leaves no degrees of freedom for a scatter.
+  const fs::path db = fresh_db("ceres_replicates.sqlite");
+  auto j = twin_study("ceres", measured_speed(kTrueFriction));
+  j["optimizer"]["relative_step"] = 0.02;
+  j["replicates"] = 2;
+  const CampaignReport r = run_campaign(read_study(j, "twin.json"), options(db));
+  EXPECT_EQ(r.end, CampaignEnd::finished) << r.message;
+  const auto run = db::Store::open(db.string(), db::OpenMode::read_only).optimizer_runs().at(0);
+  ASSERT_TRUE(run.result.contains("standard_errors_one_packing")) << run.result.dump();
+  EXPECT_EQ(run.result["packing_replicates"], 2);
+  EXPECT_EQ(run.result["standard_errors_one_packing"]["friction"].get<double>(), 0.0);
+  EXPECT_GT(run.result["standard_errors"]["friction"].get<double>(), 0.0);
+  EXPECT_FALSE(run.result.contains("standard_errors_from_scatter"));
+}
+
 TEST(OptimizerCampaign, ResumeAfterTheBudgetStoresNoEvaluationTwice) {
   const double target = measured_speed(kTrueFriction);
   auto j = twin_study("nlopt:LN_BOBYQA", target);

@@ -2,7 +2,10 @@
 // point again (resume) and a different one whenever anything that determines it changes.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
+#include <string>
+#include <utility>
 
 #include "calibration/study/plan.hpp"
 #include "study_fixture.hpp"
@@ -43,6 +46,37 @@ TEST(Plan, CombinationsTimesDesignTimesReplicates) {
   EXPECT_EQ(points.size(), plan.points.size());
   EXPECT_EQ(trials.size(), plan.trials.size());
   EXPECT_EQ(seeds.size(), plan.trials.size());
+}
+
+TEST(Plan, CommonRandomNumbersGiveReplicateRTheSameSeedAtEveryPointOfACombination) {
+  auto s = tiny_study();
+  s["models"]["rolling"] = {"none", "constant_torque"};
+  s["replicates"] = 2;
+  s["common_random_numbers"] = true;
+  const Plan plan = plan_campaign(read_study(s, "study.json"));
+  std::map<std::pair<std::string, int>, std::set<std::int64_t>> seeds;  // (combination, replicate) -> seeds
+  std::set<std::string> trials;
+  for (const auto& t : plan.trials) {
+    const ModelCombination& m = plan.points[t.point].models;
+    seeds[{m.tangential + "/" + m.rolling, t.replicate}].insert(t.seed);
+    trials.insert(t.hash);
+  }
+  ASSERT_EQ(seeds.size(), 8u);  // 2 tangential x 2 rolling models x 2 replicates
+  for (const auto& [key, set] : seeds) EXPECT_EQ(set.size(), 1u) << key.first << " replicate " << key.second;
+  const auto seed = [&](const char* combination, int replicate) { return *seeds[{combination, replicate}].begin(); };
+  EXPECT_NE(seed("mindlin/none", 1), seed("mindlin/none", 2));
+  EXPECT_NE(seed("mindlin/none", 1), seed("mindlin/constant_torque", 1));
+  EXPECT_EQ(trials.size(), plan.trials.size());  // still one trial per point and replicate
+
+  // Off (a design's default), every trial draws its own seed, and the switch is part of the study.
+  s.erase("common_random_numbers");
+  const Study own = read_study(s, "study.json");
+  EXPECT_FALSE(own.common_random_numbers);
+  std::set<std::int64_t> own_seeds;
+  for (const auto& t : plan_campaign(own).trials) own_seeds.insert(t.seed);
+  EXPECT_EQ(own_seeds.size(), plan.trials.size());
+  s["common_random_numbers"] = true;
+  EXPECT_NE(read_study(s, "study.json").hash, own.hash);
 }
 
 TEST(Plan, SameStudySameHashesAndSceneChangesThem) {

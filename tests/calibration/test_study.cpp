@@ -188,7 +188,7 @@ TEST(Study, SeveralMistakesAtOnce) {
   const auto got = lines(study_errors(s));
   const std::vector<std::string> want{
       "study.json: /desing: unknown key 'desing'; known: name, description, tests, models, parameters, design, "
-      "optimizer, replicates, targets, objective, criterion, ranking, budget, jobs, fidelity, conditions",
+      "optimizer, replicates, common_random_numbers, targets, objective, criterion, ranking, budget, jobs, fidelity, conditions",
       "study.json: /design/type: unknown design 'latin'; known: full_factorial, lhs, sobol, ccd, box_behnken, "
       "plackett_burman, list",
       "study.json: /replicates: expected an integer >= 1, got a number (0)",
