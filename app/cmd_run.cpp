@@ -8,6 +8,7 @@
 
 #include "app/build_info.hpp"
 #include "app/commands.hpp"
+#include "app/flag_values.hpp"
 #include "calibration/campaign/campaign.hpp"
 #include "calibration/campaign/staged_campaign.hpp"
 #include "calibration/study/stages.hpp"
@@ -29,18 +30,6 @@ extern "C" void on_signal(int) {
   const char msg[] = "\ndemcal run: stopping after the running trials (signal again to leave them to the next run)\n";
   const ssize_t ignored = write(2, msg, sizeof msg - 1);
   (void)ignored;
-}
-
-int positive_flag(const Args& args, std::size_t& k, const std::string& flag) {
-  if (k + 1 >= args.size()) throw InputError(flag + ": expected a number after it");
-  const std::string& v = args[++k];
-  try {
-    std::size_t used = 0;
-    const int n = std::stoi(v, &used);
-    if (used == v.size() && n >= 1) return n;
-  } catch (const std::exception&) {
-  }
-  throw InputError(flag + ": expected a whole number >= 1, got '" + v + "'");
 }
 
 // The ranking of the points of `studies` (a study of stages prints its last stage's), best first,

@@ -1,0 +1,56 @@
+#include "db/trial_costs.hpp"
+
+#include "db/transaction.hpp"
+
+namespace demcal::db {
+
+namespace {
+
+// The stages table came with schema version 5; a version-4 store opened read-only has none.
+bool has_stages(const Store& store) {
+  Statement q = store.connection().prepare("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'stages'");
+  return q.step();
+}
+
+}  // namespace
+
+std::vector<TrialCost> finished_trial_costs(const Store& store) {
+  ReadTransaction snapshot(store.connection());
+  const std::string stage = has_stages(store) ? "(SELECT st.stage FROM stages AS st WHERE st.study_id = s.id)" : "NULL";
+  Statement q = store.connection().prepare(
+      "SELECT s.name, s.hash, " + stage +
+      ", p.normal, p.tangential, p.adhesion, p.rolling, p.fidelity_level, t.status, t.wall_seconds, "
+      "t.cpu_seconds, t.particles, t.steps, t.particle_steps "
+      "FROM trials AS t JOIN points AS p ON p.id = t.point_id JOIN study AS s ON s.id = p.study_id "
+      "WHERE t.status IN ('complete', 'failed', 'unstable') ORDER BY t.id");
+  std::vector<TrialCost> out;
+  while (q.step()) {
+    TrialCost c;
+    c.study_name = q.column_text(0);
+    c.study_hash = q.column_text(1);
+    if (!q.column_is_null(2)) c.stage = q.column_text(2);
+    c.normal = q.column_text(3);
+    c.tangential = q.column_text(4);
+    c.adhesion = q.column_text(5);
+    c.rolling = q.column_text(6);
+    c.fidelity_level = static_cast<int>(q.column_int64(7));
+    c.status = parse_trial_status(q.column_text(8));
+    c.wall_seconds = q.column_optional_double(9).value_or(0.0);
+    c.cpu_seconds = q.column_optional_double(10);
+    c.particles = q.column_optional_int64(11).value_or(0);
+    c.steps = q.column_optional_int64(12).value_or(0);
+    c.particle_steps = q.column_optional_int64(13);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::vector<StoredStudy> stored_studies(const Store& store) {
+  const std::string staged = has_stages(store) ? "(SELECT st.staged_hash FROM stages AS st WHERE st.study_id = s.id)" : "NULL";
+  Statement q = store.connection().prepare("SELECT s.name, s.hash, " + staged + " FROM study AS s ORDER BY s.id");
+  std::vector<StoredStudy> out;
+  while (q.step()) out.push_back({q.column_text(0), q.column_text(1), q.column_is_null(2) ? std::string() : q.column_text(2)});
+  return out;
+}
+
+}  // namespace demcal::db
