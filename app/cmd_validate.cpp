@@ -132,11 +132,11 @@ void describe(const calibration::StagedStudy& staged) {
 // The finished trials of the store at `path`, opened read-only (it may be a running campaign's),
 // after checking that it holds `study`'s results; nullopt without a store.
 template <class S, class Check>
-std::optional<std::vector<db::TrialCost>> stored_costs(const std::string& path, const S& study, Check check) {
+std::optional<db::StoredCosts> costs_in(const std::string& path, const S& study, Check check) {
   if (path.empty()) return std::nullopt;
   const db::Store store = db::Store::open(path, db::OpenMode::read_only);
   check(path, db::stored_studies(store), study);
-  return db::finished_trial_costs(store);
+  return db::stored_costs(store);
 }
 
 template <class S>
@@ -152,13 +152,13 @@ int print_estimate(const S& study, const calibration::CampaignEstimate& e, const
 
 int plan_campaign_of(const calibration::Study& study, calibration::PlanRequest plan, const std::string& db_path,
                      bool json) {
-  const auto costs = stored_costs(db_path, study, calibration::check_store_of_study);
+  const auto costs = costs_in(db_path, study, calibration::check_store_of_study);
   return print_estimate(study, calibration::estimate_campaign(study, costs ? &*costs : nullptr, plan), db_path, json);
 }
 
 int plan_campaign_of(const calibration::StagedStudy& staged, calibration::PlanRequest plan, const std::string& db_path,
                      bool json) {
-  const auto costs = stored_costs(db_path, staged, calibration::check_store_of_staged_study);
+  const auto costs = costs_in(db_path, staged, calibration::check_store_of_staged_study);
   return print_estimate(staged, calibration::estimate_staged_campaign(staged, costs ? &*costs : nullptr, plan), db_path,
                         json);
 }

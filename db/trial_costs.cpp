@@ -12,11 +12,28 @@ bool has_stages(const Store& store) {
   return q.step();
 }
 
+// `stage`: the SQL of a trial's stage name (NULL without a stages table).
+std::vector<TrialCost> finished_trials(const Store& store, const std::string& stage);
+
 }  // namespace
 
-std::vector<TrialCost> finished_trial_costs(const Store& store) {
+StoredCosts stored_costs(const Store& store) {
   ReadTransaction snapshot(store.connection());
   const std::string stage = has_stages(store) ? "(SELECT st.stage FROM stages AS st WHERE st.study_id = s.id)" : "NULL";
+  StoredCosts out;
+  out.trials = finished_trials(store, stage);
+  Statement q = store.connection().prepare(
+      "SELECT " + stage + ", r.normal, r.tangential, r.adhesion, r.rolling FROM optimizer_runs AS r "
+      "JOIN study AS s ON s.id = r.study_id WHERE r.status <> 'stopped' ORDER BY r.id");
+  while (q.step())
+    out.ended_searches.push_back({q.column_is_null(0) ? std::string() : q.column_text(0), q.column_text(1),
+                                  q.column_text(2), q.column_text(3), q.column_text(4)});
+  return out;
+}
+
+namespace {
+
+std::vector<TrialCost> finished_trials(const Store& store, const std::string& stage) {
   Statement q = store.connection().prepare(
       "SELECT s.name, s.hash, " + stage +
       ", p.normal, p.tangential, p.adhesion, p.rolling, p.fidelity_level, t.status, t.wall_seconds, "
@@ -44,6 +61,8 @@ std::vector<TrialCost> finished_trial_costs(const Store& store) {
   }
   return out;
 }
+
+}  // namespace
 
 std::vector<StoredStudy> stored_studies(const Store& store) {
   const std::string staged = has_stages(store) ? "(SELECT st.staged_hash FROM stages AS st WHERE st.study_id = s.id)" : "NULL";

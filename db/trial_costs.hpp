@@ -26,8 +26,20 @@ struct TrialCost {
   std::optional<std::int64_t> particle_steps;  // particles x steps of each test, summed
 };
 
-// Every finished trial (complete, failed, unstable) of the store, by trial id, from one snapshot.
-std::vector<TrialCost> finished_trial_costs(const Store& store);
+// An optimiser search that has ended (converged, at max_evaluations, or failed: an optimizer_runs row
+// not `stopped`): a rerun replays it from the store and runs nothing more of it.
+struct EndedSearch {
+  std::string stage;  // as in TrialCost
+  std::string normal, tangential, adhesion, rolling;
+};
+
+struct StoredCosts {
+  std::vector<TrialCost> trials;  // every finished trial (complete, failed, unstable), by trial id
+  std::vector<EndedSearch> ended_searches;
+};
+
+// From one snapshot.
+StoredCosts stored_costs(const Store& store);
 
 // Name and hash of every study the store holds, by id.
 struct StoredStudy {

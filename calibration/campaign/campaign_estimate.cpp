@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <set>
 #include <sstream>
 #include <tuple>
 
@@ -44,10 +45,12 @@ struct PlanPhase {
 // Builds the plan's phases kind by kind, taking each finished trial of the store off the plan once.
 class PlanBuilder {
  public:
-  PlanBuilder(const std::vector<db::TrialCost>* stored, PlanRequest request) : request_(request) {
+  PlanBuilder(const db::StoredCosts* stored, PlanRequest request) : request_(request) {
     if (!stored) return;
-    for (const db::TrialCost& c : *stored)
+    for (const db::TrialCost& c : stored->trials)
       ++finished_[{c.stage, models_key(c.normal, c.tangential, c.adhesion, c.rolling), c.fidelity_level}];
+    for (const db::EndedSearch& s : stored->ended_searches)
+      ended_.insert({s.stage, models_key(s.normal, s.tangential, s.adhesion, s.rolling)});
   }
 
   std::size_t kind(const std::string& stage, const Study& study, int level) {
@@ -85,6 +88,16 @@ class PlanBuilder {
     }
     ++kind.to_run;
     return true;
+  }
+
+  // A search that has ended plans what it ran, all of it finished: a rerun replays it.
+  void ended_search(std::size_t k, const std::string& models) {
+    TrialKind& kind = kinds_[k];
+    const auto it = finished_.find({kind.stage, models, kind.fidelity_level});
+    if (it == finished_.end()) return;
+    kind.planned += it->second;
+    kind.finished += it->second;
+    it->second = 0;
   }
 
   // A design's trials in the order the runner claims them; with `per_combination`, one phase per
@@ -150,6 +163,10 @@ class PlanBuilder {
     phase.at_once = std::size_t(std::max(1, (request_.workers + per_batch - 1) / per_batch));
     for (const ModelCombination& c : study.combinations) {
       PlanChain chain;
+      if (ended_.count({stage, models_key(c)})) {
+        ended_search(k, models_key(c));
+        continue;
+      }
       for (std::int64_t i = 0; i < std::int64_t(o.max_evaluations) * study.replicates; ++i) {
         if (!plan_trial(k, models_key(c), true)) continue;
         if (chain.batches.empty() || int(chain.batches.back().size()) == per_batch) chain.batches.emplace_back();
@@ -181,6 +198,7 @@ class PlanBuilder {
  private:
   PlanRequest request_;
   std::map<FinishedKey, std::int64_t> finished_;
+  std::set<std::pair<std::string, std::string>> ended_;  // stage, models
   std::vector<TrialKind> kinds_;
   std::vector<PlanPhase> phases_;
   std::vector<std::string> notes_;
@@ -251,7 +269,7 @@ std::vector<std::string> rule_notes(const CampaignEstimate& e) {
   return out;
 }
 
-CampaignEstimate finish(PlanBuilder& b, const std::vector<db::TrialCost>* stored, PlanRequest request, bool several_phases) {
+CampaignEstimate finish(PlanBuilder& b, const db::StoredCosts* stored, PlanRequest request, bool several_phases) {
   CampaignEstimate e;
   e.request = request;
   e.with_store = stored != nullptr;
@@ -269,7 +287,7 @@ CampaignEstimate finish(PlanBuilder& b, const std::vector<db::TrialCost>* stored
             "with Ctrl-C or by a \"budget\": {\"max_trials\": N}) and pass --db STORE";
     return e;
   }
-  measure(e.kinds, *stored);
+  measure(e.kinds, stored->trials);
   for (const TrialKind& k : e.kinds)
     if (k.to_run > 0 && k.complete == 0) {
       e.why = "the store has no complete trial" + (k.label.empty() ? std::string() : " of " + k.label) +
@@ -325,14 +343,14 @@ void check_store_of_staged_study(const std::string& path, const std::vector<db::
                        "' (staged study hash " + staged.hash + ")");
 }
 
-CampaignEstimate estimate_campaign(const Study& study, const std::vector<db::TrialCost>* stored, PlanRequest request) {
+CampaignEstimate estimate_campaign(const Study& study, const db::StoredCosts* stored, PlanRequest request) {
   PlanBuilder b(stored, request);
   b.study("", study, false);
   const bool screen = study.fidelity && study.fidelity->mode == FidelityMode::screen;
   return finish(b, stored, request, screen);
 }
 
-CampaignEstimate estimate_staged_campaign(const StagedStudy& staged, const std::vector<db::TrialCost>* stored,
+CampaignEstimate estimate_staged_campaign(const StagedStudy& staged, const db::StoredCosts* stored,
                                           PlanRequest request) {
   PlanBuilder b(stored, request);
   bool from_skips = false;

@@ -74,8 +74,8 @@ void check_store_of_staged_study(const std::string& path, const std::vector<db::
                                  const StagedStudy& staged);
 
 // `stored`: the finished trials of the study's store; nullptr without a store.
-CampaignEstimate estimate_campaign(const Study& study, const std::vector<db::TrialCost>* stored, PlanRequest request);
-CampaignEstimate estimate_staged_campaign(const StagedStudy& staged, const std::vector<db::TrialCost>* stored,
+CampaignEstimate estimate_campaign(const Study& study, const db::StoredCosts* stored, PlanRequest request);
+CampaignEstimate estimate_staged_campaign(const StagedStudy& staged, const db::StoredCosts* stored,
                                           PlanRequest request);
 
 }  // namespace demcal::calibration
