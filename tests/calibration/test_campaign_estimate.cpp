@@ -9,6 +9,7 @@
 
 #include "calibration/campaign/campaign.hpp"
 #include "calibration/campaign/campaign_estimate.hpp"
+#include "calibration/study/stages.hpp"
 #include "db/store.hpp"
 #include "db/trial_costs.hpp"
 #include "kernel/common/input_error.hpp"
@@ -183,6 +184,40 @@ TEST(CampaignEstimate, EachFidelityLevelCostsWhatItsOwnTrialsCost) {
   const CampaignEstimate unknown = estimate_campaign(study, &stored, {1, 1});
   EXPECT_FALSE(unknown.wall_low_seconds);
   EXPECT_EQ(unknown.why, "the store has no complete trial of level 1 'coarse' yet to measure its cost: run one first");
+}
+
+TEST(CampaignEstimate, StagesRunOneAfterTheOtherEachAtItsOwnCost) {
+  // "slide": BOBYQA over the friction, at most 8 evaluations; "settle": the friction from slide's best,
+  // the restitution at two levels.
+  nlohmann::json j;
+  j["name"] = "chain";
+  j["models"] = {{"normal", {"hertz"}}, {"tangential", {"mindlin"}}};
+  j["tests"] = nlohmann::json::array({testing::tiny_scene()});
+  const nlohmann::json friction = {{"path", "/interactions/0/friction"}, {"low", 0.1}, {"high", 0.5}};
+  const nlohmann::json target = nlohmann::json::array(
+      {{{"name", "floor"}, {"measurement", "walls.floor.mean_force.z"}, {"value", -0.1}, {"tolerance", 0.02}}});
+  nlohmann::json slide = {{"name", "slide"}, {"parameters", {{"friction", friction}}}, {"targets", target},
+                          {"optimizer", {{"method", "nlopt:LN_BOBYQA"}, {"max_evaluations", 8}}}};
+  nlohmann::json settle = {{"name", "settle"}, {"from", "slide"}, {"fix", {"friction"}}, {"targets", target},
+                           {"design", {{"type", "full_factorial"}, {"levels", 2}}}};
+  settle["parameters"] = {{"friction", friction},
+                          {"restitution", {{"path", "/interactions/0/restitution"}, {"low", 0.2}, {"high", 0.6}}}};
+  j["stages"] = nlohmann::json::array({slide, settle});
+  const StagedStudy staged = read_staged_study(j, "chain.json");
+
+  db::StoredCosts stored;
+  stored.trials = {complete_trial(10.0), complete_trial(20.0)};
+  stored.trials[0].stage = "slide";
+  stored.trials[1].stage = "settle";
+  const CampaignEstimate e = estimate_staged_campaign(staged, &stored, {2, 1});
+  ASSERT_EQ(e.kinds.size(), 2u);
+  EXPECT_EQ(e.kinds[0].label, "stage 'slide'");
+  EXPECT_EQ(e.kinds[1].label, "stage 'settle'");
+  EXPECT_TRUE(e.at_most);
+  EXPECT_EQ(e.planned, 10);
+  EXPECT_EQ(e.to_run, 8);
+  // slide: 7 evaluations one after another (one trial a batch) x 10 s; then settle: 1 trial x 20 s.
+  EXPECT_DOUBLE_EQ(*e.wall_low_seconds, 90.0);
 }
 
 TEST(CampaignEstimate, AStoreOfAnotherStudyIsRefused) {
