@@ -4,7 +4,7 @@
 #include "app/commands.hpp"
 #include "app/flag_values.hpp"
 #include "app/plan_output.hpp"
-#include "calibration/campaign/campaign_estimate.hpp"
+#include "calibration/analysis/campaign_estimate.hpp"
 #include "calibration/study/plan.hpp"
 #include "calibration/study/scene_runner.hpp"
 #include "calibration/study/stages.hpp"

@@ -1,5 +1,6 @@
 #include "app/plan_output.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -36,10 +37,12 @@ std::string kind_line(const calibration::TrialKind& k) {
   std::string s = (k.label.empty() ? std::string("trials") : k.label) + ": " + (k.at_most ? "at most " : "") +
                   std::to_string(k.planned) + " planned, " + std::to_string(k.finished) + " finished, " +
                   (k.at_most ? "at most " : "") + std::to_string(k.to_run) + " to run";
-  if (k.complete == 0) return s;
-  s += "; " + std::to_string(k.complete) + " complete trial(s) measured: mean " + num(k.mean_cpu_seconds) + " CPU s (" +
-       num(k.min_cpu_seconds) + " to " + num(k.max_cpu_seconds) + "), " + num(k.mean_particles, 6) + " particles, " +
-       num(k.mean_steps, 6) + " steps";
+  if (k.measured == 0) return s;
+  s += "; " + std::to_string(k.measured) + " finished trial(s) measured";
+  if (k.not_complete > 0) s += " (" + std::to_string(k.not_complete) + " failed or unstable)";
+  s += ": mean " + num(k.mean_cpu_seconds) + " CPU s (" +
+       num(k.min_cpu_seconds) + " to " + num(k.max_cpu_seconds) + "), " + std::to_string(std::llround(k.mean_particles)) + " particles, " +
+       std::to_string(std::llround(k.mean_steps)) + " steps";
   if (k.particle_steps_per_cpu_second) s += ", " + num(*k.particle_steps_per_cpu_second / 1e6) + " M particle-steps per CPU s";
   return s;
 }
@@ -65,6 +68,10 @@ void print_plan(std::ostream& out, const calibration::CampaignEstimate& e, const
     out << "not estimated: " << e.why << '\n';
     return;
   }
+  if (e.to_run == 0) {
+    out << "nothing left to run\n";
+    return;
+  }
   const int cores = e.request.workers * e.request.threads;
   const double low = *e.wall_low_seconds, high = *e.wall_high_seconds;
   out << (e.at_most ? "at most " : "") << range_text(low, high) << " (" << cores << (cores == 1 ? " core" : " cores")
@@ -77,8 +84,9 @@ nlohmann::json plan_json(const calibration::CampaignEstimate& e, const std::stri
   for (const calibration::TrialKind& k : e.kinds) {
     nlohmann::json j = {{"label", k.label},         {"stage", k.stage},       {"fidelity_level", k.fidelity_level},
                         {"planned", k.planned},     {"finished", k.finished}, {"to_run", k.to_run},
-                        {"at_most", k.at_most},     {"complete", k.complete}, {"from_wall", k.from_wall}};
-    if (k.complete > 0) {
+                        {"at_most", k.at_most},     {"measured", k.measured}, {"from_wall", k.from_wall}};
+    if (k.measured > 0) {
+      j["not_complete"] = k.not_complete;
       j["mean_cpu_seconds"] = k.mean_cpu_seconds;
       j["min_cpu_seconds"] = k.min_cpu_seconds;
       j["max_cpu_seconds"] = k.max_cpu_seconds;

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "calibration/campaign/campaign_estimate.hpp"
+#include "calibration/analysis/campaign_estimate.hpp"
 
 namespace demcal::app {
 

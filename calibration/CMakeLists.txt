@@ -8,7 +8,8 @@
 #   campaign    the campaign runner: store, budget, progress, trial runner, worker pool and work queue,
 #               and the plan, screen and optimizer campaigns
 #   analysis    `demcal analyze` over a store: parameter sensitivity per measurement, and the speed and
-#               error of each fidelity level
+#               error of each fidelity level; a campaign's expected wall time from a store's costs
+#               (`demcal validate --workers`)
 #   report      the HTML report, its SVG plots and its speed-error section
 # One library over all rooms: the order is a rule of the sources, not of the link line.
 file(GLOB_RECURSE DEMCAL_CALIBRATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -28,10 +28,6 @@
 
 namespace demcal::calibration {
 
-bool uses_gradient(const std::string& method) {
-  return method == "ceres" || method.starts_with("nlopt:LD_") || method.starts_with("nlopt:GD_");
-}
-
 double target_residual(const Target& t, double mean) {
   if (t.value) {
     if (t.tolerance && *t.tolerance > 0) return (mean - *t.value) / *t.tolerance;
@@ -54,6 +50,10 @@ std::string number_text(double v, int precision) {
 
 std::string combination_text(const ModelCombination& c) {
   return c.normal + " " + c.tangential + " " + c.adhesion + " " + c.rolling;
+}
+
+bool uses_gradient(const std::string& method) {
+  return method == "ceres" || method.starts_with("nlopt:LD_") || method.starts_with("nlopt:GD_");
 }
 
 // One point's objective and residuals from its stored trials, exactly as a replay sees them.

@@ -29,10 +29,6 @@ namespace demcal::calibration {
 // from these the parameters' covariance.
 double target_residual(const Target& target, double mean);
 
-// Whether `method` asks for gradients (Ceres, NLopt's LD_ and GD_): each of its batches then holds the
-// 2 x dims difference points beside the point itself.
-bool uses_gradient(const std::string& method);
-
 // Throws InputError for a store holding a different study, db::DbError for a file that is not a
 // demcal store.
 CampaignReport run_optimizer_campaign(const Study& study, const CampaignOptions& options);

@@ -8,7 +8,7 @@
 #include <unistd.h>
 
 #include "calibration/campaign/campaign.hpp"
-#include "calibration/campaign/campaign_estimate.hpp"
+#include "calibration/analysis/campaign_estimate.hpp"
 #include "calibration/study/stages.hpp"
 #include "db/store.hpp"
 #include "db/trial_costs.hpp"
@@ -77,7 +77,7 @@ TEST(CampaignEstimate, HalvesWithTwiceTheWorkersAndCountsNoFinishedTrial) {
   EXPECT_EQ(one.to_run, 8);
   EXPECT_FALSE(one.at_most);
   ASSERT_EQ(one.kinds.size(), 1u);
-  EXPECT_EQ(one.kinds[0].complete, 4);
+  EXPECT_EQ(one.kinds[0].measured, 4);
   EXPECT_EQ(one.kinds[0].from_wall, 0);
   const double mean = one.kinds[0].mean_cpu_seconds;
   ASSERT_GT(mean, 0.0);
@@ -126,19 +126,28 @@ TEST(CampaignEstimate, WallSecondsStandInForMissingCpuTime) {
   EXPECT_DOUBLE_EQ(*e.wall_low_seconds, 80.0);
 }
 
-TEST(CampaignEstimate, WithoutAStoreOrACompleteTrialItSaysWhy) {
+TEST(CampaignEstimate, WithoutAStoreOrAFinishedTrialItSaysWhy) {
   const CampaignEstimate none = estimate_campaign(tiny(), nullptr, {4, 2});
   EXPECT_EQ(none.to_run, 12);
   EXPECT_FALSE(none.wall_low_seconds);
   EXPECT_NE(none.why.find("cannot be estimated without a store"), std::string::npos) << none.why;
 
-  db::StoredCosts failed;
-  failed.trials = {complete_trial(10.0)};
-  failed.trials[0].status = db::TrialStatus::failed;
-  const CampaignEstimate e = estimate_campaign(tiny(), &failed, {4, 2});
-  EXPECT_EQ(e.finished, 1);
+  db::StoredCosts empty;
+  const CampaignEstimate e = estimate_campaign(tiny(), &empty, {4, 2});
   EXPECT_FALSE(e.wall_low_seconds);
-  EXPECT_EQ(e.why, "the store has no complete trial yet to measure its cost: run one first");
+  EXPECT_EQ(e.why, "the store has no finished trial yet to measure its cost: run one first");
+}
+
+TEST(CampaignEstimate, FailedTrialsCountInTheMeanCost) {
+  // A failed trial may have run to a time limit: planned trials will fail the same way as often.
+  db::StoredCosts stored;
+  stored.trials = {complete_trial(10.0), complete_trial(70.0)};
+  stored.trials[1].status = db::TrialStatus::failed;
+  const CampaignEstimate e = estimate_campaign(tiny(), &stored, {10, 1});
+  EXPECT_EQ(e.kinds[0].measured, 2);
+  EXPECT_EQ(e.kinds[0].not_complete, 1);
+  EXPECT_EQ(e.to_run, 10);
+  EXPECT_DOUBLE_EQ(*e.wall_low_seconds, 40.0);
 }
 
 TEST(CampaignEstimate, AnOptimizerStudyIsAnUpperBoundInBatches) {
@@ -183,7 +192,7 @@ TEST(CampaignEstimate, EachFidelityLevelCostsWhatItsOwnTrialsCost) {
   stored.trials.pop_back();
   const CampaignEstimate unknown = estimate_campaign(study, &stored, {1, 1});
   EXPECT_FALSE(unknown.wall_low_seconds);
-  EXPECT_EQ(unknown.why, "the store has no complete trial of level 1 'coarse' yet to measure its cost: run one first");
+  EXPECT_EQ(unknown.why, "the store has no finished trial of level 1 'coarse' yet to measure its cost: run one first");
 }
 
 TEST(CampaignEstimate, StagesRunOneAfterTheOtherEachAtItsOwnCost) {

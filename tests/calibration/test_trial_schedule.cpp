@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "calibration/campaign/trial_schedule.hpp"
+#include "calibration/analysis/trial_schedule.hpp"
 
 namespace demcal::calibration {
 namespace {

@@ -7,8 +7,10 @@
 // - A trial's cost is its CPU seconds, taken as its work on one thread. Trials stored without CPU time
 //   (the campaign ran several at once) count their wall seconds instead, which equal one thread's CPU
 //   seconds when each ran on one thread (the default when a campaign has at least as many trials as
-//   cores). A planned trial costs the mean of the complete trials of its kind: the same tests (the
-//   study, or its stage) at the same fidelity level. Trials already finished in the store cost nothing.
+//   cores). A planned trial costs the mean of the finished trials of its kind (the same tests, the
+//   study or its stage, at the same fidelity level), failed and unstable ones included: planned trials
+//   will end in the same ways, and a failed trial may have run to a time limit. Trials already
+//   finished in the store cost nothing.
 // - On T threads a trial of C CPU seconds takes C / (T x e) wall seconds: e = 1 on one thread; on two
 //   or more, e is the range docs/performance.md measured for two threads against one (below). Nothing
 //   beyond two threads was measured, so the same range is assumed there.
@@ -46,9 +48,10 @@ struct TrialKind {
   std::int64_t finished = 0;     // of them, finished in the store: they cost nothing
   std::int64_t to_run = 0;       // planned - finished (never below 0)
   bool at_most = false;          // an optimiser's evaluations, a screen's passing points: a bound
-  std::int64_t complete = 0;     // complete trials measured in the store
+  std::int64_t measured = 0;     // finished trials of the store measured: complete, failed or unstable
+  std::int64_t not_complete = 0; // of them, failed or unstable
   std::int64_t from_wall = 0;    // of them, without CPU time (wall seconds taken as CPU seconds)
-  double mean_cpu_seconds = 0, min_cpu_seconds = 0, max_cpu_seconds = 0;  // [s] of `complete`
+  double mean_cpu_seconds = 0, min_cpu_seconds = 0, max_cpu_seconds = 0;  // [s] of `measured`
   std::optional<double> cpu_per_wall;            // CPU s per wall s of those with CPU time: threads busy
   double mean_particles = 0, mean_steps = 0;     // per trial, summed over its tests
   std::optional<double> particle_steps_per_cpu_second;

@@ -1,4 +1,4 @@
-#include "calibration/campaign/trial_schedule.hpp"
+#include "calibration/analysis/trial_schedule.hpp"
 
 #include <deque>
 #include <functional>

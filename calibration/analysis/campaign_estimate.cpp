@@ -1,4 +1,4 @@
-#include "calibration/campaign/campaign_estimate.hpp"
+#include "calibration/analysis/campaign_estimate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "calibration/campaign/optimizer_campaign.hpp"
-#include "calibration/campaign/trial_schedule.hpp"
+#include "calibration/analysis/trial_schedule.hpp"
 #include "calibration/study/plan.hpp"
 #include "kernel/common/input_error.hpp"
 
@@ -27,6 +26,17 @@ std::string num(double v, int precision = 3) {
   std::ostringstream o;
   o << std::setprecision(precision) << v;
   return o.str();
+}
+
+// The smallest bed the thread efficiency was measured on (kTwoThreadEfficiencyLow) [spheres].
+constexpr double kSmallestBenchBed = 10000.0;
+
+// Whether an optimiser method asks for gradients: each of its batches then holds a point's 2 x dims
+// difference points beside it. The runner sizes its batches by the same rule (uses_gradient in
+// calibration/campaign/optimizer_campaign.cpp); it is written again here because a change to that room
+// changes the results key, and planning makes no results.
+bool uses_gradient(const std::string& method) {
+  return method == "ceres" || method.starts_with("nlopt:LD_") || method.starts_with("nlopt:GD_");
 }
 
 // Which finished trials of the store a plan's trial may be: its stage, its models, its level.
@@ -147,7 +157,7 @@ class PlanBuilder {
         if (plan_trial(k, std::string(), at_most))
           phase.chains[0].batches[0].push_back(k);
     phases_.push_back(std::move(phase));
-    notes_.push_back("the " + std::string(at_most ? "promoted points (at most every point: those passing every "
+    notes_.push_back((stage.empty() ? std::string() : "stage '" + stage + "': ") + "the " + std::string(at_most ? "promoted points (at most every point: those passing every "
                                                     "criterion)" : "best " + std::to_string(promoted) + " point(s)") +
                      " run again at level 0 after the coarse pass");
   }
@@ -175,7 +185,7 @@ class PlanBuilder {
       phase.chains.push_back(std::move(chain));
     }
     phases_.push_back(std::move(phase));
-    notes_.push_back(o.method + " asks for " + std::to_string(per_batch) + " trial(s) at a time (" +
+    notes_.push_back((stage.empty() ? std::string() : "stage '" + stage + "': ") + o.method + " asks for " + std::to_string(per_batch) + " trial(s) at a time (" +
                      (uses_gradient(o.method) ? "a point and its " + std::to_string(2 * dims) + " difference points, x " : "") +
                      std::to_string(study.replicates) + " replicate(s)) and waits for them; " +
                      std::to_string(std::min(phase.at_once, study.combinations.size())) + " combination(s) search at once");
@@ -204,16 +214,17 @@ class PlanBuilder {
   std::vector<std::string> notes_;
 };
 
-// The measured cost of each kind, from the complete trials of its stage and level.
+// The measured cost of each kind, from the finished trials of its stage and level.
 void measure(std::vector<TrialKind>& kinds, const std::vector<db::TrialCost>& stored) {
   for (TrialKind& k : kinds) {
     double cpu = 0, cpu_timed = 0, wall_timed = 0, particles = 0, steps = 0, particle_steps = 0, cpu_of_steps = 0;
     for (const db::TrialCost& c : stored) {
-      if (c.status != db::TrialStatus::complete || c.stage != k.stage || c.fidelity_level != k.fidelity_level) continue;
+      if (c.stage != k.stage || c.fidelity_level != k.fidelity_level) continue;
+      if (c.status != db::TrialStatus::complete) ++k.not_complete;
       const double seconds = c.cpu_seconds.value_or(c.wall_seconds);
-      k.min_cpu_seconds = k.complete == 0 ? seconds : std::min(k.min_cpu_seconds, seconds);
-      k.max_cpu_seconds = k.complete == 0 ? seconds : std::max(k.max_cpu_seconds, seconds);
-      ++k.complete;
+      k.min_cpu_seconds = k.measured == 0 ? seconds : std::min(k.min_cpu_seconds, seconds);
+      k.max_cpu_seconds = k.measured == 0 ? seconds : std::max(k.max_cpu_seconds, seconds);
+      ++k.measured;
       cpu += seconds;
       particles += double(c.particles);
       steps += double(c.steps);
@@ -228,10 +239,10 @@ void measure(std::vector<TrialKind>& kinds, const std::vector<db::TrialCost>& st
         cpu_of_steps += seconds;
       }
     }
-    if (k.complete == 0) continue;
-    k.mean_cpu_seconds = cpu / double(k.complete);
-    k.mean_particles = particles / double(k.complete);
-    k.mean_steps = steps / double(k.complete);
+    if (k.measured == 0) continue;
+    k.mean_cpu_seconds = cpu / double(k.measured);
+    k.mean_particles = particles / double(k.measured);
+    k.mean_steps = steps / double(k.measured);
     if (wall_timed > 0) k.cpu_per_wall = cpu_timed / wall_timed;
     if (cpu_of_steps > 0 && particle_steps > 0) k.particle_steps_per_cpu_second = particle_steps / cpu_of_steps;
   }
@@ -246,7 +257,11 @@ std::vector<std::string> rule_notes(const CampaignEstimate& e) {
     from_wall += k.from_wall;
     if (k.cpu_per_wall) busiest = std::max(busiest, *k.cpu_per_wall);
   }
-  std::string cost = "a planned trial costs the mean CPU seconds of the complete trials of its kind in the store";
+  std::int64_t not_complete = 0;
+  for (const TrialKind& k : e.kinds) not_complete += k.not_complete;
+  std::string cost = "a planned trial costs the mean CPU seconds of the finished trials of its kind in the store";
+  if (not_complete > 0)
+    cost += " (" + std::to_string(not_complete) + " of them failed or unstable: planned trials will end in the same ways)";
   if (from_wall > 0)
     cost += "; " + std::to_string(from_wall) + " of them have no CPU time (trials ran side by side) and count their wall "
             "seconds, right when each ran on one thread";
@@ -265,6 +280,14 @@ std::vector<std::string> rule_notes(const CampaignEstimate& e) {
                           "\"Threads and jobs\")";
     if (t > 2) threads += "; not measured beyond two threads, the same range is assumed (it may be lower)";
     out.push_back(threads);
+    // The efficiency falls with the bed's size (0.64 at 10k against 0.85 at 200k): a smaller scene is
+    // outside what was measured, on the side that scales worse.
+    double fewest = kSmallestBenchBed;
+    for (const TrialKind& k : e.kinds)
+      if (k.to_run > 0 && k.measured > 0) fewest = std::min(fewest, k.mean_particles);
+    if (fewest < kSmallestBenchBed)
+      out.push_back("trials of " + std::to_string(std::llround(fewest)) + " particles are smaller than the 10 000-sphere "
+                    "bed of the lowest e: threads may gain less than assumed");
   }
   return out;
 }
@@ -289,8 +312,8 @@ CampaignEstimate finish(PlanBuilder& b, const db::StoredCosts* stored, PlanReque
   }
   measure(e.kinds, stored->trials);
   for (const TrialKind& k : e.kinds)
-    if (k.to_run > 0 && k.complete == 0) {
-      e.why = "the store has no complete trial" + (k.label.empty() ? std::string() : " of " + k.label) +
+    if (k.to_run > 0 && k.measured == 0) {
+      e.why = "the store has no finished trial" + (k.label.empty() ? std::string() : " of " + k.label) +
               " yet to measure its cost: run one first";
       return e;
     }
