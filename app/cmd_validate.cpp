@@ -38,13 +38,12 @@ int validate(const Args& args) {
   const std::string usage =
       "usage: demcal validate STUDY.json [--workers W [--threads T] [--db STORE] [--json]] | SCENE.json";
   std::string file, db_path;
-  std::optional<calibration::PlanRequest> plan;
-  bool threads_given = false, json = false;
   calibration::PlanRequest request;
+  bool planning = false, threads_given = false, json = false;
   for (std::size_t k = 0; k < args.size(); ++k) {
     if (args[k] == "--workers") {
       request.workers = positive_flag(args, k, "--workers");
-      plan = request;
+      planning = true;
     } else if (args[k] == "--threads") {
       request.threads = positive_flag(args, k, "--threads");
       threads_given = true;
@@ -61,26 +60,25 @@ int validate(const Args& args) {
   }
   if (file.empty()) throw InputError(usage);
   // The flags of a plan mean nothing without the number of workers it is for.
-  if (!plan && (threads_given || !db_path.empty() || json))
+  if (!planning && (threads_given || !db_path.empty() || json))
     throw InputError(std::string(threads_given ? "--threads" : !db_path.empty() ? "--db" : "--json") +
                      ": plans a campaign: give --workers W too (" + usage + ")");
-  if (plan) plan->threads = request.threads;
 
   const nlohmann::json root = JsonReader::parse_file(file);
   if (is_scene_file(root)) {
-    if (plan) throw InputError(file + ": --workers plans the campaign of a study; this file is a scene");
+    if (planning) throw InputError(file + ": --workers plans the campaign of a study; this file is a scene");
     calibration::check_scene(root, file);
     std::cout << file << ": scene '" << root["test"].get<std::string>() << "' reads as valid\n";
     return 0;
   }
   if (calibration::is_staged_study(root)) {
     const calibration::StagedStudy staged = calibration::read_staged_study(root, file);
-    if (plan) return plan_campaign_of(staged, *plan, db_path, json);
+    if (planning) return plan_campaign_of(staged, request, db_path, json);
     describe(staged);
     return 0;
   }
   const calibration::Study study = calibration::read_study(root, file);
-  if (plan) return plan_campaign_of(study, *plan, db_path, json);
+  if (planning) return plan_campaign_of(study, request, db_path, json);
   describe(study);
   std::cout << "study hash " << study.hash << '\n';
   return 0;
