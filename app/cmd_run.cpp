@@ -32,8 +32,6 @@ extern "C" void on_signal(int) {
   (void)ignored;
 }
 
-// The ranking of the points of `studies` (a study of stages prints its last stage's), best first,
-// ranked from 1.
 }  // namespace
 
 int run(const Args& args) {

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "calibration/analysis/trial_schedule.hpp"
+#include "calibration/optimizers/optimizer.hpp"
 #include "calibration/study/plan.hpp"
 #include "kernel/common/input_error.hpp"
 
@@ -30,14 +31,6 @@ std::string num(double v, int precision = 3) {
 
 // The smallest bed the thread efficiency was measured on (kTwoThreadEfficiencyLow) [spheres].
 constexpr double kSmallestBenchBed = 10000.0;
-
-// Whether an optimiser method asks for gradients: each of its batches then holds a point's 2 x dims
-// difference points beside it. The runner sizes its batches by the same rule (uses_gradient in
-// calibration/campaign/optimizer_campaign.cpp); it is written again here because a change to that room
-// changes the results key, and planning makes no results.
-bool uses_gradient(const std::string& method) {
-  return method == "ceres" || method.starts_with("nlopt:LD_") || method.starts_with("nlopt:GD_");
-}
 
 // Which finished trials of the store a plan's trial may be: its stage, its models, its level.
 using FinishedKey = std::tuple<std::string, std::string, int>;

@@ -52,10 +52,6 @@ std::string combination_text(const ModelCombination& c) {
   return c.normal + " " + c.tangential + " " + c.adhesion + " " + c.rolling;
 }
 
-bool uses_gradient(const std::string& method) {
-  return method == "ceres" || method.starts_with("nlopt:LD_") || method.starts_with("nlopt:GD_");
-}
-
 // Each complete replicate's residuals on its own (those with every target's value), for the
 // packing noise of a least-squares fit; empty with fewer than two.
 std::vector<Eigen::VectorXd> replicate_residuals(const Study& study, const std::vector<TrialMeasurements>& trials) {

@@ -37,6 +37,10 @@ std::optional<std::vector<Evaluation>> CountingEvaluator::evaluate(const std::ve
   return out;
 }
 
+bool uses_gradient(const std::string& method) {
+  return method == "ceres" || method.starts_with("nlopt:LD_") || method.starts_with("nlopt:GD_");
+}
+
 const Evaluation* CountingEvaluator::find(const Eigen::VectorXd& unit) const {
   const auto it = seen_.find(key_of(unit));
   return it == seen_.end() ? nullptr : &it->second;

@@ -132,6 +132,10 @@ class CountingEvaluator {
   std::int64_t best_point_ = 0;
 };
 
+// Whether an optimiser method asks for gradients ("ceres", "nlopt:LD_*", "nlopt:GD_*"): each of its
+// batches then holds a point's 2 x dims difference points beside it.
+bool uses_gradient(const std::string& method);
+
 // The value handed to an optimiser for a failed evaluation: 1 + 10 x the worst objective seen so
 // far in this optimisation (1 before any), so a failed point always looks worse than every point
 // that worked, without a huge constant wrecking a model-based method's interpolation. It depends
