@@ -262,7 +262,8 @@ def main():
     if a.signal_study_at_scale or a.signal_noise:
         return
     if not (a.write_targets or a.grid or a.ceres or a.studies_at_scale):
-        ap.error("nothing to do: --write-targets, --studies-at-scale S, --grid STORE or --ceres STORE")
+        ap.error("nothing to do: --write-targets, --studies-at-scale S, --signal-study-at-scale S, "
+                 "--signal-noise STORE, --grid STORE or --ceres STORE")
     if a.studies_at_scale:
         if a.out == TARGETS:
             ap.error("--studies-at-scale needs --out DIR")

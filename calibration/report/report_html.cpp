@@ -10,6 +10,7 @@
 
 #include "calibration/analysis/speed_error.hpp"
 #include "calibration/report/report_conditions.hpp"
+#include "calibration/report/report_least_squares.hpp"
 #include "calibration/report/report_parameters.hpp"
 #include "calibration/report/report_speed_error.hpp"
 #include "calibration/report/svg_plot.hpp"
@@ -363,6 +364,7 @@ std::string report_html(const db::Store& store, const ReportOptions& options) {
   ranking_section(o, rows, options.top);
   matrix_section(o, store, rows);
   calibrated_parameters_section(o, store, rows, all_means, options.top);  // earlier stages fitted them
+  least_squares_section(o, store);
   conditions_section(o, store);
   cost_section(o, rows);
   o << speed_error_html(speed_error_of_store(store, options.max_error), criteria, options.max_speed_error_plots);

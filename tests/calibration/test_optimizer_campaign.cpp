@@ -17,6 +17,7 @@
 
 #include "calibration/campaign/campaign.hpp"
 #include "calibration/campaign/optimizer_campaign.hpp"
+#include "calibration/report/report_html.hpp"
 #include "calibration/scoring/measurements.hpp"
 #include "calibration/study/scene_runner.hpp"
 #include "db/store.hpp"
@@ -144,6 +145,13 @@ TEST(TwinExperiment, CeresStoresThePackingNoiseOfItsReplicates) {
   EXPECT_EQ(run.result["standard_errors_one_packing"]["friction"].get<double>(), 0.0);
   EXPECT_GT(run.result["standard_errors"]["friction"].get<double>(), 0.0);
   EXPECT_FALSE(run.result.contains("standard_errors_from_scatter"));
+  // The report tabulates the fit with its errors.
+  const std::string html = report_html(db::Store::open(db.string(), db::OpenMode::read_only));
+  const std::size_t table = html.find("<table id=\"least-squares\">");
+  ASSERT_NE(table, std::string::npos);
+  const std::string rows = html.substr(table, html.find("</table>", table) - table);
+  EXPECT_NE(rows.find("<td>friction</td>"), std::string::npos) << rows;
+  EXPECT_NE(rows.find("&plusmn;&nbsp;0</td>"), std::string::npos) << rows;  // the identical replicates' packing error
 }
 
 TEST(OptimizerCampaign, ResumeAfterTheBudgetStoresNoEvaluationTwice) {
