@@ -9,16 +9,13 @@
 #include "calibration/campaign/build_check.hpp"
 #include "db/store.hpp"
 #include "kernel/common/input_error.hpp"
+#include "kernel/common/format.hpp"
 
 namespace demcal::app {
 
 namespace {
 
-std::string num(double v, int precision = 6) {
-  std::ostringstream o;
-  o << std::setprecision(precision) << v;
-  return o.str();
-}
+std::string num(double v, int digits = 6) { return format_significant(v, digits); }
 
 std::string opt_num(const std::optional<double>& v, int precision = 6) { return v ? num(*v, precision) : "-"; }
 

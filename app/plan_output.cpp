@@ -1,4 +1,5 @@
 #include "app/plan_output.hpp"
+#include "kernel/common/format.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -9,11 +10,7 @@ namespace demcal::app {
 
 namespace {
 
-std::string num(double v, int precision = 3) {
-  std::ostringstream o;
-  o << std::setprecision(precision) << v;
-  return o.str();
-}
+std::string num(double v, int digits = 3) { return format_significant(v, digits); }
 
 std::string machine_text(const calibration::PlanRequest& r) {
   std::string s = std::to_string(r.workers);

@@ -13,6 +13,7 @@
 #include "calibration/analysis/speed_error.hpp"
 #include "db/store.hpp"
 #include "doe/sensitivity.hpp"
+#include "kernel/common/format.hpp"
 
 namespace demcal::calibration {
 
@@ -204,12 +205,6 @@ CombinationAnalysis analyse_combination(const std::string& combination, const st
   return out;
 }
 
-std::string number_text(double v, int precision) {
-  std::ostringstream o;
-  o << std::setprecision(precision) << v;
-  return o.str();
-}
-
 }  // namespace
 
 Analysis analyze_points(const std::vector<AnalysisPoint>& points, const std::vector<doe::ParameterRange>& ranges) {
@@ -316,8 +311,8 @@ void print_analysis(std::ostream& out, const Analysis& analysis) {
     for (const MeasurementSensitivity& m : c.measurements) {
       out << "\n" << m.measurement << ": " << m.surface << " surface";
       if (m.surface != "none") {
-        out << ", R^2 " << number_text(m.r_squared, 4);
-        if (m.adjusted_r_squared) out << " (adjusted " << number_text(*m.adjusted_r_squared, 4) << ")";
+        out << ", R^2 " << format_significant(m.r_squared, 4);
+        if (m.adjusted_r_squared) out << " (adjusted " << format_significant(*m.adjusted_r_squared, 4) << ")";
       }
       out << ", " << m.points << " point(s)\n";
       if (!m.note.empty()) out << "  note: " << m.note << '\n';
@@ -326,9 +321,9 @@ void print_analysis(std::ostream& out, const Analysis& analysis) {
       int rank = 0;
       for (const ParameterSensitivity& p : m.parameters) {
         out << "  " << std::left << std::setw(4) << ++rank << std::setw(28) << p.name << std::right << std::setw(14)
-            << (p.main_effect ? number_text(*p.main_effect, 4) : "-");
+            << (p.main_effect ? format_significant(*p.main_effect, 4) : "-");
         if (m.surface != "none")
-          out << std::setw(10) << number_text(p.first_order, 3) << std::setw(10) << number_text(p.total, 3);
+          out << std::setw(10) << format_significant(p.first_order, 3) << std::setw(10) << format_significant(p.total, 3);
         out << '\n';
       }
     }

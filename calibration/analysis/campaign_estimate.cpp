@@ -12,6 +12,7 @@
 #include "calibration/optimizers/optimizer.hpp"
 #include "calibration/study/plan.hpp"
 #include "kernel/common/input_error.hpp"
+#include "kernel/common/format.hpp"
 
 namespace demcal::calibration {
 
@@ -23,11 +24,7 @@ std::string models_key(const std::string& n, const std::string& t, const std::st
 
 std::string models_key(const ModelCombination& c) { return models_key(c.normal, c.tangential, c.adhesion, c.rolling); }
 
-std::string num(double v, int precision = 3) {
-  std::ostringstream o;
-  o << std::setprecision(precision) << v;
-  return o.str();
-}
+std::string num(double v, int digits = 3) { return format_significant(v, digits); }
 
 // The smallest bed the thread efficiency was measured on (kTwoThreadEfficiencyLow) [spheres].
 constexpr double kSmallestBenchBed = 10000.0;

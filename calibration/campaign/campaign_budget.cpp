@@ -1,4 +1,5 @@
 #include "calibration/campaign/campaign_budget.hpp"
+#include "kernel/common/format.hpp"
 
 #include <ctime>
 #include <iomanip>
@@ -18,18 +19,12 @@ double seconds_until(int minute_of_day) {
   return wait;
 }
 
-std::string number_text(double v, int precision) {
-  std::ostringstream o;
-  o << std::setprecision(precision) << v;
-  return o.str();
-}
-
 }  // namespace
 
 BudgetClock::BudgetClock(const Study& study) : max_trials_(study.budget.max_trials) {
   if (study.budget.max_hours) {
     deadline_ = *study.budget.max_hours * 3600.0;
-    deadline_reason_ = "max_hours " + number_text(*study.budget.max_hours, 6);
+    deadline_reason_ = "max_hours " + format_significant(*study.budget.max_hours, 6);
   }
   if (study.budget.stop_at_minute) {
     const double until = seconds_until(*study.budget.stop_at_minute);

@@ -1,4 +1,5 @@
 #include "calibration/campaign/campaign_progress.hpp"
+#include "kernel/common/format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,12 +10,6 @@
 namespace demcal::calibration {
 
 namespace {
-
-std::string number_text(double v, int precision) {
-  std::ostringstream o;
-  o << std::setprecision(precision) << v;
-  return o.str();
-}
 
 }  // namespace
 
@@ -52,12 +47,12 @@ void CampaignProgress::trial_done(const db::TrialRecord& trial, const TrialOutco
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed / double(ran_);
   *log_ << '[' << done_ + failed_ << '/' << (bound_ ? "<=" : "") << total_ << "] point " << trial.point_id << " rep "
-        << trial.replicate << ' ' << db::to_string(outcome.status) << ' ' << number_text(outcome.wall_seconds, 2)
+        << trial.replicate << ' ' << db::to_string(outcome.status) << ' ' << format_significant(outcome.wall_seconds, 2)
         << " s";
   if (!outcome.reason.empty()) *log_ << " (" << outcome.reason << ')';
   if (best) {
     *log_ << "  best: point " << best->point_id;
-    if (best->objective) *log_ << " objective " << number_text(*best->objective, 3);
+    if (best->objective) *log_ << " objective " << format_significant(*best->objective, 3);
     if (best->criteria_total > 0) *log_ << " passed " << best->criteria_passed << '/' << best->criteria_total;
   }
   *log_ << "  ETA " << clock_text(rate * double(std::max<std::int64_t>(0, to_run_ - ran_))) << '\n';
@@ -70,7 +65,7 @@ void CampaignProgress::draw() {
   std::ostringstream line;
   line << '\r' << '[' << std::string(std::size_t(filled), '#') << std::string(std::size_t(kWidth - filled), '.')
        << "] " << done_ << " done, " << failed_ << " failed / " << (bound_ ? "<=" : "") << total_;
-  if (best_) line << "  best " << number_text(*best_, 4);
+  if (best_) line << "  best " << format_significant(*best_, 4);
   if (ran_ > 0) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     line << "  ETA " << clock_text(elapsed / double(ran_) * double(std::max<std::int64_t>(0, to_run_ - ran_)));

@@ -25,6 +25,7 @@
 #include "calibration/study/content_hash.hpp"
 #include "calibration/study/plan.hpp"
 #include "db/store.hpp"
+#include "kernel/common/format.hpp"
 
 namespace demcal::calibration {
 
@@ -41,12 +42,6 @@ double target_residual(const Target& t, double mean) {
 }
 
 namespace {
-
-std::string number_text(double v, int precision) {
-  std::ostringstream o;
-  o << std::setprecision(precision) << v;
-  return o.str();
-}
 
 std::string combination_text(const ModelCombination& c) {
   return c.normal + " " + c.tangential + " " + c.adhesion + " " + c.rolling;
@@ -267,8 +262,8 @@ std::vector<std::string> summary_lines(const Study& study, const ModelCombinatio
     return lines;
   }
   std::ostringstream best;
-  best << "  best: point " << r.best_point_id << ", objective " << number_text(*r.best_objective, 4) << ":";
-  for (const ParameterReport& p : parameter_report(study, r)) best << ' ' << p.name << " = " << number_text(p.value, 6);
+  best << "  best: point " << r.best_point_id << ", objective " << format_significant(*r.best_objective, 4) << ":";
+  for (const ParameterReport& p : parameter_report(study, r)) best << ' ' << p.name << " = " << format_significant(p.value, 6);
   lines.push_back(best.str());
   const int penalties = int(std::count_if(r.history.begin(), r.history.end(), [](const HistoryEntry& h) { return h.penalty; }));
   if (penalties > 0) lines.push_back("  " + std::to_string(penalties) + " failed evaluation(s) given a penalty");
@@ -283,7 +278,7 @@ std::vector<std::string> summary_lines(const Study& study, const ModelCombinatio
                   "measurement's standard deviation");
   if (scatter)
     lines.push_back("  'scaled': the same scaled by the residuals' scatter at the solution, " +
-                    number_text(std::sqrt(r.uncertainty.residual_variance), 3) + " tolerance(s) rms over " +
+                    format_significant(std::sqrt(r.uncertainty.residual_variance), 3) + " tolerance(s) rms over " +
                     std::to_string(r.uncertainty.degrees_of_freedom) + " degree(s) of freedom (independent targets assumed)");
   if (reps >= 2)
     lines.push_back("  'one packing': how far one packing alone moves the estimate, from the " + std::to_string(reps) +
@@ -300,12 +295,12 @@ std::vector<std::string> summary_lines(const Study& study, const ModelCombinatio
   lines.push_back(header.str());
   for (std::size_t i = 0; i < report.size(); ++i) {
     std::ostringstream row;
-    row << "  " << std::left << std::setw(24) << report[i].name << std::setw(14) << number_text(report[i].value, 6)
-        << std::setw(14) << number_text(*report[i].standard_error, 3);
-    if (scatter) row << std::setw(14) << number_text(*report[i].scatter_standard_error, 3);
-    if (reps >= 2) row << std::setw(14) << number_text(*report[i].packing_standard_error, 3);
+    row << "  " << std::left << std::setw(24) << report[i].name << std::setw(14) << format_significant(report[i].value, 6)
+        << std::setw(14) << format_significant(*report[i].standard_error, 3);
+    if (scatter) row << std::setw(14) << format_significant(*report[i].scatter_standard_error, 3);
+    if (reps >= 2) row << std::setw(14) << format_significant(*report[i].packing_standard_error, 3);
     for (std::size_t j = 0; j < report.size(); ++j)
-      row << std::setw(10) << number_text(corr(Eigen::Index(i), Eigen::Index(j)), 3);
+      row << std::setw(10) << format_significant(corr(Eigen::Index(i), Eigen::Index(j)), 3);
     lines.push_back(row.str());
   }
   return lines;

@@ -5,11 +5,14 @@
 
 namespace demcal {
 
-inline std::string format_g(double v) {
+// A number with `digits` significant digits, %g style: what tables and progress lines print.
+inline std::string format_significant(double v, int digits) {
   std::ostringstream o;
-  o.precision(4);
+  o.precision(digits);
   o << v;
   return o.str();
 }
+
+inline std::string format_g(double v) { return format_significant(v, 4); }
 
 }  // namespace demcal
