@@ -43,10 +43,6 @@ double target_residual(const Target& t, double mean) {
 
 namespace {
 
-std::string combination_text(const ModelCombination& c) {
-  return c.normal + " " + c.tangential + " " + c.adhesion + " " + c.rolling;
-}
-
 // Each complete replicate's residuals on its own (those with every target's value), for the
 // packing noise of a least-squares fit; empty with fewer than two.
 std::vector<Eigen::VectorXd> replicate_residuals(const Study& study, const std::vector<TrialMeasurements>& trials) {
@@ -254,7 +250,7 @@ db::OptimizerRunRecord run_record(const Study& study, const ModelCombination& co
 std::vector<std::string> summary_lines(const Study& study, const ModelCombination& combo, const OptimizerResult& r) {
   std::vector<std::string> lines;
   std::ostringstream head;
-  head << "demcal run: " << study.optimizer->method << " on " << combination_text(combo) << ": " << r.status
+  head << "demcal run: " << study.optimizer->method << " on " << combo.text() << ": " << r.status
        << " after " << r.evaluations << " evaluation(s) (" << r.message << ")";
   lines.push_back(head.str());
   if (!r.best_unit) {

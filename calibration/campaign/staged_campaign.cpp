@@ -30,14 +30,6 @@ ModelCombination models_of(const json& j) {
   return {j.value("normal", ""), j.value("tangential", ""), j.value("adhesion", ""), j.value("rolling", "")};
 }
 
-bool same_models(const ModelCombination& a, const ModelCombination& b) {
-  return a.normal == b.normal && a.tangential == b.tangential && a.adhesion == b.adhesion && a.rolling == b.rolling;
-}
-
-std::string models_text(const ModelCombination& c) {
-  return c.normal + " " + c.tangential + " " + c.adhesion + " " + c.rolling;
-}
-
 void refuse_other_studies(db::Store& store, const StagedStudy& staged) {
   db::Statement q = store.connection().prepare(
       "SELECT s.name FROM study AS s WHERE NOT EXISTS "
@@ -140,7 +132,7 @@ const BestPoint* first_best(const std::vector<std::vector<BestPoint>>& best, con
                             const ModelCombination& combo) {
   for (int j : from)
     for (const BestPoint& e : best[std::size_t(j)])
-      if (same_models(e.models, combo)) return &e;
+      if (e.models == combo) return &e;
   return nullptr;
 }
 
@@ -178,7 +170,7 @@ StagedReport run_staged_campaign(const StagedStudy& staged, const CampaignOption
         const BestPoint* b = first_best(best, spec.from, combo);
         if (!b) {
           if (log)
-            *log << "demcal run: " << label << ": skipped " << models_text(combo) << ": " << from_stages_text(staged, spec)
+            *log << "demcal run: " << label << ": skipped " << combo.text() << ": " << from_stages_text(staged, spec)
                  << " has no complete point of it\n";
           continue;
         }
@@ -206,7 +198,7 @@ StagedReport run_staged_campaign(const StagedStudy& staged, const CampaignOption
       if (log) {
         *log << "demcal run: " << label;
         if (inherited.stage >= 0) {
-          *log << ", " << models_text(study.combinations.front()) << ", from point " << inherited.point_id << " of stage '"
+          *log << ", " << study.combinations.front().text() << ", from point " << inherited.point_id << " of stage '"
                << staged.stages[std::size_t(inherited.stage)].name << "':";
           // A listed parameter the point's stage does not have keeps this stage's own value or range.
           for (const std::string& name : spec.fix)

@@ -19,14 +19,6 @@ namespace {
 // Keys of a stage that are about the chain, not a study key.
 const std::vector<std::string> kStageKeys{"name", "from", "fix", "start"};
 
-bool same_models(const ModelCombination& a, const ModelCombination& b) {
-  return a.normal == b.normal && a.tangential == b.tangential && a.adhesion == b.adhesion && a.rolling == b.rolling;
-}
-
-std::string models_text(const ModelCombination& c) {
-  return c.normal + " " + c.tangential + " " + c.adhesion + " " + c.rolling;
-}
-
 // read_study's messages name paths in the merged stage study; those under a key the stage itself
 // gives are the stage's ("/stages/1/targets/0"), the others the top level's defaults.
 std::string stage_message(const std::string& message, const std::string& file, const json& stage, std::size_t k) {
@@ -246,11 +238,11 @@ StagedStudy read_staged_study(const json& root, const std::string& file) {
       for (const ModelCombination& c : spec.checked.combinations) {
         const bool held = std::any_of(from.begin(), from.end(), [&](const StageSpec* f) {
           const auto& earlier = f->checked.combinations;
-          return std::any_of(earlier.begin(), earlier.end(), [&](const ModelCombination& e) { return same_models(e, c); });
+          return std::any_of(earlier.begin(), earlier.end(), [&](const ModelCombination& e) { return e == c; });
         });
         if (!held)
           sr.error(stage.contains("models") ? at + "/models" : "/models",
-                   "combination " + models_text(c) + " is not one of " + from_text +
+                   "combination " + c.text() + " is not one of " + from_text +
                        ": a stage takes the best point of the same combination from its \"from\" stage");
       }
     }

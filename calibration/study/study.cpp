@@ -31,6 +31,8 @@ nlohmann::json ModelCombination::to_json() const {
   return {{"normal", normal}, {"tangential", tangential}, {"adhesion", adhesion}, {"rolling", rolling}};
 }
 
+std::string ModelCombination::text() const { return normal + " " + tangential + " " + adhesion + " " + rolling; }
+
 bool Parameter::patches(const std::string& test) const {
   return tests.empty() || std::find(tests.begin(), tests.end(), test) != tests.end();
 }

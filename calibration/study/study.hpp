@@ -57,6 +57,8 @@ struct Relation {
 struct ModelCombination {
   std::string normal, tangential, adhesion, rolling;
   nlohmann::json to_json() const;
+  std::string text() const;  // "normal tangential adhesion rolling", for messages
+  bool operator==(const ModelCombination&) const = default;
 };
 
 struct Parameter {
