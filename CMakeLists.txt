@@ -25,6 +25,14 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
+# Optional: with MPI, `mpirun -np N demcal run` spreads a campaign's trials over N - 1 worker ranks
+# (docs/cluster.md). -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON builds without it where it is installed.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  message(STATUS "demcal: with MPI (the MPI ${MPI_CXX_VERSION} standard)")
+else()
+  message(STATUS "demcal: without MPI (install libopenmpi-dev openmpi-bin for mpirun -np N demcal run)")
+endif()
 
 add_subdirectory(kernel)
 add_subdirectory(doe)

@@ -26,6 +26,10 @@ target_include_directories(demcal_build_info PUBLIC ${PROJECT_SOURCE_DIR})
 add_dependencies(demcal_build_info demcal_build_info_source)
 
 file(GLOB DEMCAL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# mpi_run.cpp: MPI_Init and the ranks' roles; built only with MPI (it comes with demcal_calibration).
+if(NOT MPI_CXX_FOUND)
+  list(FILTER DEMCAL_APP_SOURCES EXCLUDE REGEX "/mpi_[^/]*\\.cpp$")
+endif()
 if(DEMCAL_APP_SOURCES)
   add_executable(demcal ${DEMCAL_APP_SOURCES})
   target_link_libraries(demcal PRIVATE demcal_kernel demcal_build_info)

@@ -9,8 +9,13 @@
 #include "app/build_info.hpp"
 #include "app/commands.hpp"
 #include "app/flag_values.hpp"
+#include "app/parallel_launch.hpp"
+#ifdef DEMCAL_WITH_MPI
+#include "app/mpi_run.hpp"
+#endif
 #include "calibration/campaign/campaign.hpp"
 #include "calibration/campaign/staged_campaign.hpp"
+#include "calibration/campaign/trial_pool.hpp"
 #include "calibration/study/stages.hpp"
 #include "calibration/study/study.hpp"
 #include "db/store.hpp"
@@ -35,6 +40,16 @@ extern "C" void on_signal(int) {
 }  // namespace
 
 int run(const Args& args) {
+  const ParallelLaunch launch = parallel_launch();
+#ifdef DEMCAL_WITH_MPI
+  if (launch.launched) return run_mpi(args);
+#else
+  if (const std::string why = refuse_without_mpi(launch); !why.empty()) throw InputError(why);
+#endif
+  return run_study(args, nullptr);
+}
+
+int run_study(const Args& args, calibration::RemoteWorkers* workers) {
   std::string file, db_path;
   int jobs = 0;
   bool allow_version_change = false;
@@ -72,6 +87,7 @@ int run(const Args& args) {
   opt.progress_bar = isatty(STDERR_FILENO) != 0;  // a log file or a test gets plain lines
   opt.build = {build::version(), build::commit(), build::results_key()};
   opt.allow_version_change = allow_version_change;
+  opt.workers = workers;
   calibration::CampaignReport report;
   std::vector<std::int64_t> last_stage;
   if (staged) {

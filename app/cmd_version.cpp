@@ -2,6 +2,9 @@
 
 #include "app/build_info.hpp"
 #include "app/commands.hpp"
+#ifdef DEMCAL_WITH_MPI
+#include "app/mpi_run.hpp"
+#endif
 #include "app/simd_level.hpp"
 #include "kernel/common/input_error.hpp"
 
@@ -15,7 +18,12 @@ int version(const Args& args) {
             << "contact laws " << simd_level() << ", picked at load time\n"
             << "results key " << build::results_key() << " (" << build::results_key_files()
             << " source files, the compiler and its flags)\n"
-            << "flags " << build::flags() << '\n';
+            << "flags " << build::flags() << '\n'
+#ifdef DEMCAL_WITH_MPI
+            << "mpi " << mpi_library() << " (mpirun -np N demcal run STUDY.json: docs/cluster.md)\n";
+#else
+            << "mpi not built (one machine only: docs/cluster.md)\n";
+#endif
   return 0;
 }
 

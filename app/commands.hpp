@@ -8,6 +8,10 @@
 #include "db/records.hpp"
 #include "db/store.hpp"
 
+namespace demcal::calibration {
+class RemoteWorkers;
+}
+
 namespace demcal::app {
 
 using Args = std::vector<std::string>;
@@ -16,7 +20,12 @@ int simulate(const Args& args);
 int models(const Args& args);
 int bench(const Args& args);
 int validate(const Args& args);
+// Under mpirun or srun, with MPI built: run_mpi (app/mpi_run.hpp); without MPI, refused when
+// started as one of several processes; else run_study on this process's threads.
 int run(const Args& args);
+// The campaign of `demcal run ARGS`, its trials on `workers` (nullptr: threads of this process).
+int run_study(const Args& args, calibration::RemoteWorkers* workers);
+int trial(const Args& args);  // `demcal trial`: one trial process of an MPI worker
 int rank(const Args& args);
 int show(const Args& args);
 int builds(const Args& args);

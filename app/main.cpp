@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
     if (verb == "bench") return demcal::app::bench(args);
     if (verb == "validate") return demcal::app::validate(args);
     if (verb == "run") return demcal::app::run(args);
+    if (verb == "trial") return demcal::app::trial(args);
     if (verb == "rank") return demcal::app::rank(args);
     if (verb == "show") return demcal::app::show(args);
     if (verb == "builds") return demcal::app::builds(args);

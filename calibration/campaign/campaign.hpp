@@ -14,6 +14,8 @@
 
 namespace demcal::calibration {
 
+class RemoteWorkers;
+
 struct CampaignOptions {
   std::string db_path;
   int jobs = 0;   // trial workers; 0: the study's "jobs", else one per core
@@ -26,6 +28,10 @@ struct CampaignOptions {
   // nothing is stored or checked.
   db::BuildStamp build;
   bool allow_version_change = false;  // resume a store of another results key anyway
+  // Where the trials run: nullptr, on `jobs` threads of this process; else on these workers (the
+  // ranks of `mpirun -np N demcal run`), as many at once as they are. Each trial gets the threads
+  // it would get here, cores / jobs, so that its numbers do not depend on where it ran.
+  RemoteWorkers* workers = nullptr;
 };
 
 // The cores a campaign spreads its workers and their OpenMP threads over when `requested` is 0:

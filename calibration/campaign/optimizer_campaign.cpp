@@ -346,7 +346,9 @@ CampaignReport run_optimizer_searches(const std::vector<OptimizerSearch>& search
   int jobs = opt.jobs > 0 ? opt.jobs : first.jobs > 0 ? first.jobs : cores;
   jobs = std::clamp(std::min(jobs, batch * int(searches.size())), 1, cores);
   const int threads = std::max(1, cores / jobs);
-  const std::size_t at_once = std::size_t(std::max(1, (jobs + batch - 1) / batch));
+  // Remote workers run as many trials at once as they are, each on the threads it gets here.
+  const int slots = opt.workers ? opt.workers->count() : jobs;
+  const std::size_t at_once = std::size_t(std::max(1, (slots + batch - 1) / batch));
 
   const db::TrialCounts counts = store.trial_counts();
   std::int64_t bound = 0;
@@ -356,8 +358,8 @@ CampaignReport run_optimizer_searches(const std::vector<OptimizerSearch>& search
     *log << "demcal run: " << (study_ids.size() == 1 ? first.name : first.name + " and " + std::to_string(study_ids.size() - 1) + " more")
          << ": " << spec.method << " over " << dims << " parameter(s), " << searches.size()
          << " combination(s), at most " << spec.max_evaluations << " evaluation(s) x " << first.replicates
-         << " replicate(s) each; " << counts.total() << " trial(s) already stored (replayed, not run again); " << jobs
-         << " job(s) x " << threads << " thread(s)";
+         << " replicate(s) each; " << counts.total() << " trial(s) already stored (replayed, not run again); "
+         << (opt.workers ? opt.workers->describe() : std::to_string(jobs) + " job(s)") << " x " << threads << " thread(s)";
     if (at_once > 1) *log << ", " << std::min(at_once, searches.size()) << " combinations searched at once";
     *log << "; results in " << store.path() << '\n';
     if (reset > 0) *log << "demcal run: " << reset << " trial(s) left running by an earlier run will run again\n";
@@ -390,7 +392,7 @@ CampaignReport run_optimizer_searches(const std::vector<OptimizerSearch>& search
   };
   // A batch: its points into the store, answered at once when all its trials are stored, else its
   // trials handed to the workers (the whole batch or nothing: an optimiser cannot use half a gradient).
-  auto take = [&](EvaluationRequest r, WorkerPool& pool) {
+  auto take = [&](EvaluationRequest r, TrialPool& pool) {
     const OptimizerSearch& s = searches[r.search];
     SearchState& st = *state[r.search];
     const auto ranges = s.study->range_parameters();
@@ -466,7 +468,9 @@ CampaignReport run_optimizer_searches(const std::vector<OptimizerSearch>& search
     const std::int64_t stored = counts.complete + counts.failed + counts.unstable;
     CampaignProgress progress(log, opt.progress_bar, stored - own + bound, counts, std::max<std::int64_t>(0, bound - own),
                               true);
-    WorkerPool pool(first, jobs, threads);
+    const std::unique_ptr<TrialPool> pool_owner =
+        opt.workers ? opt.workers->start(first, threads) : std::make_unique<WorkerPool>(first, jobs, threads);
+    TrialPool& pool = *pool_owner;
     try {
       std::vector<bool> joined(searches.size(), false);
       while (true) {

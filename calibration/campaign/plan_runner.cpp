@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <ostream>
 
 #include "calibration/campaign/build_check.hpp"
@@ -25,11 +26,13 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
   int jobs = opt.jobs > 0 ? opt.jobs : study.jobs > 0 ? study.jobs : cores;
   jobs = int(std::clamp<std::int64_t>(std::min<std::int64_t>(jobs, to_run), 1, cores));
   const int threads = std::max(1, cores / jobs);
+  const int slots = opt.workers ? opt.workers->count() : jobs;  // trials at once
   std::ostream* log = opt.log;
   if (log) {
     *log << "demcal run: " << study.name << ": " << phase << plan.points.size() << " points, " << counts.total() << " trials, "
          << counts.complete + counts.failed + counts.unstable << " already finished, " << to_run << " to run; "
-         << jobs << " job(s) x " << threads << " thread(s); results in " << store.path() << '\n';
+         << (opt.workers ? opt.workers->describe() : std::to_string(jobs) + " job(s)") << " x " << threads
+         << " thread(s); results in " << store.path() << '\n';
     if (reset > 0) *log << "demcal run: " << reset << " trial(s) left running by an earlier run will run again\n";
   }
 
@@ -40,12 +43,13 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
   const std::string worker = worker_name();
   {
     CampaignProgress progress(log, opt.progress_bar, counts.total(), counts, to_run);
-    WorkerPool pool(study, jobs, threads);
+    const std::unique_ptr<TrialPool> pool =
+        opt.workers ? opt.workers->start(study, threads) : std::make_unique<WorkerPool>(study, jobs, threads);
     int in_flight = 0;
     bool exhausted = false;
     for (;;) {
       const bool stopping = opt.stop && opt.stop->load();
-      while (!stopping && !exhausted && budget_reason.empty() && in_flight < jobs) {
+      while (!stopping && !exhausted && budget_reason.empty() && in_flight < slots) {
         budget_reason = budget.exhausted(finished + in_flight);
         if (!budget_reason.empty()) break;
         // The lease only matters to a second runner on the same file; on restart, running
@@ -58,11 +62,11 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
         const auto idx = point_index.find(trial->point_id);
         if (idx == point_index.end())
           throw InputError(store.path() + ": trial " + std::to_string(trial->id) + " belongs to no point of this study");
-        pool.tasks.push({*trial, plan.points[idx->second]});
+        pool->tasks.push({*trial, plan.points[idx->second]});
         ++in_flight;
       }
       if (in_flight == 0) break;
-      auto done = pool.done.pop_for(std::chrono::milliseconds(200));
+      auto done = pool->done.pop_for(std::chrono::milliseconds(200));
       if (!done) continue;
       --in_flight;
       write_outcome(store, study, done->task.point, done->task.trial, done->outcome, opt.build);

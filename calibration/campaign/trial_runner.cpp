@@ -28,17 +28,37 @@ db::TrialStatus trial_status_of_scene(const std::string& scene_status) {
   return scene_status == "unstable" ? db::TrialStatus::unstable : db::TrialStatus::failed;
 }
 
-TrialOutcome run_trial(const Study& study, const PlannedPoint& point, int threads, std::int64_t seed) {
+TrialRequest trial_request(const Study& study, const PlannedPoint& point, int threads, std::int64_t seed) {
+  TrialRequest r;
+  r.threads = threads;
+  for (const TestSpec& t : study.tests) {
+    TrialTest test{t.name, t.file, nullptr, {}};
+    try {
+      test.scene = patched_scene(t, point.models, study.parameters, point.values, threads, seed);
+      // A level's patches go on after the parameters, so a "multiply" scales the point's value.
+      if (study.fidelity) test.scene = apply_level(test.scene, study.fidelity->levels.at(std::size_t(point.fidelity_level)), t.base);
+    } catch (const std::exception& e) {
+      test.scene = nullptr;
+      test.error = e.what();
+    }
+    r.tests.push_back(std::move(test));
+  }
+  return r;
+}
+
+TrialOutcome run_trial_request(const TrialRequest& request) {
   TrialOutcome out;
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = process_cpu_seconds();
-  for (const TestSpec& t : study.tests) {
+  for (const TrialTest& t : request.tests) {
     const std::string label = t.name.empty() ? std::string() : t.name + ": ";
+    if (!t.error.empty()) {
+      out.status = db::TrialStatus::failed;
+      out.reason = label + t.error;
+      break;
+    }
     try {
-      nlohmann::json scene = patched_scene(t, point.models, study.parameters, point.values, threads, seed);
-      // A level's patches go on after the parameters, so a "multiply" scales the point's value.
-      if (study.fidelity) scene = apply_level(scene, study.fidelity->levels.at(std::size_t(point.fidelity_level)), t.base);
-      const nlohmann::json result = run_scene(scene, t.file);
+      const nlohmann::json result = run_scene(t.scene, t.file);
       for (const auto& [name, v] : scene_measurements(result))
         out.measurements[t.name.empty() ? name : t.name + "." + name] = v;
       for (db::SeriesRecord& s : scene_series(result, t.name.empty() ? std::string() : t.name + "."))
@@ -65,6 +85,10 @@ TrialOutcome run_trial(const Study& study, const PlannedPoint& point, int thread
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.cpu_seconds = process_cpu_seconds() - cpu_start;
   return out;
+}
+
+TrialOutcome run_trial(const Study& study, const PlannedPoint& point, int threads, std::int64_t seed) {
+  return run_trial_request(trial_request(study, point, threads, seed));
 }
 
 }  // namespace demcal::calibration

@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "calibration/study/plan.hpp"
 #include "calibration/study/study.hpp"
@@ -32,6 +35,27 @@ struct TrialOutcome {
 // `unstable` is unstable; anything else (no_steady_window, drifting: a window whose Rx still trends
 // beyond what the precision allows, no heap, ...) is failed.
 db::TrialStatus trial_status_of_scene(const std::string& scene_status);
+
+// What one trial runs, worked out from the study: each test's scene with the point's models and
+// parameters, then its fidelity level's patches, written in. It needs no study to run, so it is
+// what a trial process on another machine gets (trial_wire.hpp); run_trial is run_trial_request of it.
+struct TrialTest {
+  std::string name;   // its measurements' prefix ("" for a lone test)
+  std::string file;   // relative paths inside the scene resolve against it
+  nlohmann::json scene;
+  std::string error;  // why the scene could not be patched; the trial fails there when it gets to it
+};
+struct TrialRequest {
+  std::vector<TrialTest> tests;
+  int threads = 1;  // OpenMP threads of the trial, also written into each scene's "threads"
+};
+
+// seed: the trial's packing seed (see patched_scene). threads: as for run_trial.
+TrialRequest trial_request(const Study& study, const PlannedPoint& point, int threads, std::int64_t seed);
+
+// Runs the tests in order; the first that does not end complete ends the trial with its reason.
+// The calling thread's OpenMP thread count is left as it is (the worker sets it).
+TrialOutcome run_trial_request(const TrialRequest& request);
 
 // seed: the trial's packing seed (see patched_scene).
 TrialOutcome run_trial(const Study& study, const PlannedPoint& point, int threads, std::int64_t seed);

@@ -1,33 +1,18 @@
 #pragma once
-// The trial workers of a campaign: threads that only run trials, handed to them and handed back
-// through queues, so that the writer thread stays the only one to touch the store. Design and
-// optimizer campaigns share it. (An MPI pool would be another kind of worker behind the same two
-// queues.)
+// The trial workers of a campaign on one machine: threads that only run trials, handed to them and
+// handed back through the pool's queues, so that the writer thread stays the only one to touch
+// the store. Design and optimizer campaigns share it; the MPI pool (mpi_pool.hpp) is the other
+// kind of worker behind the same two queues.
 #include <omp.h>
 
 #include <thread>
 #include <vector>
 
-#include "calibration/campaign/trial_runner.hpp"
-#include "calibration/campaign/work_queue.hpp"
-#include "calibration/study/plan.hpp"
-#include "calibration/study/study.hpp"
-#include "db/records.hpp"
+#include "calibration/campaign/trial_pool.hpp"
 
 namespace demcal::calibration {
 
-struct TrialTask {
-  db::TrialRecord trial;
-  PlannedPoint point;           // a copy: an optimizer campaign's points are made as it goes
-  const Study* study = nullptr;  // the trial's study when not the pool's (searches of several studies)
-};
-
-struct TrialDone {
-  TrialTask task;
-  TrialOutcome outcome;
-};
-
-class WorkerPool {
+class WorkerPool : public TrialPool {
  public:
   WorkerPool(const Study& study, int jobs, int threads) {
     for (int j = 0; j < jobs; ++j)
@@ -42,15 +27,12 @@ class WorkerPool {
       });
   }
   // Lets every worker finish the trial it holds, then joins; also on an exception in the writer.
-  ~WorkerPool() {
+  ~WorkerPool() override {
     tasks.close();
     for (auto& w : workers_) w.join();
   }
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
-
-  WorkQueue<TrialTask> tasks;
-  WorkQueue<TrialDone> done;
 
  private:
   std::vector<std::thread> workers_;
