@@ -1,0 +1,335 @@
+// `mpirun -np N demcal run STUDY.json` as a user meets it: the same trials, bit for bit, and the same
+// ranking as `demcal run` on one machine, for a design and an optimizer study; a trial whose process
+// is killed runs again on another rank and is stored once; one killed twice is stored failed with
+// the reason. Skipped, saying why, where demcal was built without MPI or mpirun is missing; there a
+// run started by mpirun as several processes is refused instead.
+#include <gtest/gtest.h>
+
+#include "app_test_support.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <bit>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "db/store.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using demcal::app_test::run_demcal;
+using demcal::app_test::run_shell;
+using demcal::app_test::Streams;
+
+const fs::path kDir = fs::temp_directory_path() / ("demcal_mpi_test_" + std::to_string(getpid()));
+
+// Two beads bouncing on a floor for 0.2 s, about a tenth of a second per trial: 8 trials, long
+// enough for a test to catch a trial's process and kill it. No "threads": each trial gets the
+// cores / jobs threads of a local run, on the MPI workers too.
+const char* kScene = R"({"test": "custom", "duration": 0.2,
+    "materials": {"glass": {"density": 2500, "young": 5e7, "poisson": 0.25}},
+    "interactions": [{"between": ["glass","glass"], "restitution": 0.5, "friction": 0.3}],
+    "model": {"normal": "hertz", "tangential": "mindlin", "adhesion": "none", "rolling": "none"},
+    "particles": [{"material": "glass", "radius": 0.005, "position": [0,0,0.006], "velocity": [0.2,0,-0.5]},
+                  {"material": "glass", "radius": 0.005, "position": [0.02,0,0.006], "velocity": [-0.2,0,-0.5]}],
+    "walls": [{"name": "floor", "type": "plane", "point": [0,0,0], "normal": [0,0,1]}]})";
+
+nlohmann::json design_study() {
+  return {{"name", "mpi_design"},
+          {"tests", {nlohmann::json::parse(kScene)}},
+          {"models", {{"normal", {"hertz"}}, {"tangential", {"mindlin", "linear_spring_coulomb"}}}},
+          {"parameters", {{"friction", {{"path", "/interactions/0/friction"}, {"low", 0.1}, {"high", 0.7}}}}},
+          {"design", {{"type", "full_factorial"}, {"levels", 2}}},
+          {"replicates", 2},
+          {"targets", {{{"measurement", "particles.max_speed"}, {"value", 0.3}, {"tolerance", 0.1}}}},
+          {"jobs", 2}};
+}
+
+// Why these tests cannot run here; empty when they can.
+std::string mpi_missing() {
+#ifndef DEMCAL_WITH_MPI
+  return "demcal was built without MPI (CMake found none; Debian: apt-get install libopenmpi-dev openmpi-bin)";
+#else
+  if (run_shell("command -v mpirun").code != 0) return "mpirun is not on PATH (Debian: apt-get install openmpi-bin)";
+  return {};
+#endif
+}
+
+// Open MPI refuses root without --allow-run-as-root, and more ranks than cores without --oversubscribe.
+std::vector<std::string> mpirun_words(int ranks) {
+  std::vector<std::string> w = {"mpirun", "--oversubscribe", "-np", std::to_string(ranks)};
+  if (geteuid() == 0) w.insert(w.begin() + 1, "--allow-run-as-root");
+  return w;
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string s;
+  for (const std::string& w : words) s += (s.empty() ? "" : " ") + w;
+  return s;
+}
+
+void remove_db(const fs::path& db) {
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db.string() + suffix);
+}
+
+fs::path write_study(const std::string& name, const nlohmann::json& study) {
+  fs::create_directories(kDir);
+  const fs::path p = kDir / (name + ".json");
+  std::ofstream(p) << study.dump(2);
+  return p;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Every trial by its content hash (point, replicate, level, seed): status, reason and each
+// measurement's exact bits. Trial ids may differ (an optimizer's searches interleave by timing).
+std::map<std::string, std::string> trials_by_hash(const fs::path& db) {
+  const demcal::db::Store store = demcal::db::Store::open(db.string(), demcal::db::OpenMode::read_only);
+  std::map<std::string, std::string> out;
+  demcal::db::Statement q = store.connection().prepare(
+      "SELECT t.hash, t.status, coalesce(t.reason, ''), m.name, m.value FROM trials AS t "
+      "LEFT JOIN measurements AS m ON m.trial_id = t.id ORDER BY t.id, m.name");
+  while (q.step()) {
+    std::string& row = out[q.column_text(0)];
+    if (row.empty()) {
+      row += q.column_text(1);
+      row += ' ';
+      row += q.column_text(2);
+      row += ':';
+    }
+    if (!q.column_is_null(3)) {
+      row += ' ';
+      row += q.column_text(3);
+      row += '=';
+      row += q.column_is_null(4) ? std::string("null") : std::to_string(std::bit_cast<std::uint64_t>(q.column_double(4)));
+    }
+  }
+  return out;
+}
+
+// The ranking without point ids and wall times: ids follow the order points were made in.
+nlohmann::json ranking(const fs::path& db) {
+  const auto r = run_demcal("rank " + db.string() + " --json", Streams::stdout_only);
+  EXPECT_EQ(r.code, 0);
+  nlohmann::json rows = nlohmann::json::parse(r.out);
+  for (auto& row : rows) {
+    row.erase("wall_seconds");
+    row.erase("point_id");
+  }
+  return rows;
+}
+
+// `mpirun -np RANKS demcal run STUDY --db DB` in the background, stderr into `log`.
+pid_t start_mpirun(int ranks, const fs::path& study, const fs::path& db, const fs::path& log) {
+  std::vector<std::string> words = mpirun_words(ranks);
+  for (const std::string& w : {std::string(DEMCAL_EXE), std::string("run"), study.string(), std::string("--db"), db.string()})
+    words.push_back(w);
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 2);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    execvp(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+pid_t parent_of(pid_t pid) {
+  const std::string stat = read(fs::path("/proc") / std::to_string(pid) / "stat");
+  const auto close = stat.rfind(')');
+  if (close == std::string::npos) return 0;
+  std::istringstream rest(stat.substr(close + 2));
+  char state = 0;
+  pid_t ppid = 0;
+  rest >> state >> ppid;
+  return ppid;
+}
+
+struct TrialProcess {
+  pid_t pid = 0;
+  pid_t worker = 0;   // its parent: the worker rank
+  std::string label;  // the trial id (`demcal trial --trial ID`)
+};
+
+// The `demcal trial` processes under `root` (the mpirun this test started, a few generations up).
+std::vector<TrialProcess> trial_processes(pid_t root) {
+  std::vector<TrialProcess> out;
+  const std::string exe = fs::canonical(DEMCAL_EXE).string();
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::vector<std::string> args;
+    std::stringstream cmd(read(entry.path() / "cmdline"));
+    for (std::string a; std::getline(cmd, a, '\0');) args.push_back(a);
+    if (args.size() != 4 || args[0] != exe || args[1] != "trial") continue;
+    const pid_t pid = std::stoi(name);
+    const pid_t worker = parent_of(pid);
+    for (pid_t p = worker, k = 0; p > 1 && k < 6; p = parent_of(p), ++k)
+      if (p == root) {
+        out.push_back({pid, worker, args[3]});
+        break;
+      }
+  }
+  return out;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// The local run, for the MPI run to be compared with.
+fs::path local_run(const fs::path& study, const std::string& name) {
+  const fs::path db = kDir / (name + "_local.sqlite");
+  remove_db(db);
+  const auto r = run_demcal("run " + study.string() + " --db " + db.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  return db;
+}
+
+TEST(MpiRun, ThreeRanksGiveTheTrialsAndRankingOfTheLocalRun) {
+  if (const std::string why = mpi_missing(); !why.empty()) GTEST_SKIP() << why;
+  const fs::path study = write_study("design", design_study());
+  const fs::path local = local_run(study, "design"), mpi = kDir / "design_mpi.sqlite";
+  remove_db(mpi);
+  const auto r = run_shell(joined(mpirun_words(3)) + " " + DEMCAL_EXE + " run " + study.string() + " --db " + mpi.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("8 to run; 2 MPI worker rank(s) x "), std::string::npos) << r.out;
+  const auto trials = trials_by_hash(local);
+  ASSERT_EQ(trials.size(), 8u);
+  for (const auto& [hash, row] : trials) EXPECT_EQ(row.substr(0, 10), "complete :") << row;
+  EXPECT_EQ(trials_by_hash(mpi), trials);
+  EXPECT_EQ(ranking(mpi), ranking(local));
+  EXPECT_EQ(demcal::db::Store::open(mpi.string(), demcal::db::OpenMode::read_only).trial_counts().total(), 8);
+}
+
+TEST(MpiRun, AnOptimizerStudyOnThreeRanksTakesTheLocalRunsPath) {
+  if (const std::string why = mpi_missing(); !why.empty()) GTEST_SKIP() << why;
+  nlohmann::json s = design_study();
+  s["name"] = "mpi_optimizer";
+  s.erase("design");
+  s["replicates"] = 1;
+  s["optimizer"] = {{"method", "nlopt:LN_BOBYQA"}, {"max_evaluations", 4}};
+  const fs::path study = write_study("optimizer", s);
+  const fs::path local = local_run(study, "optimizer"), mpi = kDir / "optimizer_mpi.sqlite";
+  remove_db(mpi);
+  const auto r = run_shell(joined(mpirun_words(3)) + " " + DEMCAL_EXE + " run " + study.string() + " --db " + mpi.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto trials = trials_by_hash(local);
+  EXPECT_EQ(trials.size(), 8u);  // 4 evaluations of each of the 2 combinations
+  EXPECT_EQ(trials_by_hash(mpi), trials);
+  EXPECT_EQ(ranking(mpi), ranking(local));
+}
+
+TEST(MpiRun, ATrialWhoseProcessIsKilledRunsAgainOnAnotherRankAndIsStoredOnce) {
+  if (const std::string why = mpi_missing(); !why.empty()) GTEST_SKIP() << why;
+  const fs::path study = write_study("killed", design_study());
+  const fs::path local = local_run(study, "killed"), mpi = kDir / "killed_mpi.sqlite", log = kDir / "killed.log";
+  remove_db(mpi);
+  const pid_t run = start_mpirun(3, study, mpi, log);
+  ASSERT_GT(run, 0);
+  TrialProcess killed, again;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while ((killed.pid == 0 || again.pid == 0) && std::chrono::steady_clock::now() < deadline) {
+    for (const TrialProcess& p : trial_processes(run)) {
+      if (killed.pid == 0) {
+        kill(p.pid, SIGKILL);
+        killed = p;
+      } else if (p.label == killed.label && p.pid != killed.pid) {
+        again = p;
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_EQ(wait_exit(run), 0) << read(log);
+  ASSERT_NE(killed.pid, 0) << "no trial process seen:\n" << read(log);
+  ASSERT_NE(again.pid, 0) << "trial " << killed.label << " not seen running again:\n" << read(log);
+  EXPECT_NE(again.worker, killed.worker) << "it ran again on the rank it died on";
+  const std::regex said("demcal run: trial " + killed.label +
+                        R"( \(point \d+ rep \d\): its process on rank \d died \(killed by signal 9 \(Killed\)\); it runs again)");
+  EXPECT_TRUE(std::regex_search(read(log), said)) << read(log);
+  // Stored once, complete, with the bits of the local run.
+  EXPECT_EQ(demcal::db::Store::open(mpi.string(), demcal::db::OpenMode::read_only).trial_counts().complete, 8);
+  EXPECT_EQ(trials_by_hash(mpi), trials_by_hash(local));
+}
+
+TEST(MpiRun, ATrialWhoseProcessIsKilledTwiceIsStoredFailedWithTheReason) {
+  if (const std::string why = mpi_missing(); !why.empty()) GTEST_SKIP() << why;
+  const fs::path study = write_study("killed_twice", design_study());
+  const fs::path mpi = kDir / "killed_twice_mpi.sqlite", log = kDir / "killed_twice.log";
+  remove_db(mpi);
+  const pid_t run = start_mpirun(3, study, mpi, log);
+  ASSERT_GT(run, 0);
+  std::string label;
+  std::vector<pid_t> killed;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (killed.size() < 2 && std::chrono::steady_clock::now() < deadline) {
+    for (const TrialProcess& p : trial_processes(run))
+      if ((label.empty() || p.label == label) && (killed.empty() || killed.back() != p.pid)) {
+        kill(p.pid, SIGKILL);
+        label = p.label;
+        killed.push_back(p.pid);
+        break;
+      }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_EQ(wait_exit(run), 0) << read(log);
+  ASSERT_EQ(killed.size(), 2u) << read(log);
+  EXPECT_NE(read(log).find("demcal run: trial " + label), std::string::npos) << read(log);
+  EXPECT_NE(read(log).find("died (killed by signal 9 (Killed)); stored failed"), std::string::npos) << read(log);
+  const demcal::db::Store store = demcal::db::Store::open(mpi.string(), demcal::db::OpenMode::read_only);
+  const auto trial = store.trial(std::stoll(label));
+  ASSERT_TRUE(trial);
+  EXPECT_EQ(trial->status, demcal::db::TrialStatus::failed);
+  EXPECT_EQ(trial->reason, "its process died in each of 2 runs: killed by signal 9 (Killed), both times");
+  const auto counts = store.trial_counts();
+  EXPECT_EQ(counts.complete, 7);
+  EXPECT_EQ(counts.failed, 1);
+}
+
+TEST(MpiRun, WithoutMpiARunStartedAsSeveralProcessesIsRefused) {
+#ifdef DEMCAL_WITH_MPI
+  GTEST_SKIP() << "demcal was built with MPI: mpirun -np N demcal run is served (the other MpiRun tests)";
+#else
+  const fs::path study = write_study("refused", design_study());
+  const fs::path db = kDir / "refused.sqlite";
+  remove_db(db);
+  // What Open MPI's mpirun sets in each process it starts.
+  const auto r = run_shell("OMPI_COMM_WORLD_SIZE=3 OMPI_COMM_WORLD_RANK=1 " + std::string(DEMCAL_EXE) + " run " +
+                           study.string() + " --db " + db.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out,
+            "demcal run: started as one of 3 processes of a parallel launcher (OMPI_COMM_WORLD_SIZE=3), but this demcal "
+            "was built without MPI: each process would run the whole campaign into the same store. Build it with MPI "
+            "(docs/cluster.md), or run `demcal run` without mpirun or srun\n");
+  EXPECT_FALSE(fs::exists(db));
+#endif
+}
+
+}  // namespace
