@@ -62,7 +62,7 @@ nlohmann::json design_study() {
 // Why these tests cannot run here; empty when they can.
 std::string mpi_missing() {
 #ifndef DEMCAL_WITH_MPI
-  return "demcal was built without MPI (CMake found none; Debian: apt-get install libopenmpi-dev openmpi-bin)";
+  return "demcal was built without MPI (CMake found none, or -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON; Debian: apt-get install libopenmpi-dev openmpi-bin)";
 #else
   if (run_shell("command -v mpirun").code != 0) return "mpirun is not on PATH (Debian: apt-get install openmpi-bin)";
   return {};
