@@ -29,6 +29,8 @@ void usage() {
                "  run STUDY.json [--db FILE] [--jobs N] [--allow-version-change]\n"
                "                             run (or resume) a campaign, print the ranking; a store holding\n"
                "                             trials of a build with another results key is refused without the flag\n"
+               "  mpirun -np N demcal run STUDY.json ...   the same campaign, its trials on N - 1 MPI worker\n"
+               "                             ranks, rank 0 the store's only writer (docs/cluster.md)\n"
                "  rank DB [--top N] [--stage NAME] [--csv|--json]\n"
                "                             the ranking of a campaign's design points (or of one stage's)\n"
                "  show DB POINT              all trials (and the build that ran each), measurements and scores of one point\n"

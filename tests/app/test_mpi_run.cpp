@@ -70,8 +70,11 @@ std::string mpi_missing() {
 }
 
 // Open MPI refuses root without --allow-run-as-root, and more ranks than cores without --oversubscribe.
+// Its shared-memory transport's single-copy reads fail in containers that forbid ptrace (CI's):
+// messages go by copy in and out instead, which every machine can do.
 std::vector<std::string> mpirun_words(int ranks) {
-  std::vector<std::string> w = {"mpirun", "--oversubscribe", "-np", std::to_string(ranks)};
+  std::vector<std::string> w = {"mpirun", "--oversubscribe", "--mca", "btl_vader_single_copy_mechanism", "none",
+                                "-np", std::to_string(ranks)};
   if (geteuid() == 0) w.insert(w.begin() + 1, "--allow-run-as-root");
   return w;
 }
