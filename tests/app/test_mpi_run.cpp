@@ -201,9 +201,11 @@ std::vector<TrialProcess> trial_processes(pid_t root) {
   return out;
 }
 
-int wait_exit(pid_t pid) {
+// The exit code of the run `pid` (128 + signal when killed); waits for it unless `now`, when a run
+// still going gives -1.
+int exit_code(pid_t pid, bool now = false) {
   int status = 0;
-  waitpid(pid, &status, 0);
+  if (waitpid(pid, &status, now ? WNOHANG : 0) == 0) return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
@@ -258,8 +260,10 @@ TEST(MpiRun, ATrialWhoseProcessIsKilledRunsAgainOnAnotherRankAndIsStoredOnce) {
   const pid_t run = start_mpirun(3, study, mpi, log);
   ASSERT_GT(run, 0);
   TrialProcess killed, again;
+  int code = -1;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while ((killed.pid == 0 || again.pid == 0) && std::chrono::steady_clock::now() < deadline) {
+  while ((killed.pid == 0 || again.pid == 0) && std::chrono::steady_clock::now() < deadline &&
+         (code = exit_code(run, true)) < 0) {
     for (const TrialProcess& p : trial_processes(run)) {
       if (killed.pid == 0) {
         kill(p.pid, SIGKILL);
@@ -270,7 +274,8 @@ TEST(MpiRun, ATrialWhoseProcessIsKilledRunsAgainOnAnotherRankAndIsStoredOnce) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  ASSERT_EQ(wait_exit(run), 0) << read(log);
+  if (code < 0) code = exit_code(run);
+  ASSERT_EQ(code, 0) << read(log);
   ASSERT_NE(killed.pid, 0) << "no trial process seen:\n" << read(log);
   ASSERT_NE(again.pid, 0) << "trial " << killed.label << " not seen running again:\n" << read(log);
   EXPECT_NE(again.worker, killed.worker) << "it ran again on the rank it died on";
@@ -291,8 +296,9 @@ TEST(MpiRun, ATrialWhoseProcessIsKilledTwiceIsStoredFailedWithTheReason) {
   ASSERT_GT(run, 0);
   std::string label;
   std::vector<pid_t> killed;
+  int code = -1;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (killed.size() < 2 && std::chrono::steady_clock::now() < deadline) {
+  while (killed.size() < 2 && std::chrono::steady_clock::now() < deadline && (code = exit_code(run, true)) < 0) {
     for (const TrialProcess& p : trial_processes(run))
       if ((label.empty() || p.label == label) && (killed.empty() || killed.back() != p.pid)) {
         kill(p.pid, SIGKILL);
@@ -302,7 +308,8 @@ TEST(MpiRun, ATrialWhoseProcessIsKilledTwiceIsStoredFailedWithTheReason) {
       }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  ASSERT_EQ(wait_exit(run), 0) << read(log);
+  if (code < 0) code = exit_code(run);
+  ASSERT_EQ(code, 0) << read(log);
   ASSERT_EQ(killed.size(), 2u) << read(log);
   EXPECT_NE(read(log).find("demcal run: trial " + label), std::string::npos) << read(log);
   EXPECT_NE(read(log).find("died (killed by signal 9 (Killed)); stored failed"), std::string::npos) << read(log);
