@@ -3,8 +3,11 @@
 #include <array>
 #include <cstdio>
 #include <string>
+#include <vector>
 
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace demcal::app_test {
 
@@ -29,6 +32,24 @@ inline Result run_shell(const std::string& command, Streams streams = Streams::b
 // `demcal ARGS`.
 inline Result run_demcal(const std::string& args, Streams streams = Streams::both) {
   return run_shell(std::string(DEMCAL_EXE) + " " + args, streams);
+}
+
+// Starts `words` (the first looked up on PATH) in the background with stderr into `log` and stdout
+// discarded, for tests that watch a run's progress or kill it; returns the child's pid.
+inline pid_t start_logged(std::vector<std::string> words, const std::string& log) {
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 2);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    execvp(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
 }
 
 }  // namespace demcal::app_test

@@ -65,16 +65,7 @@ std::string read(const fs::path& p) {
 // Starts `demcal run` with stderr into `log`; returns the child's pid.
 pid_t start_run(const fs::path& study, const fs::path& db, const fs::path& log) {
   fs::remove(log);  // an old log would satisfy the wait for progress before the child starts
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 2);
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, 1);
-    execl(DEMCAL_EXE, DEMCAL_EXE, "run", study.c_str(), "--db", db.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  return pid;
+  return demcal::app_test::start_logged({DEMCAL_EXE, "run", study.string(), "--db", db.string()}, log.string());
 }
 
 void remove_db(const fs::path& db) {

@@ -146,19 +146,7 @@ pid_t start_mpirun(int ranks, const fs::path& study, const fs::path& db, const f
   std::vector<std::string> words = mpirun_words(ranks);
   for (const std::string& w : {std::string(DEMCAL_EXE), std::string("run"), study.string(), std::string("--db"), db.string()})
     words.push_back(w);
-  std::vector<char*> argv;
-  for (std::string& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 2);
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, 1);
-    execvp(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
+  return demcal::app_test::start_logged(words, log.string());
 }
 
 pid_t parent_of(pid_t pid) {
