@@ -189,6 +189,27 @@ std::vector<TrialProcess> trial_processes(pid_t root) {
   return out;
 }
 
+// The coordinator under `root`: the `demcal run` process of rank 0, 0 while it is not there yet.
+pid_t coordinator(pid_t root) {
+  const std::string exe = fs::canonical(DEMCAL_EXE).string();
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::stringstream cmd(read(entry.path() / "cmdline")), env(read(entry.path() / "environ"));
+    std::string arg0, arg1;
+    std::getline(cmd, arg0, '\0');
+    std::getline(cmd, arg1, '\0');
+    if (arg0 != exe || arg1 != "run") continue;
+    bool rank0 = false;
+    for (std::string v; std::getline(env, v, '\0');) rank0 = rank0 || v == "OMPI_COMM_WORLD_RANK=0";
+    const pid_t pid = std::stoi(name);
+    for (pid_t p = parent_of(pid), k = 0; rank0 && p > 1 && k < 6; p = parent_of(p), ++k)
+      if (p == root) return pid;
+  }
+  return 0;
+}
+
 // The exit code of the run `pid` (128 + signal when killed); waits for it unless `now`, when a run
 // still going gives -1.
 int exit_code(pid_t pid, bool now = false) {
@@ -309,6 +330,38 @@ TEST(MpiRun, ATrialWhoseProcessIsKilledTwiceIsStoredFailedWithTheReason) {
   const auto counts = store.trial_counts();
   EXPECT_EQ(counts.complete, 7);
   EXPECT_EQ(counts.failed, 1);
+}
+
+TEST(MpiRun, AKilledCoordinatorLeavesAStoreThatResumesToTheLocalRunsTrials) {
+  // Rank 0 killed once a trial is stored: the launcher ends the job, and the same command run again
+  // finishes the campaign with every trial stored once, with the local run's bits and ranking.
+  if (const std::string why = mpi_missing(); !why.empty()) GTEST_SKIP() << why;
+  const fs::path study = write_study("coordinator", design_study());
+  const fs::path local = local_run(study, "coordinator"), mpi = kDir / "coordinator_mpi.sqlite",
+                 log = kDir / "coordinator.log";
+  remove_db(mpi);
+  fs::remove(log);
+  const pid_t run = start_mpirun(3, study, mpi, log);
+  ASSERT_GT(run, 0);
+  pid_t killed = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (killed == 0 && std::chrono::steady_clock::now() < deadline && exit_code(run, true) < 0) {
+    if (read(log).find("[1/8]") != std::string::npos && (killed = coordinator(run)) != 0) kill(killed, SIGKILL);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  const int code = exit_code(run);
+  ASSERT_NE(killed, 0) << "the coordinator was not caught mid-campaign:\n" << read(log);
+  EXPECT_NE(code, 0) << "the job went on without its coordinator:\n" << read(log);
+  const auto stored = demcal::db::Store::open(mpi.string(), demcal::db::OpenMode::read_only).trial_counts();
+  EXPECT_LT(stored.complete, 8) << "every trial was stored before the kill";
+
+  const auto again = run_shell(joined(mpirun_words(3)) + " " + DEMCAL_EXE + " run " + study.string() + " --db " + mpi.string());
+  ASSERT_EQ(again.code, 0) << again.out;
+  const auto counts = demcal::db::Store::open(mpi.string(), demcal::db::OpenMode::read_only).trial_counts();
+  EXPECT_EQ(counts.total(), 8);
+  EXPECT_EQ(counts.complete, 8);
+  EXPECT_EQ(trials_by_hash(mpi), trials_by_hash(local));
+  EXPECT_EQ(ranking(mpi), ranking(local));
 }
 
 TEST(MpiRun, WithoutMpiARunStartedAsSeveralProcessesIsRefused) {
