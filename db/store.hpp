@@ -91,6 +91,10 @@ class Store {
   // The ranking's rows of one study's points (a store of a study of stages holds several), in
   // the ranking's order; `rank` stays the store-wide one.
   std::vector<RankingRow> study_ranking(const std::string& study_hash, int top) const;
+  // One point's ranking row, without its rank (0); nullopt while it has no scores.
+  std::optional<RankingRow> point_ranking_row(std::int64_t point_id) const;
+  // Whether point `a` ranks before point `b` by the ranking's order (both scored).
+  bool ranks_before(std::int64_t a, std::int64_t b) const;
   // The ranking's rows of the points of `studies` (a stage's studies), ranked among themselves from
   // 1 as the stage_ranking view counts; at most `top` rows (all when top < 1).
   std::vector<RankingRow> ranking_of_studies(const std::vector<std::int64_t>& studies, int top) const;

@@ -56,6 +56,27 @@ std::vector<RankingRow> Store::study_ranking(const std::string& study_hash, int 
   return ranking_rows(*select);
 }
 
+std::optional<RankingRow> Store::point_ranking_row(std::int64_t point_id) const {
+  auto select = connection_.cached(
+      "SELECT 0, p.id, p.normal, p.tangential, p.adhesion, p.rolling, p.parameters, "
+      "s.criteria_passed, s.criteria_total, s.objective, s.replicates, s.wall_seconds, p.fidelity_level "
+      "FROM point_scores AS s JOIN points AS p ON p.id = s.point_id WHERE s.point_id = ?");
+  select->bind_int64(1, point_id);
+  std::vector<RankingRow> rows = ranking_rows(*select);
+  return rows.empty() ? std::nullopt : std::optional<RankingRow>(std::move(rows[0]));
+}
+
+bool Store::ranks_before(std::int64_t a, std::int64_t b) const {
+  // The ranking view's order (schema.cpp, CREATE VIEW ranking), on the two points alone; the test
+  // BestPointWatch.FollowsTheRankingsFirstPoint checks the two agree.
+  auto select = connection_.cached(
+      "SELECT point_id FROM point_scores AS s WHERE point_id IN (?, ?) "
+      "ORDER BY s.criteria_passed DESC, s.objective ASC NULLS LAST, s.point_id ASC LIMIT 1");
+  select->bind_int64(1, a);
+  select->bind_int64(2, b);
+  return select->step() && select->column_int64(0) == a;
+}
+
 PointDetail Store::show_point(std::int64_t point_id) const {
   ReadTransaction snapshot(connection_);
   PointDetail detail;

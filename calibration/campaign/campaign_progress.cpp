@@ -13,6 +13,17 @@ namespace {
 
 }  // namespace
 
+const std::optional<db::RankingRow>& BestPointWatch::after_trial(const db::Store& store, const std::string& study_hash,
+                                                                 std::int64_t point_id) {
+  if (!best_ || best_->point_id == point_id) {
+    const auto top = store.study_ranking(study_hash, 1);
+    best_ = top.empty() ? std::nullopt : std::optional<db::RankingRow>(top[0]);
+  } else if (store.ranks_before(point_id, best_->point_id)) {
+    best_ = store.point_ranking_row(point_id);
+  }
+  return best_;
+}
+
 std::string clock_text(double seconds) {
   const long s = std::lround(std::max(0.0, seconds));
   std::ostringstream o;

@@ -10,6 +10,7 @@
 
 #include "calibration/campaign/trial_runner.hpp"
 #include "db/records.hpp"
+#include "db/store.hpp"
 
 namespace demcal::calibration {
 
@@ -39,6 +40,20 @@ class CampaignProgress {
   std::optional<double> best_;
   bool drawn_ = false;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// The study's best point for the progress lines, kept as trials are stored. Only the point a trial
+// was stored for changes its scores, so the best either stays, is overtaken by that point, or is
+// that point (whose score may have fallen): only then is the ranking read again. Reading the
+// ranking (it ranks every point) after each trial made the writer's time per trial grow with the
+// store: 2.2 ms a trial over 1000 trials of microseconds, 4 ms over 3000.
+class BestPointWatch {
+ public:
+  const std::optional<db::RankingRow>& after_trial(const db::Store& store, const std::string& study_hash,
+                                                   std::int64_t point_id);
+
+ private:
+  std::optional<db::RankingRow> best_;
 };
 
 // h:mm:ss

@@ -459,6 +459,7 @@ CampaignReport run_optimizer_searches(const std::vector<OptimizerSearch>& search
     const std::int64_t stored = counts.complete + counts.failed + counts.unstable;
     CampaignProgress progress(log, opt.progress_bar, stored - own + bound, counts, std::max<std::int64_t>(0, bound - own),
                               true);
+    std::map<const Study*, BestPointWatch> best;  // per study: the progress line shows its search's best
     const std::unique_ptr<TrialPool> pool_owner =
         opt.workers ? opt.workers->start(first, threads) : std::make_unique<WorkerPool>(first, jobs, threads);
     TrialPool& pool = *pool_owner;
@@ -475,9 +476,7 @@ CampaignReport run_optimizer_searches(const std::vector<OptimizerSearch>& search
           ++finished[s.study];
           --running[s.study];
           ++report.ran;
-          const auto best = store.study_ranking(s.study->hash, 1);
-          progress.trial_done(done->task.trial, done->outcome,
-                              best.empty() ? std::nullopt : std::optional<db::RankingRow>(best[0]));
+          progress.trial_done(done->task.trial, done->outcome, best[s.study].after_trial(store, s.study->hash, done->task.trial.point_id));
           const std::size_t key = trial_request.at(done->task.trial.id);
           trial_request.erase(done->task.trial.id);
           OpenRequest& o = open.at(key);

@@ -43,6 +43,7 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
   const std::string worker = worker_name();
   {
     CampaignProgress progress(log, opt.progress_bar, counts.total(), counts, to_run);
+    BestPointWatch best;
     const std::unique_ptr<TrialPool> pool =
         opt.workers ? opt.workers->start(study, threads) : std::make_unique<WorkerPool>(study, jobs, threads);
     int in_flight = 0;
@@ -72,9 +73,7 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
       write_outcome(store, study, done->task.point, done->task.trial, done->outcome, opt.build);
       ++finished;
       ++report.ran;
-      const auto best = store.study_ranking(study.hash, 1);
-      progress.trial_done(done->task.trial, done->outcome,
-                          best.empty() ? std::nullopt : std::optional<db::RankingRow>(best[0]));
+      progress.trial_done(done->task.trial, done->outcome, best.after_trial(store, study.hash, done->task.trial.point_id));
     }
   }
   report.counts = store.trial_counts();

@@ -6,8 +6,11 @@
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
+#include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <unistd.h>
 
@@ -36,6 +39,31 @@ CampaignOptions options(const fs::path& db, int jobs = 2) {
   o.jobs = jobs;
   o.cores = 2;
   return o;
+}
+
+TEST(CampaignRunner, TheProgressLinesFollowTheBestPoint) {
+  // The progress follows the best point without re-ranking the store after each trial: the last
+  // line must name the ranking's first point, after the best has changed on the way and second
+  // replicates have moved points' scores.
+  auto j = tiny_study();
+  j["replicates"] = 2;
+  const Study s = read_study(j, "study.json");
+  const fs::path db = fresh_db("progress.sqlite");
+  std::ostringstream log;
+  CampaignOptions o = options(db, 1);
+  o.log = &log;
+  ASSERT_EQ(run_campaign(s, o).end, CampaignEnd::finished);
+  const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+  std::vector<std::string> lines;
+  std::istringstream in(log.str());
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("[", 0) == 0) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 12u);
+  EXPECT_NE(lines.back().find("best: point " + std::to_string(store.ranking(1).at(0).point_id) + " "), std::string::npos)
+      << lines.back();
+  std::set<std::string> named;
+  for (const std::string& line : lines) named.insert(line.substr(line.find("best: point ")));
+  EXPECT_GT(named.size(), 1u) << "the best never changed: the check above is weak on this study";
 }
 
 TEST(CampaignRunner, RunsEveryTrialOnceThenResumesWithNothingToDo) {

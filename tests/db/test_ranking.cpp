@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "db/store.hpp"
@@ -45,6 +46,36 @@ TEST_F(StoreRanking, PassedDescendingThenObjectiveAscendingThenPointId) {
   ASSERT_EQ(top2.size(), 2u);
   EXPECT_EQ(top2[1].point_id, e);
   EXPECT_TRUE(store.ranking(0).empty());
+}
+
+TEST_F(StoreRanking, TwoPointsCompareAsTheRankingOrdersThem) {
+  // ranks_before repeats the view's order on two points (what the campaign's progress line uses to
+  // follow the best point without ranking the whole store): it must agree with the view on every
+  // pair, ties and unknown objectives included.
+  std::vector<std::int64_t> ids;
+  const std::vector<PointSummary> scores = {{1, 3, 0.01, 2, 1.0}, {3, 3, 0.50, 2, 1.0}, {3, 3, 0.10, 2, 1.0},
+                                            {3, 3, std::nullopt, 2, 1.0}, {3, 3, 0.10, 2, 1.0}, {1, 3, std::nullopt, 1, 1.0}};
+  for (std::size_t k = 0; k < scores.size(); ++k) {
+    std::string name = "p";
+    name += std::to_string(k);
+    ids.push_back(add_point(name, double(k)));
+    store.write_point_scores(ids.back(), {}, scores[k]);
+  }
+  const std::vector<RankingRow> rows = store.ranking(-1);
+  ASSERT_EQ(rows.size(), ids.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    for (std::size_t j = 0; j < rows.size(); ++j) {
+      if (i == j) continue;
+      EXPECT_EQ(store.ranks_before(rows[i].point_id, rows[j].point_id), i < j) << i << " against " << j;
+    }
+  }
+  const std::optional<RankingRow> row = store.point_ranking_row(rows[2].point_id);
+  ASSERT_TRUE(row);
+  EXPECT_EQ(row->point_id, rows[2].point_id);
+  EXPECT_EQ(row->objective, rows[2].objective);
+  EXPECT_EQ(row->criteria_passed, rows[2].criteria_passed);
+  EXPECT_EQ(row->parameters, rows[2].parameters);
+  EXPECT_FALSE(store.point_ranking_row(add_point("unscored", 9)));
 }
 
 TEST_F(StoreRanking, SelectStarColumnsAreTheContract) {
