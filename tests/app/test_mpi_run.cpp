@@ -15,6 +15,7 @@
 #include <bit>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -68,6 +69,18 @@ std::string mpi_missing() {
   return {};
 #endif
 }
+
+// Skips a test that needs mpirun where it cannot run, saying why; fails instead where the environment
+// says MPI must be there (DEMCAL_REQUIRE_MPI=1, as .ci/run sets it), so a CI whose MPI went missing
+// does not pass by skipping.
+#define SKIP_WITHOUT_MPI()                                                          \
+  do {                                                                              \
+    if (const std::string why = mpi_missing(); !why.empty()) {                      \
+      if (const char* need = std::getenv("DEMCAL_REQUIRE_MPI"); need && *need == '1') \
+        FAIL() << "DEMCAL_REQUIRE_MPI=1, but " << why;                              \
+      GTEST_SKIP() << why;                                                          \
+    }                                                                               \
+  } while (0)
 
 // Open MPI refuses root without --allow-run-as-root, and more ranks than cores without --oversubscribe.
 // Its shared-memory transport's single-copy reads fail in containers that forbid ptrace (CI's):
@@ -228,7 +241,7 @@ fs::path local_run(const fs::path& study, const std::string& name) {
 }
 
 TEST(MpiRun, ThreeRanksGiveTheTrialsAndRankingOfTheLocalRun) {
-  if (const std::string why = mpi_missing(); !why.empty()) GTEST_SKIP() << why;
+  SKIP_WITHOUT_MPI();
   const fs::path study = write_study("design", design_study());
   const fs::path local = local_run(study, "design"), mpi = kDir / "design_mpi.sqlite";
   remove_db(mpi);
@@ -244,7 +257,7 @@ TEST(MpiRun, ThreeRanksGiveTheTrialsAndRankingOfTheLocalRun) {
 }
 
 TEST(MpiRun, AnOptimizerStudyOnThreeRanksTakesTheLocalRunsPath) {
-  if (const std::string why = mpi_missing(); !why.empty()) GTEST_SKIP() << why;
+  SKIP_WITHOUT_MPI();
   nlohmann::json s = design_study();
   s["name"] = "mpi_optimizer";
   s.erase("design");
@@ -262,7 +275,7 @@ TEST(MpiRun, AnOptimizerStudyOnThreeRanksTakesTheLocalRunsPath) {
 }
 
 TEST(MpiRun, ATrialWhoseProcessIsKilledRunsAgainOnAnotherRankAndIsStoredOnce) {
-  if (const std::string why = mpi_missing(); !why.empty()) GTEST_SKIP() << why;
+  SKIP_WITHOUT_MPI();
   const fs::path study = write_study("killed", design_study());
   const fs::path local = local_run(study, "killed"), mpi = kDir / "killed_mpi.sqlite", log = kDir / "killed.log";
   remove_db(mpi);
@@ -297,7 +310,7 @@ TEST(MpiRun, ATrialWhoseProcessIsKilledRunsAgainOnAnotherRankAndIsStoredOnce) {
 }
 
 TEST(MpiRun, ATrialWhoseProcessIsKilledTwiceIsStoredFailedWithTheReason) {
-  if (const std::string why = mpi_missing(); !why.empty()) GTEST_SKIP() << why;
+  SKIP_WITHOUT_MPI();
   const fs::path study = write_study("killed_twice", design_study());
   const fs::path mpi = kDir / "killed_twice_mpi.sqlite", log = kDir / "killed_twice.log";
   remove_db(mpi);
@@ -335,7 +348,7 @@ TEST(MpiRun, ATrialWhoseProcessIsKilledTwiceIsStoredFailedWithTheReason) {
 TEST(MpiRun, AKilledCoordinatorLeavesAStoreThatResumesToTheLocalRunsTrials) {
   // Rank 0 killed once a trial is stored: the launcher ends the job, and the same command run again
   // finishes the campaign with every trial stored once, with the local run's bits and ranking.
-  if (const std::string why = mpi_missing(); !why.empty()) GTEST_SKIP() << why;
+  SKIP_WITHOUT_MPI();
   const fs::path study = write_study("coordinator", design_study());
   const fs::path local = local_run(study, "coordinator"), mpi = kDir / "coordinator_mpi.sqlite",
                  log = kDir / "coordinator.log";

@@ -20,21 +20,24 @@ Wall cylinder(double radius, double length) {
   return w;
 }
 
-TEST(CylinderWall, SphereInsideTouchesInnerSurface) {
-  const Wall w = cylinder(0.05, 0.1);
+// The contacts a wall at rest makes with a sphere of radius r at `centre`.
+std::vector<WallContactPoint> contacts_with(const Wall& w, const Vec3& centre, double r = 0.005) {
   std::vector<geometry::MeshContact> scratch;
   std::vector<WallContactPoint> out;
+  wall_contacts(w, w.pose_at(0), centre, r, nullptr, 0, scratch, out);
+  return out;
+}
+
+TEST(CylinderWall, SphereInsideTouchesInnerSurface) {
+  const Wall w = cylinder(0.05, 0.1);
   // Centre 0.046 m from the axis: a 5 mm sphere overlaps the inside surface by 1 mm.
-  wall_contacts(w, w.pose_at(0), Vec3(0.0, 0.046, 0.05), 0.005, nullptr, 0, scratch, out);
+  std::vector<WallContactPoint> out = contacts_with(w, Vec3(0.0, 0.046, 0.05));
   ASSERT_EQ(out.size(), 1u);
   EXPECT_NEAR(0.005 - out[0].distance, 0.001, 1e-12);
   EXPECT_NEAR(out[0].normal.y(), -1.0, 1e-12);  // pushes the sphere back towards the axis
-  out.clear();
-  wall_contacts(w, w.pose_at(0), Vec3(0.0, 0.02, 0.05), 0.005, nullptr, 0, scratch, out);
-  EXPECT_TRUE(out.empty());
+  EXPECT_TRUE(contacts_with(w, Vec3(0.0, 0.02, 0.05)).empty());
   // Beyond the open end: no contact.
-  wall_contacts(w, w.pose_at(0), Vec3(0.0, 0.046, 0.12), 0.005, nullptr, 0, scratch, out);
-  EXPECT_TRUE(out.empty());
+  EXPECT_TRUE(contacts_with(w, Vec3(0.0, 0.046, 0.12)).empty());
 }
 
 // The shell has two faces: a sphere just outside the radius, within the cylinder's length, touches
@@ -42,15 +45,11 @@ TEST(CylinderWall, SphereInsideTouchesInnerSurface) {
 // more than its radius).
 TEST(CylinderWall, SphereOutsideTheShellTouchesTheOuterFace) {
   const Wall w = cylinder(0.05, 0.1);
-  std::vector<geometry::MeshContact> scratch;
-  std::vector<WallContactPoint> out;
-  wall_contacts(w, w.pose_at(0), Vec3(0.0, 0.054, 0.002), 0.005, nullptr, 0, scratch, out);
+  const std::vector<WallContactPoint> out = contacts_with(w, Vec3(0.0, 0.054, 0.002));
   ASSERT_EQ(out.size(), 1u);
   EXPECT_NEAR(0.005 - out[0].distance, 0.001, 1e-12);
   EXPECT_NEAR(out[0].normal.y(), 1.0, 1e-12);
-  out.clear();
-  wall_contacts(w, w.pose_at(0), Vec3(0.0, 0.056, 0.05), 0.005, nullptr, 0, scratch, out);
-  EXPECT_TRUE(out.empty());
+  EXPECT_TRUE(contacts_with(w, Vec3(0.0, 0.056, 0.05)).empty());
 }
 
 // The contact of a 5 mm sphere at `centre` with the rim circle of radius 0.05 m at height `rim_z`
@@ -68,8 +67,6 @@ RimExpectation rim_expectation(const Vec3& centre, double rim_z) {
 
 TEST(CylinderWall, SphereBelowTheBottomEdgeTouchesTheRim) {
   const Wall w = cylinder(0.05, 0.1);
-  std::vector<geometry::MeshContact> scratch;
-  std::vector<WallContactPoint> out;
   // Inside the radius by 2 mm and below the bottom by 3 mm (the case: the centre is past the
   // edge), outside the radius by 3 mm and below by 2 mm, and above the top rim, 2 mm inside, 4 mm up, in
   // another azimuth. Each: one contact, normal from the rim point to the centre, overlap r - distance.
@@ -77,8 +74,7 @@ TEST(CylinderWall, SphereBelowTheBottomEdgeTouchesTheRim) {
                                                    {Vec3(0.0, 0.053, -0.002), 0.0},
                                                    {Vec3(0.048 * std::cos(1.0), 0.048 * std::sin(1.0), 0.104), 0.1}};
   for (const auto& [centre, rim_z] : cases) {
-    out.clear();
-    wall_contacts(w, w.pose_at(0), centre, 0.005, nullptr, 0, scratch, out);
+    const std::vector<WallContactPoint> out = contacts_with(w, centre);
     ASSERT_EQ(out.size(), 1u) << centre.transpose();
     const RimExpectation e = rim_expectation(centre, rim_z);
     ASSERT_GT(e.overlap, 0.0);
@@ -88,16 +84,13 @@ TEST(CylinderWall, SphereBelowTheBottomEdgeTouchesTheRim) {
     EXPECT_NEAR((out[0].point + out[0].distance * out[0].normal - centre).norm(), 0.0, 1e-15);
   }
   // The first case by hand: d = (0, -2, -3) mm, |d| = sqrt(13) mm.
-  out.clear();
-  wall_contacts(w, w.pose_at(0), cases[0].first, 0.005, nullptr, 0, scratch, out);
+  const std::vector<WallContactPoint> out = contacts_with(w, cases[0].first);
   EXPECT_NEAR(0.005 - out[0].distance, 0.005 - std::sqrt(13.0) * 1e-3, 1e-15);
   EXPECT_NEAR(out[0].normal.y(), -2.0 / std::sqrt(13.0), 1e-12);
   EXPECT_NEAR(out[0].normal.z(), -3.0 / std::sqrt(13.0), 1e-12);
   // Below the bottom but farther than a radius from the rim (near the axis, or 6 mm down): no contact.
-  out.clear();
-  wall_contacts(w, w.pose_at(0), Vec3(0.0, 0.02, -0.003), 0.005, nullptr, 0, scratch, out);
-  wall_contacts(w, w.pose_at(0), Vec3(0.0, 0.05, -0.006), 0.005, nullptr, 0, scratch, out);
-  EXPECT_TRUE(out.empty());
+  EXPECT_TRUE(contacts_with(w, Vec3(0.0, 0.02, -0.003)).empty());
+  EXPECT_TRUE(contacts_with(w, Vec3(0.0, 0.05, -0.006)).empty());
   // The neighbour search keeps a sphere that could reach the rim within the skin, and drops one that cannot.
   EXPECT_TRUE(wall_within_reach(w, w.pose_at(0), Vec3(0.0, 0.05, -0.0055), 0.005, 0.001));
   EXPECT_FALSE(wall_within_reach(w, w.pose_at(0), Vec3(0.0, 0.05, -0.0065), 0.005, 0.001));
@@ -105,12 +98,10 @@ TEST(CylinderWall, SphereBelowTheBottomEdgeTouchesTheRim) {
 
 TEST(CylinderWall, RimAndSurfaceContactsMeetAtTheEndPlane) {
   const Wall w = cylinder(0.05, 0.1);
-  std::vector<geometry::MeshContact> scratch;
-  std::vector<WallContactPoint> above, below;
   // A sphere 1 mm inside the surface, just above and just below the bottom end plane: the same contact
   // to within the 1e-9 m it moved.
-  wall_contacts(w, w.pose_at(0), Vec3(0.0, 0.046, 1e-9), 0.005, nullptr, 0, scratch, above);
-  wall_contacts(w, w.pose_at(0), Vec3(0.0, 0.046, -1e-9), 0.005, nullptr, 0, scratch, below);
+  const std::vector<WallContactPoint> above = contacts_with(w, Vec3(0.0, 0.046, 1e-9));
+  const std::vector<WallContactPoint> below = contacts_with(w, Vec3(0.0, 0.046, -1e-9));
   ASSERT_EQ(above.size(), 1u);
   ASSERT_EQ(below.size(), 1u);
   EXPECT_NEAR(above[0].distance, below[0].distance, 1e-12);
