@@ -344,12 +344,14 @@ CampaignReport run_optimizer_searches(const std::vector<OptimizerSearch>& search
   const db::TrialCounts counts = store.trial_counts();
   std::int64_t bound = 0;
   for (const OptimizerSearch& s : searches) bound += std::int64_t(s.study->optimizer->max_evaluations) * s.study->replicates;
+  std::int64_t own = 0;  // these searches' stored trials (a store of stages holds others too)
+  for (const auto& [study, n] : finished) own += n;
   std::ostream* log = opt.log;
   if (log) {
     *log << "demcal run: " << (study_ids.size() == 1 ? first.name : first.name + " and " + std::to_string(study_ids.size() - 1) + " more")
          << ": " << spec.method << " over " << dims << " parameter(s), " << searches.size()
          << " combination(s), at most " << spec.max_evaluations << " evaluation(s) x " << first.replicates
-         << " replicate(s) each; " << counts.total() << " trial(s) already stored (replayed, not run again); "
+         << " replicate(s) each; " << own << " trial(s) already stored (replayed, not run again); "
          << (opt.workers ? opt.workers->describe() : std::to_string(jobs) + " job(s)") << " x " << threads << " thread(s)";
     if (at_once > 1) *log << ", " << std::min(at_once, searches.size()) << " combinations searched at once";
     *log << "; results in " << store.path() << '\n';
@@ -454,8 +456,6 @@ CampaignReport run_optimizer_searches(const std::vector<OptimizerSearch>& search
   {
     // The progress lines count the whole store's trials (a stage's searches come after the earlier
     // stages' trials): the bound is theirs plus what these searches may run.
-    std::int64_t own = 0;
-    for (const auto& [study, n] : finished) own += n;
     const std::int64_t stored = counts.complete + counts.failed + counts.unstable;
     CampaignProgress progress(log, opt.progress_bar, stored - own + bound, counts, std::max<std::int64_t>(0, bound - own),
                               true);
