@@ -41,6 +41,7 @@ extern "C" void on_signal(int) {
 
 int run(const Args& args) {
   const ParallelLaunch launch = parallel_launch();
+  if (const std::string why = refuse_srun_without_mpi(launch); !why.empty()) throw InputError(why);
 #ifdef DEMCAL_WITH_MPI
   if (launch.launched) return run_mpi(args);
 #else

@@ -31,8 +31,23 @@ ParallelLaunch parallel_launch() {
     p.launched = true;
     p.rank = r;
     p.by = "PMIX_RANK=" + std::to_string(r);
+  } else if (const int n = count_of("SLURM_STEP_NUM_TASKS"); n > 1) {
+    // Only srun sets the step's task count; a batch script's own shell has SLURM_NTASKS alone.
+    p.launched = true;
+    p.srun_without_mpi = true;
+    p.size = n;
+    p.rank = count_of("SLURM_PROCID");
+    p.by = "SLURM_STEP_NUM_TASKS=" + std::to_string(n);
   }
   return p;
+}
+
+std::string refuse_srun_without_mpi(const ParallelLaunch& launch) {
+  if (!launch.srun_without_mpi) return {};
+  return "started as one of " + std::to_string(launch.size) + " tasks of srun (" + launch.by +
+         ") without an MPI plugin (no PMI_RANK or PMIX_RANK): each task would run the whole campaign into the "
+         "same store. Start it with `srun --mpi=pmix` (or pmi2; `srun --mpi=list` shows the site's), or with mpirun "
+         "(docs/cluster.md)";
 }
 
 std::string refuse_without_mpi(const ParallelLaunch& launch) {

@@ -354,6 +354,9 @@ void configure_connection(Connection& connection) {
   // 64 MiB of page cache (the default is 2 MiB): enqueueing a 100,000-trial design in one
   // transaction otherwise spills dirty pages to the WAL over and over.
   connection.exec("PRAGMA cache_size = -65536");
+  // Statement journals of the savepoints and the sorts of the ranking's queries stay in memory
+  // instead of a file created and deleted in /var/tmp several times a second (they are small).
+  connection.exec("PRAGMA temp_store = MEMORY");
 }
 
 void enable_write_ahead_log(Connection& connection) {

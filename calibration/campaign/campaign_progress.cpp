@@ -57,16 +57,20 @@ void CampaignProgress::trial_done(const db::TrialRecord& trial, const TrialOutco
   }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed / double(ran_);
-  *log_ << '[' << done_ + failed_ << '/' << (bound_ ? "<=" : "") << total_ << "] point " << trial.point_id << " rep "
-        << trial.replicate << ' ' << db::to_string(outcome.status) << ' ' << format_significant(outcome.wall_seconds, 2)
-        << " s";
-  if (!outcome.reason.empty()) *log_ << " (" << outcome.reason << ')';
+  // One write per line: the log is usually std::cerr, which is unbuffered and would make each piece
+  // a system call of its own (24 a line, a third of the writer's time on trials of milliseconds).
+  std::ostringstream line;
+  line << '[' << done_ + failed_ << '/' << (bound_ ? "<=" : "") << total_ << "] point " << trial.point_id << " rep "
+       << trial.replicate << ' ' << db::to_string(outcome.status) << ' ' << format_significant(outcome.wall_seconds, 2)
+       << " s";
+  if (!outcome.reason.empty()) line << " (" << outcome.reason << ')';
   if (best) {
-    *log_ << "  best: point " << best->point_id;
-    if (best->objective) *log_ << " objective " << format_significant(*best->objective, 3);
-    if (best->criteria_total > 0) *log_ << " passed " << best->criteria_passed << '/' << best->criteria_total;
+    line << "  best: point " << best->point_id;
+    if (best->objective) line << " objective " << format_significant(*best->objective, 3);
+    if (best->criteria_total > 0) line << " passed " << best->criteria_passed << '/' << best->criteria_total;
   }
-  *log_ << "  ETA " << clock_text(rate * double(std::max<std::int64_t>(0, to_run_ - ran_))) << '\n';
+  line << "  ETA " << clock_text(rate * double(std::max<std::int64_t>(0, to_run_ - ran_))) << '\n';
+  *log_ << line.str();
 }
 
 void CampaignProgress::draw() {
@@ -88,8 +92,7 @@ void CampaignProgress::draw() {
 
 void CampaignProgress::say(const std::string& line) {
   if (!log_) return;
-  if (bar_ && drawn_) *log_ << "\r\x1b[K";
-  *log_ << line << '\n';
+  *log_ << (bar_ && drawn_ ? "\r\x1b[K" : "") + line + '\n';
   if (bar_) draw();
 }
 

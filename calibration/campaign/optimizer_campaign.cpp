@@ -424,8 +424,11 @@ CampaignReport run_optimizer_searches(const std::vector<OptimizerSearch>& search
     const std::size_t key = next_key++;
     o.trials_out = to_run.size();
     running[s.study] += std::int64_t(to_run.size());
+    // The batch's claims in one commit; its trials go out once they are in the store.
+    store.transaction([&] {
+      for (TrialTask& t : to_run) t.trial = store.claim_trial(t.trial.id, worker, 24 * 3600.0, db::unix_now());
+    });
     for (TrialTask& t : to_run) {
-      t.trial = store.claim_trial(t.trial.id, worker, 24 * 3600.0, db::unix_now());
       trial_request[t.trial.id] = key;
       pool.tasks.push(std::move(t));
     }
@@ -470,15 +473,22 @@ CampaignReport run_optimizer_searches(const std::vector<OptimizerSearch>& search
         if (active == 0) break;
         if (auto r = requests.pop_for(std::chrono::milliseconds(open.empty() ? 200 : 0)); r && !r->units.empty())
           take(std::move(*r), pool);
-        if (auto done = pool.done.pop_for(std::chrono::milliseconds(open.empty() ? 0 : 20))) {
-          const OptimizerSearch& s = searches[open.at(trial_request.at(done->task.trial.id)).request.search];
-          write_outcome(store, *s.study, done->task.point, done->task.trial, done->outcome, opt.build);
+        const std::vector<TrialDone> batch = take_finished(pool.done, std::chrono::milliseconds(open.empty() ? 0 : 20));
+        auto search_of = [&](const TrialDone& d) -> const OptimizerSearch& {
+          return searches[open.at(trial_request.at(d.task.trial.id)).request.search];
+        };
+        if (!batch.empty())
+          store.transaction([&] {
+            for (const TrialDone& d : batch) write_outcome(store, *search_of(d).study, d.task.point, d.task.trial, d.outcome, opt.build);
+          });
+        for (const TrialDone& d : batch) {
+          const OptimizerSearch& s = search_of(d);
           ++finished[s.study];
           --running[s.study];
           ++report.ran;
-          progress.trial_done(done->task.trial, done->outcome, best[s.study].after_trial(store, s.study->hash, done->task.trial.point_id));
-          const std::size_t key = trial_request.at(done->task.trial.id);
-          trial_request.erase(done->task.trial.id);
+          progress.trial_done(d.task.trial, d.outcome, best[s.study].after_trial(store, s.study->hash, d.task.trial.point_id));
+          const std::size_t key = trial_request.at(d.task.trial.id);
+          trial_request.erase(d.task.trial.id);
           OpenRequest& o = open.at(key);
           if (--o.trials_out == 0) {
             answer_from_store(o);

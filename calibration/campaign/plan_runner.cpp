@@ -4,6 +4,7 @@
 #include <chrono>
 #include <memory>
 #include <ostream>
+#include <vector>
 
 #include "calibration/campaign/build_check.hpp"
 #include "calibration/campaign/campaign_budget.hpp"
@@ -46,34 +47,50 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
     BestPointWatch best;
     const std::unique_ptr<TrialPool> pool =
         opt.workers ? opt.workers->start(study, threads) : std::make_unique<WorkerPool>(study, jobs, threads);
+    // Claimed trials, running or waiting for a worker. With trials of under a second, one more
+    // waits per slot, so a worker that finishes finds its next trial at once while the writer
+    // commits, and finished trials pile up into batches of one commit. Longer trials gain nothing
+    // from it, and only as many are claimed as run, so that a stop (Ctrl-C) starts nothing new.
     int in_flight = 0;
+    double wall_stored = 0;  // seconds of the trials this run stored
+    const auto depth = [&] { return report.ran > 0 && wall_stored < 1.0 * double(report.ran) ? 2 * slots : slots; };
     bool exhausted = false;
     for (;;) {
       const bool stopping = opt.stop && opt.stop->load();
-      while (!stopping && !exhausted && budget_reason.empty() && in_flight < slots) {
-        budget_reason = budget.exhausted(finished + in_flight);
-        if (!budget_reason.empty()) break;
-        // The lease only matters to a second runner on the same file; on restart, running
-        // trials are reset anyway.
-        auto trial = store.claim_next_trial(worker, 24 * 3600.0, db::unix_now());
-        if (!trial) {
-          exhausted = true;
-          break;
+      // The claims in one commit; the tasks go out once it is in the store.
+      std::vector<TrialTask> claimed;
+      if (!stopping && !exhausted && budget_reason.empty() && in_flight < depth()) store.transaction([&] {
+        while (!stopping && !exhausted && budget_reason.empty() && in_flight + int(claimed.size()) < depth()) {
+          budget_reason = budget.exhausted(finished + in_flight + std::int64_t(claimed.size()));
+          if (!budget_reason.empty()) break;
+          // The lease only matters to a second runner on the same file; on restart, running
+          // trials are reset anyway.
+          auto trial = store.claim_next_trial(worker, 24 * 3600.0, db::unix_now());
+          if (!trial) {
+            exhausted = true;
+            break;
+          }
+          const auto idx = point_index.find(trial->point_id);
+          if (idx == point_index.end())
+            throw InputError(store.path() + ": trial " + std::to_string(trial->id) + " belongs to no point of this study");
+          claimed.push_back({*trial, plan.points[idx->second]});
         }
-        const auto idx = point_index.find(trial->point_id);
-        if (idx == point_index.end())
-          throw InputError(store.path() + ": trial " + std::to_string(trial->id) + " belongs to no point of this study");
-        pool->tasks.push({*trial, plan.points[idx->second]});
-        ++in_flight;
-      }
+      });
+      for (TrialTask& t : claimed) pool->tasks.push(std::move(t));
+      in_flight += int(claimed.size());
       if (in_flight == 0) break;
-      auto done = pool->done.pop_for(std::chrono::milliseconds(200));
-      if (!done) continue;
-      --in_flight;
-      write_outcome(store, study, done->task.point, done->task.trial, done->outcome, opt.build);
-      ++finished;
-      ++report.ran;
-      progress.trial_done(done->task.trial, done->outcome, best.after_trial(store, study.hash, done->task.trial.point_id));
+      std::vector<TrialDone> batch = take_finished(pool->done, std::chrono::milliseconds(200));
+      if (batch.empty()) continue;
+      store.transaction([&] {
+        for (const TrialDone& d : batch) write_outcome(store, study, d.task.point, d.task.trial, d.outcome, opt.build);
+      });
+      for (const TrialDone& d : batch) {
+        --in_flight;
+        wall_stored += d.outcome.wall_seconds;
+        ++finished;
+        ++report.ran;
+        progress.trial_done(d.task.trial, d.outcome, best.after_trial(store, study.hash, d.task.trial.point_id));
+      }
     }
   }
   report.counts = store.trial_counts();

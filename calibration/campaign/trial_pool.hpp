@@ -3,8 +3,10 @@
 // pushes claimed trials on `tasks` and takes finished ones from `done`; what runs them is the
 // pool's business: threads of this process (worker_pool.hpp) or the ranks of an MPI job
 // (mpi_pool.hpp). The campaign code is the same for both.
+#include <chrono>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "calibration/campaign/trial_runner.hpp"
 #include "calibration/campaign/work_queue.hpp"
@@ -33,6 +35,18 @@ class TrialPool {
   WorkQueue<TrialTask> tasks;
   WorkQueue<TrialDone> done;
 };
+
+// The trials that have finished, to be stored in one commit: the first waited for up to `wait`, then
+// those already there (at most `most` in all). A commit per batch instead of per trial keeps the
+// writer ahead of many short trials, and a kill keeps a batch whole or loses all of it (its trials
+// are running in the store, and run again on resume), never half.
+inline std::vector<TrialDone> take_finished(WorkQueue<TrialDone>& done, std::chrono::milliseconds wait,
+                                            std::size_t most = 256) {
+  std::vector<TrialDone> batch;
+  for (auto d = done.pop_for(wait); d; d = batch.size() < most ? done.pop_for(std::chrono::milliseconds(0)) : std::nullopt)
+    batch.push_back(std::move(*d));
+  return batch;
+}
 
 // Workers outside this process that a campaign hands its trials to instead of its own threads.
 // They live longer than one pool: a screen's two phases, a study's stages, each start a pool on

@@ -2,11 +2,13 @@
 
 #include <omp.h>
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <exception>
 #include <vector>
@@ -72,8 +74,13 @@ ProcessRun run_trial_process(const std::string& exe, const std::string& request_
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid == 0) {
+    // A trial does not outlive the worker that runs it: when its rank dies (and the launcher ends
+    // the job), the trial is killed too instead of running on for hours with nobody to read it.
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(127);
     dup2(in[1], 0);
     dup2(out[1], 1);
     // Nothing else of the parent's (its MPI connections among them) reaches the trial.

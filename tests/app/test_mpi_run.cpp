@@ -1,8 +1,10 @@
 // `mpirun -np N demcal run STUDY.json` as a user meets it: the same trials, bit for bit, and the same
 // ranking as `demcal run` on one machine, for a design and an optimizer study; a trial whose process
 // is killed runs again on another rank and is stored once; one killed twice is stored failed with
-// the reason. Skipped, saying why, where demcal was built without MPI or mpirun is missing; there a
-// run started by mpirun as several processes is refused instead.
+// the reason; a killed coordinator or worker rank ends the job and leaves a store that the next run
+// finishes. Skipped, saying why, where demcal was built without MPI or mpirun is missing; there a
+// run started by mpirun as several processes is refused instead. Several srun tasks without an MPI
+// plugin are refused in either build.
 #include <gtest/gtest.h>
 
 #include "app_test_support.hpp"
@@ -202,8 +204,8 @@ std::vector<TrialProcess> trial_processes(pid_t root) {
   return out;
 }
 
-// The coordinator under `root`: the `demcal run` process of rank 0, 0 while it is not there yet.
-pid_t coordinator(pid_t root) {
+// The `demcal run` process of MPI rank `rank` under `root`, 0 while it is not there yet.
+pid_t rank_process(pid_t root, int rank) {
   const std::string exe = fs::canonical(DEMCAL_EXE).string();
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator("/proc", ec)) {
@@ -214,10 +216,10 @@ pid_t coordinator(pid_t root) {
     std::getline(cmd, arg0, '\0');
     std::getline(cmd, arg1, '\0');
     if (arg0 != exe || arg1 != "run") continue;
-    bool rank0 = false;
-    for (std::string v; std::getline(env, v, '\0');) rank0 = rank0 || v == "OMPI_COMM_WORLD_RANK=0";
+    bool ours = false;
+    for (std::string v; std::getline(env, v, '\0');) ours = ours || v == "OMPI_COMM_WORLD_RANK=" + std::to_string(rank);
     const pid_t pid = std::stoi(name);
-    for (pid_t p = parent_of(pid), k = 0; rank0 && p > 1 && k < 6; p = parent_of(p), ++k)
+    for (pid_t p = parent_of(pid), k = 0; ours && p > 1 && k < 6; p = parent_of(p), ++k)
       if (p == root) return pid;
   }
   return 0;
@@ -359,7 +361,7 @@ TEST(MpiRun, AKilledCoordinatorLeavesAStoreThatResumesToTheLocalRunsTrials) {
   pid_t killed = 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (killed == 0 && std::chrono::steady_clock::now() < deadline && exit_code(run, true) < 0) {
-    if (read(log).find("[1/8]") != std::string::npos && (killed = coordinator(run)) != 0) kill(killed, SIGKILL);
+    if (read(log).find("[1/8]") != std::string::npos && (killed = rank_process(run, 0)) != 0) kill(killed, SIGKILL);
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   const int code = exit_code(run);
@@ -375,6 +377,75 @@ TEST(MpiRun, AKilledCoordinatorLeavesAStoreThatResumesToTheLocalRunsTrials) {
   EXPECT_EQ(counts.complete, 8);
   EXPECT_EQ(trials_by_hash(mpi), trials_by_hash(local));
   EXPECT_EQ(ranking(mpi), ranking(local));
+}
+
+TEST(MpiRun, ALostWorkerRankEndsTheJobAndLeavesAStoreThatAPlainRunFinishes) {
+  // Open MPI 4.1 cannot go on without a rank: the job ends. The trial that rank was running dies
+  // with it instead of computing on as an orphan, nothing is stored twice, and `demcal run` without
+  // mpirun finishes the campaign with the local run's bits and ranking. Trials of about 1.5 s, so
+  // that an orphan would still be running when the job has ended.
+  SKIP_WITHOUT_MPI();
+  nlohmann::json s = design_study();
+  s["name"] = "mpi_lost_rank";
+  s["replicates"] = 1;
+  s["tests"][0]["duration"] = 3.0;
+  const fs::path study = write_study("lost_rank", s);
+  const fs::path local = local_run(study, "lost_rank"), mpi = kDir / "lost_rank_mpi.sqlite", log = kDir / "lost_rank.log";
+  remove_db(mpi);
+  fs::remove(log);
+  const pid_t run = start_mpirun(3, study, mpi, log);
+  ASSERT_GT(run, 0);
+  pid_t killed = 0;
+  std::vector<pid_t> orphans;  // the trial processes rank 1 was running
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (killed == 0 && std::chrono::steady_clock::now() < deadline && exit_code(run, true) < 0) {
+    if (const pid_t worker = rank_process(run, 1); worker != 0) {
+      for (const TrialProcess& p : trial_processes(run))
+        if (p.worker == worker) orphans.push_back(p.pid);
+      if (!orphans.empty() && kill(worker, SIGKILL) == 0) killed = worker;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  const int code = exit_code(run);
+  ASSERT_NE(killed, 0) << "rank 1 was not caught running a trial:\n" << read(log);
+  EXPECT_NE(code, 0) << "the job went on without rank 1:\n" << read(log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the kernel's signal, and the reaping
+  for (const pid_t p : orphans)
+    EXPECT_EQ(read(fs::path("/proc") / std::to_string(p) / "cmdline").find("trial"), std::string::npos)
+        << "trial process " << p << " of the lost rank still runs after the job ended";
+  const auto stored = demcal::db::Store::open(mpi.string(), demcal::db::OpenMode::read_only).trial_counts();
+  EXPECT_LT(stored.complete, 4) << "every trial was stored before the kill";
+  EXPECT_EQ(stored.total(), 4);
+
+  const auto again = run_demcal("run " + study.string() + " --db " + mpi.string());
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_NE(again.out.find("will run again"), std::string::npos) << again.out;
+  const auto counts = demcal::db::Store::open(mpi.string(), demcal::db::OpenMode::read_only).trial_counts();
+  EXPECT_EQ(counts.total(), 4);
+  EXPECT_EQ(counts.complete, 4);
+  EXPECT_EQ(trials_by_hash(mpi), trials_by_hash(local));
+  EXPECT_EQ(ranking(mpi), ranking(local));
+}
+
+TEST(MpiRun, SeveralTasksOfSrunWithoutAnMpiPluginAreRefused) {
+  // What srun --mpi=none sets in each task: no PMI variable, so MPI would make each task a job of
+  // one process running the whole campaign. With and without MPI built, the run is refused.
+  const fs::path study = write_study("plain_srun", design_study());
+  const fs::path db = kDir / "plain_srun.sqlite";
+  remove_db(db);
+  const auto r = run_shell("env -u OMPI_COMM_WORLD_SIZE -u PMI_SIZE -u PMIX_RANK SLURM_STEP_NUM_TASKS=3 SLURM_PROCID=1 " +
+                           std::string(DEMCAL_EXE) + " run " + study.string() + " --db " + db.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out,
+            "demcal run: started as one of 3 tasks of srun (SLURM_STEP_NUM_TASKS=3) without an MPI plugin (no PMI_RANK or "
+            "PMIX_RANK): each task would run the whole campaign into the same store. Start it with `srun --mpi=pmix` (or "
+            "pmi2; `srun --mpi=list` shows the site's), or with mpirun (docs/cluster.md)\n");
+  EXPECT_FALSE(fs::exists(db));
+  // One task (srun -n 1, or a batch script's shell) runs as on a workstation.
+  const auto one = run_shell("env -u OMPI_COMM_WORLD_SIZE -u PMI_SIZE -u PMIX_RANK SLURM_STEP_NUM_TASKS=1 SLURM_PROCID=0 " +
+                             std::string(DEMCAL_EXE) + " run " + study.string() + " --db " + db.string());
+  EXPECT_EQ(one.code, 0) << one.out;
+  EXPECT_EQ(demcal::db::Store::open(db.string(), demcal::db::OpenMode::read_only).trial_counts().complete, 8);
 }
 
 TEST(MpiRun, WithoutMpiARunStartedAsSeveralProcessesIsRefused) {

@@ -3,10 +3,15 @@
 // failed, with how it died.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <thread>
 
 #include "calibration/campaign/trial_process.hpp"
 #include "calibration/campaign/trial_wire.hpp"
@@ -44,6 +49,49 @@ TEST(TrialProcess, AProcessKilledBySignalIsADeathWithTheSignal) {
   fs::remove(exe);
   EXPECT_FALSE(run.outcome);
   EXPECT_EQ(run.death, "killed by signal 9 (Killed)");
+}
+
+// Whether process `pid` still runs (a zombie that nobody has reaped yet does not).
+bool still_runs(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto close = stat.rfind(')');
+  return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] != 'Z' && stat[close + 2] != 'X';
+}
+
+TEST(TrialProcess, DiesWithTheWorkerThatStartedIt) {
+  // A worker rank killed (and the job ended by the launcher) must not leave its trial computing for
+  // hours: the stand-in trial writes its pid and sleeps; its worker, a forked copy of this test, is
+  // killed; the trial must be gone at once, not after its 30 s.
+  const fs::path dir = fs::temp_directory_path() / ("demcal_trial_orphan_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path exe = dir / "trial.sh", pid_file = dir / "pid";
+  std::ofstream(exe) << "#!/bin/sh\necho $$ > " << pid_file.string() << ".tmp && mv " << pid_file.string() << ".tmp "
+                     << pid_file.string() << "\nexec sleep 30\n";
+  fs::permissions(exe, fs::perms::owner_all);
+  const std::string request = tiny_request_text();
+  const pid_t worker = fork();
+  if (worker == 0) {
+    run_trial_process(exe.string(), request, "1");
+    _exit(0);
+  }
+  ASSERT_GT(worker, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!fs::exists(pid_file) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(fs::exists(pid_file)) << "the stand-in trial did not start";
+  pid_t trial = 0;
+  std::ifstream(pid_file) >> trial;
+  ASSERT_GT(trial, 0);
+  EXPECT_TRUE(still_runs(trial));
+  kill(worker, SIGKILL);
+  waitpid(worker, nullptr, 0);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  while (still_runs(trial) && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const bool orphan = still_runs(trial);
+  if (orphan) kill(trial, SIGKILL);
+  EXPECT_FALSE(orphan) << "the trial outlived its worker";
+  fs::remove_all(dir);
 }
 
 TEST(TrialProcess, ARequestItCannotReadIsADeathWithTheReason) {
