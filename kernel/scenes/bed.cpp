@@ -37,24 +37,7 @@ std::uint64_t fnv1a64(const std::string& bytes) {
   return h;
 }
 
-namespace {
-
-json vec_json(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
-
-// A bed filled to a height is struck off or topped up until its settled surface is within this many
-// mean particle diameters of it, in at most kMaxFillPasses passes (one usually suffices).
-constexpr double kFillTolerance = 0.5;
-constexpr int kMaxFillPasses = 3;
-
-std::string hex16(std::uint64_t h) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
-// Potential energy above the floor and kinetic energy of the mobile bodies [J]; a clump counts as one
-// rigid body (its members' velocities are not independent).
-void energies(const System& s, int first_mobile, int first_clump, double floor_z, double& ke, double& pe) {
+void bed_energies(const System& s, int first_mobile, int first_clump, double floor_z, double& ke, double& pe) {
   const ParticleStore& P = s.particles;
   const double g = -s.settings.gravity.z();
   ke = pe = 0.0;
@@ -70,9 +53,24 @@ void energies(const System& s, int first_mobile, int first_clump, double floor_z
   }
 }
 
+namespace {
+
+json vec_json(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+// A bed filled to a height is struck off or topped up until its settled surface is within this many
+// mean particle diameters of it, in at most kMaxFillPasses passes (one usually suffices).
+constexpr double kFillTolerance = 0.5;
+constexpr int kMaxFillPasses = 3;
+
+std::string hex16(std::uint64_t h) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
 bool settle(Simulation& sim, const BedSpec& spec, int first_mobile, int first_clump, double wait, double& peak_overlap) {
   return settle_to_rest(sim, spec.settle, wait, peak_overlap, [&](const System& s, double& ke, double& pe) {
-    energies(s, first_mobile, first_clump, spec.region.floor_z(), ke, pe);
+    bed_energies(s, first_mobile, first_clump, spec.region.floor_z(), ke, pe);
   });
 }
 

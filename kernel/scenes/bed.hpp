@@ -174,6 +174,11 @@ std::string bed_key(const System& base, const BedSpec& spec);
 bool settle_to_rest(Simulation& sim, const SettleCriteria& criteria, double wait, double& peak_overlap,
                     const std::function<void(const System&, double&, double&)>& energies);
 
+// Kinetic energy of the mobile bodies (input ids >= first_mobile, clumps from first_clump) and their
+// potential energy above the floor at floor_z [J], as settling measures them; a clump counts as one
+// rigid body (its members' velocities are not independent).
+void bed_energies(const System& s, int first_mobile, int first_clump, double floor_z, double& ke, double& pe);
+
 // Inserts, settles and measures, or loads from the cache. `base.settings.time_step` must be resolved.
 Bed prepare_bed(const System& base, const BedSpec& spec);
 

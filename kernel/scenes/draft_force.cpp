@@ -81,12 +81,52 @@ geometry::TriangleMesh translated(const geometry::TriangleMesh& m, const Vec3& s
 
 }  // namespace
 
+namespace {
+
+// "furrow": true or {"width", "depth"}, once the bin and the tool are known (draft_furrow.hpp).
+void read_furrow(JsonReader& r, const json& root, DraftForceScene& sc) {
+  const auto it = root.find("furrow");
+  if (it == root.end() || (it->is_boolean() && !it->get<bool>())) return;
+  if (!it->is_boolean() && !it->is_object()) {
+    r.error("/furrow", "expected true, false or {\"width\": m, \"depth\": m}");
+    return;
+  }
+  const json empty = json::object();
+  const json& f = it->is_object() ? *it : empty;
+  r.known_keys(f, "/furrow", {"width", "depth"});
+  if (sc.tool.spans_bin) {
+    r.error("/furrow", "a wide blade spans the bin from wall to wall: there is no side for a furrow");
+    return;
+  }
+  if (sc.bed.particles.has_clumps()) {
+    r.error("/furrow", "a furrow is cut from a bed of spheres; this bed pours clumps (particles/shape)");
+    return;
+  }
+  const double d = sc.bed.particles.mean_diameter();
+  const double default_width = sc.tool.throw_right > 0.0 ? sc.tool.throw_right : sc.tool_hi.y() - sc.tool_lo.y();
+  DraftFurrow& out = sc.furrow;
+  out.enabled = true;
+  out.width = r.positive(f, "/furrow", "width", default_width);
+  out.depth = r.positive(f, "/furrow", "depth", sc.depth);
+  out.y_hi = sc.tool.cut_right.value_or(sc.tool_lo.y());
+  out.y_lo = out.y_hi - out.width;
+  if (out.y_lo < sc.bin.y_lo + d)
+    r.error("/furrow/width", "must leave a particle diameter to the bin's right wall: at most " +
+                                 std::to_string(out.y_hi - sc.bin.y_lo - d) + " m with this bin, got " + std::to_string(out.width) +
+                                 " (widen /bin/width)");
+  if (out.depth > sc.bin.bed_depth - d)
+    r.error("/furrow/depth", "must leave a particle diameter of soil on the floor: at most " +
+                                 std::to_string(sc.bin.bed_depth - d) + " m with this bed, got " + std::to_string(out.depth));
+}
+
+}  // namespace
+
 DraftForceScene read_draft_force(const json& root, const std::string& file) {
   JsonReader r(file);
   DraftForceScene sc;
   sc.file = file;
   const SceneCommon common = read_bed_scene_into(sc, r, root, true, {"tool", "depth", "speed", "bin", "precision", "min_travel", "max_travel",
-                                                    "sample_travel", "check_every", "prune", "output", "theory"});
+                                                    "sample_travel", "check_every", "prune", "output", "theory", "furrow"});
   const int mat = sc.bed.particles.material;
   const double d = sc.bed.particles.mean_diameter();
   const json empty = json::object();
@@ -198,6 +238,8 @@ DraftForceScene read_draft_force(const json& root, const std::string& file) {
   sc.base.walls.push_back(plane_wall("side_left", Vec3(0.0, y_hi, 0.0), -Vec3::UnitY(), sc.side_material));
   sc.base.walls.push_back(plane_wall("start", Vec3::Zero(), Vec3::UnitX(), wall_mat));
   sc.base.walls.push_back(plane_wall("end", Vec3(sc.bin.length, 0.0, 0.0), -Vec3::UnitX(), wall_mat));
+  read_furrow(r, root, sc);
+  r.throw_if_errors();
   sc.critical_time_step = resolve_bed_time_step(file, common.time_step, sc.bed, sc.base).critical;
   return sc;
 }
@@ -489,6 +531,19 @@ json run_draft_force(const DraftForceScene& sc) {
   out["bin"] = {{"width", sc.bin.width}, {"length", sc.bin.length}, {"bed_depth", sc.bin.bed_depth}, {"y_lo", sc.bin.y_lo},
                  {"side_wall_friction", sc.base.materials.interaction(sc.bed.particles.material, sc.side_material)[contact::param::friction]}};
   if (bed_unstable) return out;
+  std::int64_t furrow_steps = 0;
+  if (sc.furrow.enabled) {
+    const FurrowCut cut = cut_furrow(bed, sc.furrow, sc.bed.settle, sc.bed.region.floor_z());
+    out["furrow"] = {{"width", sc.furrow.width}, {"depth", sc.furrow.depth}, {"y_range", {sc.furrow.y_lo, sc.furrow.y_hi}},
+                     {"removed", cut.removed}, {"settle_time", cut.settle_time}, {"settled", cut.settled}};
+    furrow_steps = cut.settle_steps;
+    if (!cut.status.stable) {
+      out["status"] = "unstable";
+      out["reason"] = "while the furrow wall settled: " + cut.status.reason;
+      out["cost"] = cost_json(clock.seconds(), bed.settle_steps + furrow_steps, bed.system.particles.size());
+      return out;
+    }
+  }
   const double d = sc.bed.particles.mean_diameter();
   // Reference point at t = 0: the front of the tool one diameter behind the start wall, `depth` down.
   const Vec3 ref0(-d - sc.tool_hi.x(), 0.0, bed.metrics.surface_height - sc.depth);
@@ -523,7 +578,7 @@ json run_draft_force(const DraftForceScene& sc) {
   if (vtk) out["vtk"] = {{"dir", vtk->directory()}, {"frames", vtk->frames()}};
   const int mean_particles =
       tr.steps > 0 ? int(std::lround(tr.particle_steps / double(tr.steps))) : sim->system().particles.size();
-  out["cost"] = cost_json(clock.seconds(), bed.settle_steps + tr.steps, mean_particles);
+  out["cost"] = cost_json(clock.seconds(), bed.settle_steps + furrow_steps + tr.steps, mean_particles);
   out["cost"]["travel_steps"] = tr.steps;
   out["cost"]["travel_particle_steps"] = tr.particle_steps;
   out["cost"]["bed_particles"] = bed.metrics.particles;

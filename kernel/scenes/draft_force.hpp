@@ -78,6 +78,7 @@
 #include <nlohmann/json.hpp>
 
 #include "kernel/geometry/triangle_mesh.hpp"
+#include "kernel/scenes/draft_furrow.hpp"
 #include "kernel/scenes/bed.hpp"
 #include "kernel/scenes/scene_parts.hpp"
 #include "kernel/scenes/steady_window.hpp"
@@ -110,6 +111,7 @@ struct DraftForceScene {
   double critical_time_step = 0.0;
   int threads = 0;
   SceneOutputSpec output;
+  DraftFurrow furrow;  // an open furrow to the right of the tool's cut (draft_furrow.hpp)
   // Tool-frame extents of the tool mesh [m].
   Vec3 tool_lo = Vec3::Zero(), tool_hi = Vec3::Zero();
 };

@@ -238,6 +238,7 @@ ToolSpec read_tool(JsonReader& r, const json& tool, const std::string& path, dou
                       {"landside_length", s.landside_length},
                       {"landside_height", s.landside_height}};
     out.throw_right = s.width;  // the turned slice is laid about one working width to the right
+    out.cut_right = -s.width;   // the share cuts from the landside (y = 0) to its wing tip
     // Measured on the coarse seed 001 body (draft_force.hpp, docs/scenes.md): Rx reaches 95 % of its
     // plateau 4.2-5.9 depths past the body's length at 0.27 m depth, 4.2-7.4 at 0.18 m.
     out.transient_depths = 6.0;

@@ -30,6 +30,7 @@
 //   `top_edge_deg` at the top: a semi-screw body (cylindrical: constant theta; screw: a large rise).
 //   The surface is thickened by `thickness` behind its working face; a landside plate (`landside_length`
 //   x `landside_height` x `thickness`) lies on the plane y = 0 behind the share point.
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -76,6 +77,9 @@ struct ToolSpec {
   geometry::TriangleMesh mesh;
   bool symmetric = false;  // mirror-symmetric about y = 0 (the tine): mean Ry is zero in expectation
   double throw_right = 0.0;  // [m] the tool moves soil this far sideways to the right (-y): a plow's slice
+  // [m] y of the right (-y) edge of the soil the tool cuts, in its frame: a plow body's share wing tip
+  // at -width; unset for the others, whose cut ends where their mesh does.
+  std::optional<double> cut_right;
   // The draft_force scene's default travel, past the tool's own length, in working depths
   // (draft_force.hpp): the load cannot be steady before `transient_depths` (min_travel), and the travel
   // stops at `cap_depths` (max_travel). A plow body's are longer: its mouldboard fills with soil first.

@@ -32,4 +32,28 @@ inline void expect_declared_measurements(const nlohmann::json& scene, const nloh
   }
 }
 
+// The draft tests' vertical blade (tine, 50 mm wide) pulled through a tiny, coarse, soft,
+// cohesionless bed of 12 mm spheres (E = 10 MPa) in a bin of the given width, 0.62 m long and
+// 0.075 m deep, over 0.25 m of travel on one thread with the precision out of reach (every run
+// covers the same travel), beds cached in `cache_dir`. The bin's dimensions are given so that one
+// cached bed serves every run of a test.
+inline nlohmann::json small_tine_draft_scene(double depth, double speed, const std::string& cache_dir, double bin_width = 0.13) {
+  return {{"test", "draft_force"},
+          {"materials", {{"soil", {{"density", 2600}, {"young", 1e7}, {"poisson", 0.3}}},
+                         {"steel", {{"density", 7800}, {"young", 2e11}, {"poisson", 0.3}}}}},
+          {"interactions", {{{"between", {"soil", "soil"}}, {"restitution", 0.3}, {"friction", 0.5}, {"rolling_friction", 0.1}},
+                            {{"between", {"soil", "steel"}}, {"restitution", 0.3}, {"friction", 0.3}, {"rolling_friction", 0.05}}}},
+          {"model", {{"rolling", "constant_torque"}}},
+          {"particles", {{"material", "soil"}, {"radius_range", {0.0054, 0.0066}}}},
+          {"tool", {{"type", "tine"}, {"width", 0.05}, {"material", "steel"}}},
+          {"bin", {{"width", bin_width}, {"length", 0.62}, {"bed_depth", 0.075}}},
+          {"depth", depth},
+          {"speed", speed},
+          {"max_travel", 0.25},
+          {"threads", 1},  // two threads on a loaded 2-core machine spin at every barrier
+          {"precision", 1e-6},  // never reached: every run covers the same travel
+          {"seed", 5},
+          {"cache", {{"dir", cache_dir}}}};
+}
+
 }  // namespace demcal::testing

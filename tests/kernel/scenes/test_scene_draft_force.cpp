@@ -24,22 +24,7 @@ std::string cache_dir() {
 }
 
 nlohmann::json tine_scene(double depth, double speed) {
-  return {{"test", "draft_force"},
-          {"materials", {{"soil", {{"density", 2600}, {"young", 1e7}, {"poisson", 0.3}}},
-                         {"steel", {{"density", 7800}, {"young", 2e11}, {"poisson", 0.3}}}}},
-          {"interactions", {{{"between", {"soil", "soil"}}, {"restitution", 0.3}, {"friction", 0.5}, {"rolling_friction", 0.1}},
-                            {{"between", {"soil", "steel"}}, {"restitution", 0.3}, {"friction", 0.3}, {"rolling_friction", 0.05}}}},
-          {"model", {{"rolling", "constant_torque"}}},
-          {"particles", {{"material", "soil"}, {"radius_range", {0.0054, 0.0066}}}},
-          {"tool", {{"type", "tine"}, {"width", 0.05}, {"material", "steel"}}},
-          {"bin", {{"width", 0.13}, {"length", 0.62}, {"bed_depth", 0.075}}},
-          {"depth", depth},
-          {"speed", speed},
-          {"max_travel", 0.25},
-          {"threads", 1},  // two threads on a loaded 2-core machine spin at every barrier
-          {"precision", 1e-6},  // never reached: every run covers the same travel
-          {"seed", 5},
-          {"cache", {{"dir", cache_dir()}}}};
+  return testing::small_tine_draft_scene(depth, speed, cache_dir());
 }
 
 class DraftForce : public ::testing::Test {
