@@ -53,7 +53,8 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
     // from it, and only as many are claimed as run, so that a stop (Ctrl-C) starts nothing new.
     int in_flight = 0;
     double wall_stored = 0;  // seconds of the trials this run stored
-    const auto depth = [&] { return report.ran > 0 && wall_stored < 1.0 * double(report.ran) ? 2 * slots : slots; };
+    constexpr double kShortTrial = 1.0;  // [s] mean wall time under which the writer's commit is felt
+    const auto depth = [&] { return report.ran > 0 && wall_stored < kShortTrial * double(report.ran) ? 2 * slots : slots; };
     bool exhausted = false;
     for (;;) {
       const bool stopping = opt.stop && opt.stop->load();
