@@ -41,5 +41,7 @@ if(TARGET demcal)
   if(TARGET demcal_app_tests)
     add_dependencies(demcal_app_tests demcal)
     target_compile_definitions(demcal_app_tests PRIVATE DEMCAL_EXE="$<TARGET_FILE:demcal>")
+    # Which launcher started a process, and the refusals that follow: tested in every build, MPI or not.
+    target_sources(demcal_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/parallel_launch.cpp)
   endif()
 endif()

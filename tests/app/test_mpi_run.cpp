@@ -242,6 +242,15 @@ fs::path local_run(const fs::path& study, const std::string& name) {
   return db;
 }
 
+// After a resume: every trial of the study stored once and complete, with the local run's bits and ranking.
+void expect_finished_as_locally(const fs::path& db, const fs::path& local, int trials) {
+  const auto counts = demcal::db::Store::open(db.string(), demcal::db::OpenMode::read_only).trial_counts();
+  EXPECT_EQ(counts.total(), trials);
+  EXPECT_EQ(counts.complete, trials);
+  EXPECT_EQ(trials_by_hash(db), trials_by_hash(local));
+  EXPECT_EQ(ranking(db), ranking(local));
+}
+
 TEST(MpiRun, ThreeRanksGiveTheTrialsAndRankingOfTheLocalRun) {
   SKIP_WITHOUT_MPI();
   const fs::path study = write_study("design", design_study());
@@ -372,11 +381,7 @@ TEST(MpiRun, AKilledCoordinatorLeavesAStoreThatResumesToTheLocalRunsTrials) {
 
   const auto again = run_shell(joined(mpirun_words(3)) + " " + DEMCAL_EXE + " run " + study.string() + " --db " + mpi.string());
   ASSERT_EQ(again.code, 0) << again.out;
-  const auto counts = demcal::db::Store::open(mpi.string(), demcal::db::OpenMode::read_only).trial_counts();
-  EXPECT_EQ(counts.total(), 8);
-  EXPECT_EQ(counts.complete, 8);
-  EXPECT_EQ(trials_by_hash(mpi), trials_by_hash(local));
-  EXPECT_EQ(ranking(mpi), ranking(local));
+  expect_finished_as_locally(mpi, local, 8);
 }
 
 TEST(MpiRun, ALostWorkerRankEndsTheJobAndLeavesAStoreThatAPlainRunFinishes) {
@@ -420,11 +425,7 @@ TEST(MpiRun, ALostWorkerRankEndsTheJobAndLeavesAStoreThatAPlainRunFinishes) {
   const auto again = run_demcal("run " + study.string() + " --db " + mpi.string());
   ASSERT_EQ(again.code, 0) << again.out;
   EXPECT_NE(again.out.find("will run again"), std::string::npos) << again.out;
-  const auto counts = demcal::db::Store::open(mpi.string(), demcal::db::OpenMode::read_only).trial_counts();
-  EXPECT_EQ(counts.total(), 4);
-  EXPECT_EQ(counts.complete, 4);
-  EXPECT_EQ(trials_by_hash(mpi), trials_by_hash(local));
-  EXPECT_EQ(ranking(mpi), ranking(local));
+  expect_finished_as_locally(mpi, local, 4);
 }
 
 TEST(MpiRun, SeveralTasksOfSrunWithoutAnMpiPluginAreRefused) {
