@@ -26,13 +26,16 @@ struct PairList {
   // are the pair loop's parts, and the particle loops follow them (parallel.hpp: each particle stays
   // with one thread). Worked out on first use; a rebuilt list starts without them.
   const std::vector<int>& row_parts(int parts) const;
+  // Drops the parts worked out for the list's previous contents (build_pair_list calls it).
+  void forget_parts() { row_parts_.clear(); }
 
  private:
   mutable std::vector<int> row_parts_;
 };
 
 // Builds `out` with every pair i < j closer than r_i + r_j + skin, using `grid` (already built over
-// the same positions with a cell >= 2 r_max + skin). Deterministic; parallel over rows.
+// the same positions with a cell >= 2 r_max + skin). Deterministic; parallel over rows. `out` may hold
+// an earlier list: its memory is reused and every pair starts untouched, with zero history.
 // Members of one clump (equal `body` >= 0) are never paired.
 void build_pair_list(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, double skin,
                      const CellGrid& grid, PairList& out, const std::vector<int>* body = nullptr);

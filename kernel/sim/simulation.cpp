@@ -176,13 +176,14 @@ void Simulation::rebuild(bool sort) {
     for (WallState& w : s_.walls)
       for (int& i : w.candidates.particle) i = old_to_new[i];
   }
-  PairList fresh;
+  PairList& fresh = spare_pairs_;
   fresh.stride = s_.pairs.stride;
   build_pair_list(P.position, P.radius, cutoff_skin, s_.grid, fresh, s_.clumps.size() > 0 ? &P.body : nullptr);
   if (!s_.pairs.offsets.empty()) carry_history(s_.pairs, old_to_new, fresh);
-  s_.pairs = std::move(fresh);
+  std::swap(s_.pairs, fresh);
   rebuild_wall_candidates();
-  s_.position_at_build = P.position;
+  s_.position_at_build.resize(3, n);
+  parallel_for(n, [&](int i) { s_.position_at_build.col(i) = P.position.col(i); });
   for (WallState& w : s_.walls) w.pose_at_build = w.pose;
   ++s_.rebuilds;
   find_fast_particles();
@@ -197,18 +198,33 @@ void Simulation::rebuild_wall_candidates() {
     const bool mesh = w.wall.kind == WallKind::Mesh;
     WallCandidates fresh;
     fresh.slots = mesh ? kMaxMeshContacts : 1;
-    std::vector<int> tris;
-    fresh.tri_offset.push_back(0);
-    for (int i = 0; i < n; ++i) {
-      if (mesh) {
-        mesh_candidates(w.wall, w.pose, P.position.col(i), P.radius[i], skin, tris);
-        if (tris.empty()) continue;
-        fresh.triangles.insert(fresh.triangles.end(), tris.begin(), tris.end());
-        fresh.tri_offset.push_back(static_cast<int>(fresh.triangles.size()));
-      } else if (!wall_within_reach(w.wall, w.pose, P.position.col(i), P.radius[i], skin)) {
-        continue;
+    // Each part of the particles finds its own candidates; the parts' lists are then joined in
+    // particle order, so the list is the same whatever the team.
+    struct Found {
+      std::vector<int> particle, triangles, tri_count;
+    };
+    const int parts = partitions_for(n);
+    std::vector<Found> found(parts);
+    for_each_part(parts, team_for(n), [&](int p) {
+      Found& mine = found[p];
+      std::vector<int> tris;
+      for (int i = int(std::int64_t(n) * p / parts); i < int(std::int64_t(n) * (p + 1) / parts); ++i) {
+        if (mesh) {
+          mesh_candidates(w.wall, w.pose, P.position.col(i), P.radius[i], skin, tris);
+          if (tris.empty()) continue;
+          mine.triangles.insert(mine.triangles.end(), tris.begin(), tris.end());
+          mine.tri_count.push_back(static_cast<int>(tris.size()));
+        } else if (!wall_within_reach(w.wall, w.pose, P.position.col(i), P.radius[i], skin)) {
+          continue;
+        }
+        mine.particle.push_back(i);
       }
-      fresh.particle.push_back(i);
+    });
+    fresh.tri_offset.push_back(0);
+    for (const Found& f : found) {
+      fresh.particle.insert(fresh.particle.end(), f.particle.begin(), f.particle.end());
+      fresh.triangles.insert(fresh.triangles.end(), f.triangles.begin(), f.triangles.end());
+      for (int c : f.tri_count) fresh.tri_offset.push_back(fresh.tri_offset.back() + c);
     }
     const size_t slots = fresh.particle.size() * fresh.slots;
     fresh.active.assign(fresh.particle.size(), 0);

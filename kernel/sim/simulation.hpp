@@ -75,6 +75,8 @@ class Simulation {
   EnergyBalance balance_;
   double balance_seconds_ = 0.0;
   ThreadGovernor governor_;
+  // The pair list before the current one, kept for its memory: the next rebuild builds into it.
+  PairList spare_pairs_;
 };
 
 }  // namespace demcal

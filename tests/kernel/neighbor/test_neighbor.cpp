@@ -100,5 +100,76 @@ TEST(NeighborList, HistorySurvivesResorting) {
   EXPECT_EQ(carried, touching_before);
 }
 
+// A rebuild builds into the list before last (Simulation keeps it for its memory), in the same
+// numbering when the particles were not re-sorted: what that list held must not leak into the new one.
+TEST(NeighborList, ARebuildIntoAnOldListCarriesTheTouchingPairsAndClearsTheRest) {
+  ParticleStore P = random_cloud(2400, 11);  // over 2000: parallel rows on two threads
+  const double skin = 0.001;
+  CellGrid grid;
+  PairList old;
+  old.stride = 3;
+  grid.build(P.position, 2 * P.radius.maxCoeff() + skin, 100000);
+  build_pair_list(P.position, P.radius, skin, grid, old);
+  std::set<std::pair<int, int>> was_touching;
+  for (int i = 0; i < P.size(); ++i)
+    for (int k = old.offsets[i]; k < old.offsets[i + 1]; ++k) {
+      const int j = old.neighbor[k];
+      old.touching[k] = (k % 3 != 0);
+      old.history[3 * k] = i, old.history[3 * k + 1] = j, old.history[3 * k + 2] = 1.0;
+      old.normal_force[k] = 2.0, old.overlap[k] = 1e-4;
+      if (old.touching[k]) was_touching.insert({i, j});
+    }
+  // A list that held something else: another cloud's pairs, all touching, their parts worked out.
+  PairList reused;
+  reused.stride = 3;
+  {
+    const ParticleStore Q = random_cloud(3000, 12);
+    CellGrid other;
+    other.build(Q.position, 2 * Q.radius.maxCoeff() + skin, 100000);
+    build_pair_list(Q.position, Q.radius, skin, other, reused);
+    std::fill(reused.history.begin(), reused.history.end(), 7.0);
+    std::fill(reused.touching.begin(), reused.touching.end(), std::uint8_t{1});
+    std::fill(reused.normal_force.begin(), reused.normal_force.end(), 7.0);
+    std::fill(reused.overlap.begin(), reused.overlap.end(), 7.0);
+    ASSERT_EQ(reused.row_parts(2).back(), Q.size());
+  }
+  // Every sphere moves a little: some pairs come into range, some leave it.
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> jitter(-0.0008, 0.0008);
+  for (int i = 0; i < P.size(); ++i) P.position.col(i) += Vec3(jitter(rng), jitter(rng), jitter(rng));
+  grid.build(P.position, 2 * P.radius.maxCoeff() + skin, 100000);
+  build_pair_list(P.position, P.radius, skin, grid, reused);
+  EXPECT_EQ(listed(P, reused), brute_force(P, skin));
+  std::vector<int> same(P.size());
+  for (int k = 0; k < P.size(); ++k) same[k] = k;
+  carry_history(old, same, reused);
+  int carried = 0, kept_in_range = 0;
+  for (int i = 0; i < P.size(); ++i)
+    for (int k = reused.offsets[i]; k < reused.offsets[i + 1]; ++k) {
+      const int j = reused.neighbor[k];
+      const bool touching = was_touching.count({i, j}) > 0;
+      kept_in_range += touching;
+      ASSERT_EQ(reused.touching[k] != 0, touching) << i << " " << j;
+      if (touching) {
+        ++carried;
+        EXPECT_EQ(reused.history[3 * k], i);
+        EXPECT_EQ(reused.history[3 * k + 1], j);
+        EXPECT_EQ(reused.normal_force[k], 2.0);
+        EXPECT_EQ(reused.overlap[k], 1e-4);
+      } else {
+        for (int q = 0; q < 3; ++q) EXPECT_EQ(reused.history[3 * k + q], 0.0);
+        EXPECT_EQ(reused.normal_force[k], 0.0);
+        EXPECT_EQ(reused.overlap[k], 0.0);
+      }
+    }
+  EXPECT_GT(carried, 0);
+  EXPECT_LT(kept_in_range, int(was_touching.size()));  // the jitter moved some touching pairs out of range
+  // The parts are this list's, not the other cloud's.
+  const std::vector<int>& parts = reused.row_parts(2);
+  ASSERT_EQ(parts.size(), 3u);
+  EXPECT_EQ(parts.back(), P.size());
+  EXPECT_NEAR(reused.offsets[parts[1]], 0.5 * reused.pairs(), 0.02 * reused.pairs());
+}
+
 }  // namespace
 }  // namespace demcal
