@@ -7,6 +7,7 @@
 
 #include "app/bench_noise.hpp"
 #include "app/commands.hpp"
+#include "bench/core_to_core.hpp"
 #include "bench/dense_bed.hpp"
 #include "bench/stress_case.hpp"
 #include "kernel/common/input_error.hpp"
@@ -84,6 +85,27 @@ int stress(const std::string& only, bool as_json, const std::string& cache, int 
   return failed ? 1 : 0;
 }
 
+// `demcal bench --core-to-core [--rounds R] [--json]`: a cache line's round trip between every pair of
+// cores the process may use (bench/core_to_core.hpp), the figure that says how well threads can scale.
+int print_core_round_trips(int rounds, bool as_json) {
+  const std::vector<bench::CoreRoundTrip> trips = bench::core_round_trips(rounds);
+  if (as_json) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& t : trips) out.push_back({{"core_a", t.core_a}, {"core_b", t.core_b}, {"round_trip_ns", t.nanoseconds}});
+    std::cout << out.dump() << '\n';
+    return 0;
+  }
+  if (trips.empty()) {
+    std::cout << "one core only: nothing to measure\n";
+    return 0;
+  }
+  std::cout << std::left << std::setw(8) << "core" << std::setw(8) << "core" << "round trip [ns], best of " << rounds << '\n';
+  for (const auto& t : trips)
+    std::cout << std::left << std::setw(8) << t.core_a << std::setw(8) << t.core_b << std::fixed << std::setprecision(0)
+              << t.nanoseconds << std::defaultfloat << '\n';
+  return 0;
+}
+
 // `demcal bench --watchdog-cost [--n N] [--threads T] [--steps S] [--rounds R] [--json]`: the energy
 // balance's share of a dense step, measured as CPU time, best of R interleaved runs with it on and off.
 int watchdog_cost(const std::vector<int>& sizes, int threads, long steps, int rounds, bool as_json,
@@ -129,6 +151,7 @@ int bench(const Args& args) {
   std::string stress_case;
   bool cost_of_watchdog = false;
   bool noise = false;
+  bool core_to_core = false;
   long rounds = 5;
   bool rounds_given = false;
   bool sizes_given = false;
@@ -147,10 +170,12 @@ int bench(const Args& args) {
     else if (a == "--watchdog-cost") cost_of_watchdog = true;
     else if (a == "--rounds") rounds = parse_positive(args, k, a), rounds_given = true;
     else if (a == "--noise") noise = true;
-    else throw InputError("unknown option '" + a + "'; known: --n N, --threads T, --steps S, --json, --cache DIR, --liggghts-dir DIR, --model NORMAL,TANGENTIAL,ADHESION,ROLLING, --shape TEMPLATE, --stress [--case NAME], --watchdog-cost [--rounds R], --noise [--rounds R]");
+    else if (a == "--core-to-core") core_to_core = true;
+    else throw InputError("unknown option '" + a + "'; known: --n N, --threads T, --steps S, --json, --cache DIR, --liggghts-dir DIR, --model NORMAL,TANGENTIAL,ADHESION,ROLLING, --shape TEMPLATE, --stress [--case NAME], --watchdog-cost [--rounds R], --noise [--rounds R], --core-to-core [--rounds R]");
   }
   if (!stress_case.empty() && !stress_suite) throw InputError("--case NAME selects a stress case: give --stress too");
   if (stress_suite) return stress(stress_case, as_json, cache, threads.size() == 1 ? threads[0] : 1, steps_given ? steps : 0);
+  if (core_to_core) return print_core_round_trips(rounds_given ? int(rounds) : 3, as_json);
   if (noise)
     return bench_noise(sizes_given ? sizes : std::vector<int>{10000}, steps, rounds_given ? int(rounds) : 3, as_json, cache);
   if (cost_of_watchdog)

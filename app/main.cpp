@@ -22,6 +22,8 @@ void usage() {
                "  bench --noise [--n N] [--rounds R]                 quiet and beside a process spinning on one core:\n"
                "                             1 thread, a fixed team of all cores, the default (thread governor)\n"
                "  bench --watchdog-cost [--rounds R]                 the energy watchdog's CPU cost on the bed\n"
+               "  bench --core-to-core [--rounds R] [--json]         a cache line's round trip between each pair of\n"
+               "                             cores: what decides how well threads scale here\n"
                "  validate STUDY.json        check a study, print its size (or SCENE.json: check a scene)\n"
                "  validate STUDY.json --workers W [--threads T] [--db STORE] [--json]\n"
                "                             and the campaign's expected wall time on W workers of T threads\n"

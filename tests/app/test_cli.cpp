@@ -9,6 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "kernel/contact/registry.hpp"
 
@@ -109,6 +112,24 @@ TEST(Cli, ValidateAndRunRefuseAMeasurementTheSceneDoesNotReport) {
   EXPECT_EQ(campaign.code, 2);
   EXPECT_EQ(campaign.out, "demcal run: " + message);
   EXPECT_FALSE(fs::exists(db));
+}
+
+// The probe reports every pair of the cores this process may use; pinned to one core it has none.
+TEST(Cli, BenchCoreToCoreReportsEachPairOfAllowedCores) {
+  using demcal::app_test::run_shell, demcal::app_test::Streams;
+  const std::string probe = std::string(DEMCAL_EXE) + " bench --core-to-core --rounds 1 --json";
+  const Result one = run_shell("taskset -c 0 " + probe, Streams::stdout_only);
+  ASSERT_EQ(one.code, 0) << one.out;
+  EXPECT_EQ(nlohmann::json::parse(one.out), nlohmann::json::array());
+  const int cores = int(std::thread::hardware_concurrency());
+  if (cores < 2) GTEST_SKIP() << "one core: no pair to measure";
+  const Result two = run_shell("taskset -c 0,1 " + probe, Streams::stdout_only);
+  ASSERT_EQ(two.code, 0) << two.out;
+  const nlohmann::json pairs = nlohmann::json::parse(two.out);
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0]["core_a"], 0);
+  EXPECT_EQ(pairs[0]["core_b"], 1);
+  EXPECT_GT(pairs[0]["round_trip_ns"].get<double>(), 0.0);
 }
 
 }  // namespace
