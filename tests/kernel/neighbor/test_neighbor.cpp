@@ -42,6 +42,15 @@ ParticleStore random_cloud(int n, std::uint64_t seed) {
   return P;
 }
 
+// The pair list of P with `stride` history doubles a pair; `grid` is left built over P.
+PairList build_list(const ParticleStore& P, double skin, CellGrid& grid, int stride) {
+  PairList L;
+  L.stride = stride;
+  grid.build(P.position, 2 * P.radius.maxCoeff() + skin, 100000);
+  build_pair_list(P.position, P.radius, skin, grid, L);
+  return L;
+}
+
 TEST(NeighborList, EqualsBruteForceBeforeAndAfterSorting) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     ParticleStore P = random_cloud(1500, seed);
@@ -62,10 +71,7 @@ TEST(NeighborList, HistorySurvivesResorting) {
   ParticleStore P = random_cloud(800, 7);
   const double skin = 0.001;
   CellGrid grid;
-  PairList old;
-  old.stride = 3;
-  grid.build(P.position, 2 * P.radius.maxCoeff() + skin, 100000);
-  build_pair_list(P.position, P.radius, skin, grid, old);
+  PairList old = build_list(P, skin, grid, 3);
   // Tag every pair's history with its two ids; mark every other pair touching.
   for (int i = 0; i < P.size(); ++i)
     for (int k = old.offsets[i]; k < old.offsets[i + 1]; ++k) {
@@ -106,10 +112,7 @@ TEST(NeighborList, ARebuildIntoAnOldListCarriesTheTouchingPairsAndClearsTheRest)
   ParticleStore P = random_cloud(2400, 11);  // over 2000: parallel rows on two threads
   const double skin = 0.001;
   CellGrid grid;
-  PairList old;
-  old.stride = 3;
-  grid.build(P.position, 2 * P.radius.maxCoeff() + skin, 100000);
-  build_pair_list(P.position, P.radius, skin, grid, old);
+  PairList old = build_list(P, skin, grid, 3);
   std::set<std::pair<int, int>> was_touching;
   for (int i = 0; i < P.size(); ++i)
     for (int k = old.offsets[i]; k < old.offsets[i + 1]; ++k) {
@@ -120,13 +123,10 @@ TEST(NeighborList, ARebuildIntoAnOldListCarriesTheTouchingPairsAndClearsTheRest)
       if (old.touching[k]) was_touching.insert({i, j});
     }
   // A list that held something else: another cloud's pairs, all touching, their parts worked out.
-  PairList reused;
-  reused.stride = 3;
+  CellGrid other;
+  const ParticleStore Q = random_cloud(3000, 12);
+  PairList reused = build_list(Q, skin, other, 3);
   {
-    const ParticleStore Q = random_cloud(3000, 12);
-    CellGrid other;
-    other.build(Q.position, 2 * Q.radius.maxCoeff() + skin, 100000);
-    build_pair_list(Q.position, Q.radius, skin, other, reused);
     std::fill(reused.history.begin(), reused.history.end(), 7.0);
     std::fill(reused.touching.begin(), reused.touching.end(), std::uint8_t{1});
     std::fill(reused.normal_force.begin(), reused.normal_force.end(), 7.0);
