@@ -122,4 +122,26 @@ inline int parallel_first(int n, Pred&& pred, const std::vector<int>* cuts = nul
       [](int a, int b) { return b < a ? b : a; });
 }
 
+// The sum of f(i) over [0, n), starting from `zero`. The parts are `cuts` when they fit, else
+// partitions_for(n) even ranges; each part sums in index order and the parts' sums are added in part
+// order. Unlike over_parts, a team of one still sums part by part, so the bits depend on the
+// configured thread count only, never on the team the governor allows.
+template <class T, class F>
+inline T parallel_sum(int n, const T& zero, F&& f, const std::vector<int>* cuts = nullptr) {
+  const bool fit = cuts_fit(cuts, n);
+  const int parts = fit ? int(cuts->size()) - 1 : partitions_for(n);
+  auto begin_of = [&](int p) { return fit ? (*cuts)[p] : int(std::int64_t(n) * p / parts); };
+  auto range_sum = [&](int begin, int end) {
+    T sum = zero;
+    for (int i = begin; i < end; ++i) sum += f(i);
+    return sum;
+  };
+  if (parts == 1) return range_sum(0, n);
+  std::vector<T> partial(parts, zero);
+  for_each_part(parts, team_for(n), [&](int p) { partial[p] = range_sum(begin_of(p), begin_of(p + 1)); });
+  T out = partial[0];
+  for (int p = 1; p < parts; ++p) out += partial[p];
+  return out;
+}
+
 }  // namespace demcal

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "kernel/common/format.hpp"
+#include "kernel/common/parallel.hpp"
 #include "kernel/contact/models.hpp"
 
 namespace demcal {
@@ -24,11 +25,15 @@ bool EnergyBalance::applies(const System& s) {
 // header bounds.
 double normal_spring_energy(const System& s) {
   const double share = s.model.normal == contact::choice_of<contact::normal::Hertz>() ? 0.4 : 0.5;
-  double e = 0.0;
   const PairList& L = s.pairs;
   const int pairs = L.pairs();
-  for (int k = 0; k < pairs; ++k)
-    if (L.touching[k]) e += std::max(L.normal_force[k], 0.0) * std::max(L.overlap[k], 0.0);
+  // The pairs of the pair loop's parts, each summed by the thread that wrote them (parallel.hpp).
+  std::vector<int> pair_cuts;
+  if (const std::vector<int>* rows = particle_parts(s))
+    for (int r : *rows) pair_cuts.push_back(L.offsets[r]);
+  double e = parallel_sum(pairs, 0.0, [&](int k) {
+    return L.touching[k] ? std::max(L.normal_force[k], 0.0) * std::max(L.overlap[k], 0.0) : 0.0;
+  }, pair_cuts.empty() ? nullptr : &pair_cuts);
   for (const WallState& w : s.walls) {
     const WallCandidates& C = w.candidates;
     for (size_t c = 0; c < C.particle.size(); ++c)
@@ -51,20 +56,18 @@ double EnergyBalance::external_power(const System& s, std::vector<double>& wall_
   }
   if (!fixed_movers_) return 0.0;
   const ParticleStore& P = s.particles;
-  double p = 0.0;
-  for (int i = 0; i < P.size(); ++i) {
-    if (!P.fixed[i] || P.body[i] >= 0) continue;
+  return -parallel_sum(P.size(), 0.0, [&](int i) {
+    if (!P.fixed[i] || P.body[i] >= 0) return 0.0;
     const Vec3 contact_force = P.force.col(i) - P.mass[i] * s.settings.gravity;
-    p -= contact_force.dot(P.velocity.col(i)) + P.torque.col(i).dot(P.angular_velocity.col(i));
-  }
-  return p;
+    return contact_force.dot(P.velocity.col(i)) + P.torque.col(i).dot(P.angular_velocity.col(i));
+  }, particle_parts(s));
 }
 
 Vec3 EnergyBalance::mass_moment(const System& s) const {
   const ParticleStore& P = s.particles;
-  Vec3 m = Vec3::Zero();
-  for (int i = 0; i < P.size(); ++i)
-    if (!P.fixed[i] && P.body[i] < 0) m += P.mass[i] * P.position.col(i);
+  Vec3 m = parallel_sum(P.size(), Vec3(Vec3::Zero()), [&](int i) -> Vec3 {
+    return !P.fixed[i] && P.body[i] < 0 ? Vec3(P.mass[i] * P.position.col(i)) : Vec3(Vec3::Zero());
+  }, particle_parts(s));
   const ClumpStore& C = s.clumps;
   for (int c = 0; c < C.size(); ++c) m += C.mass[c] * C.position[c];
   return m;

@@ -107,11 +107,11 @@ void Simulation::stop(std::string reason) {
 
 double Simulation::kinetic_energy() const {
   const ParticleStore& P = s_.particles;
-  double e = 0.0;
-  for (int i = 0; i < P.size(); ++i) {
-    if (P.fixed[i] || P.body[i] >= 0) continue;  // clump members count through their clump
-    e += 0.5 * P.mass[i] * P.velocity.col(i).squaredNorm() + 0.5 * P.inertia[i] * P.angular_velocity.col(i).squaredNorm();
-  }
+  // In the pair loop's parts: each thread reads the lines it wrote (parallel.hpp).
+  double e = parallel_sum(P.size(), 0.0, [&](int i) {
+    if (P.fixed[i] || P.body[i] >= 0) return 0.0;  // clump members count through their clump
+    return 0.5 * P.mass[i] * P.velocity.col(i).squaredNorm() + 0.5 * P.inertia[i] * P.angular_velocity.col(i).squaredNorm();
+  }, particle_parts(s_));
   const ClumpStore& C = s_.clumps;
   for (int c = 0; c < C.size(); ++c) e += 0.5 * C.mass[c] * C.velocity[c].squaredNorm() + C.rotational_energy(c);
   return e;

@@ -63,6 +63,31 @@ TEST(ThreadGovernor, FourPartsGiveTheSameBitsOnOneTwoOrFourThreads) {
   }
 }
 
+// Sums (the energy balance's kinetic, potential and elastic energy) keep their parts when the
+// governor lets one thread run them, so their bits depend on the configured threads only.
+TEST(ThreadGovernor, ASumKeepsItsBitsWhateverTheTeam) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(2);
+  const int n = 5000;
+  auto term = [](int i) { return 1.0 / (i + 1.0) + 1e8 * (i % 7 == 0); };  // rounding depends on the order
+  const std::vector<int> cuts{0, 1700, n};
+  double whole[2], cut[2];
+  for (int team : {1, 2}) {
+    governed_team_limit = team < 2 ? team : 0;
+    whole[team - 1] = parallel_sum(n, 0.0, term);
+    cut[team - 1] = parallel_sum(n, 0.0, term, &cuts);
+  }
+  governed_team_limit = 0;
+  omp_set_num_threads(saved);
+  EXPECT_EQ(whole[0], whole[1]);
+  EXPECT_EQ(cut[0], cut[1]);
+  // The order matters for these terms: one range, or other parts, give other bits.
+  double serial = 0.0;
+  for (int i = 0; i < n; ++i) serial += term(i);
+  EXPECT_NE(serial, whole[0]);
+  EXPECT_NE(cut[0], whole[0]);
+}
+
 // Steps of 1 ms with the whole team and `one_thread` ms with one, for `windows` of the governor's
 // windows; returns the share of steps it ran on one thread.
 double share_on_one_thread(ThreadGovernor& g, double one_thread_ms, int windows) {
