@@ -196,6 +196,9 @@ int bench(const Args& args) {
     std::cout << std::left << std::setw(8) << "N" << std::setw(9) << "threads" << std::setw(8) << "steps" << std::setw(14)
               << "Mpart-steps/s" << std::setw(13) << "M/cpu-s" << std::setw(11) << "neigh [s]" << std::setw(11) << "forces [s]" << std::setw(11)
               << "integr [s]" << std::setw(10) << "peak MiB" << std::setw(19) << "contacts/particle" << "pairs/particle\n";
+  // How close the first two cores are: the figure that says which two-thread speed-up to expect.
+  const bool several_threads = std::any_of(threads.begin(), threads.end(), [](int t) { return t > 1; });
+  const double round_trip_ns = several_threads ? bench::first_pair_round_trip_ns() : -1.0;
   for (int n : sizes) {
     bench::BedSpec spec;
     spec.n = n;
@@ -205,7 +208,9 @@ int bench(const Args& args) {
     for (int t : threads) {
       const bench::BenchResult r = bench::run_bench(bed, t, steps);
       if (as_json) {
-        std::cout << r.to_json().dump() << '\n';
+        nlohmann::json row = r.to_json();
+        if (round_trip_ns > 0.0) row["core_round_trip_ns"] = round_trip_ns;
+        std::cout << row.dump() << '\n';
       } else {
         std::cout << std::left << std::setw(8) << r.n << std::setw(9) << r.threads << std::setw(8) << r.steps << std::setw(14)
                   << std::setprecision(3) << r.particle_steps_per_second / 1e6 << std::setw(13)
@@ -217,6 +222,10 @@ int bench(const Args& args) {
       std::cout.flush();
     }
   }
+  if (!as_json && round_trip_ns > 0.0)
+    std::cout << "the first two cores hand a cache line back and forth in " << std::fixed << std::setprecision(0)
+              << round_trip_ns << std::defaultfloat
+              << " ns (best of 3; a few hundred ns: threads share lines slowly here, see bench --core-to-core)\n";
   return 0;
 }
 

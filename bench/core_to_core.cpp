@@ -77,4 +77,12 @@ std::vector<CoreRoundTrip> core_round_trips(int rounds, int bounces) {
   return out;
 }
 
+double first_pair_round_trip_ns(int bounces) {
+  const std::vector<int> cpus = allowed_cpus();
+  if (cpus.size() < 2) return -1.0;
+  double best = round_trip_ns(cpus[0], cpus[1], bounces);
+  for (int r = 1; r < 3; ++r) best = std::min(best, round_trip_ns(cpus[0], cpus[1], bounces));
+  return best;
+}
+
 }  // namespace demcal::bench

@@ -17,4 +17,9 @@ struct CoreRoundTrip {
 // measurement, best of `rounds`. Empty when the process may run on one CPU only.
 std::vector<CoreRoundTrip> core_round_trips(int rounds, int bounces = 100000);
 
+// The first two allowed CPUs only (those a two-thread run uses first), best of 3 rounds of `bounces`:
+// a few milliseconds, cheap enough to print beside every multi-thread benchmark. Negative when the
+// process may run on one CPU only.
+double first_pair_round_trip_ns(int bounces = 20000);
+
 }  // namespace demcal::bench
