@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <thread>
+#include <vector>
+
+#include <sched.h>
 
 #include <nlohmann/json.hpp>
 
@@ -114,22 +116,35 @@ TEST(Cli, ValidateAndRunRefuseAMeasurementTheSceneDoesNotReport) {
   EXPECT_FALSE(fs::exists(db));
 }
 
-// The probe reports every pair of the cores this process may use; pinned to one core it has none.
+// The probe reports every pair of the cores this process may use: pinned to one core none, pinned to
+// two (the first two this test may use, when it may use two) exactly that pair.
 TEST(Cli, BenchCoreToCoreReportsEachPairOfAllowedCores) {
   using demcal::app_test::run_shell, demcal::app_test::Streams;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  ASSERT_EQ(sched_getaffinity(0, sizeof set, &set), 0);
+  std::vector<int> allowed;
+  for (int c = 0; c < CPU_SETSIZE && allowed.size() < 2; ++c)
+    if (CPU_ISSET(c, &set)) allowed.push_back(c);
+  ASSERT_FALSE(allowed.empty());
   const std::string probe = std::string(DEMCAL_EXE) + " bench --core-to-core --rounds 1 --json";
-  const Result one = run_shell("taskset -c 0 " + probe, Streams::stdout_only);
+  const Result one = run_shell("taskset -c " + std::to_string(allowed[0]) + " " + probe, Streams::stdout_only);
   ASSERT_EQ(one.code, 0) << one.out;
   EXPECT_EQ(nlohmann::json::parse(one.out), nlohmann::json::array());
-  const int cores = int(std::thread::hardware_concurrency());
-  if (cores < 2) GTEST_SKIP() << "one core: no pair to measure";
-  const Result two = run_shell("taskset -c 0,1 " + probe, Streams::stdout_only);
-  ASSERT_EQ(two.code, 0) << two.out;
-  const nlohmann::json pairs = nlohmann::json::parse(two.out);
-  ASSERT_EQ(pairs.size(), 1u);
-  EXPECT_EQ(pairs[0]["core_a"], 0);
-  EXPECT_EQ(pairs[0]["core_b"], 1);
-  EXPECT_GT(pairs[0]["round_trip_ns"].get<double>(), 0.0);
+  std::string list;
+  for (int c : allowed) {
+    if (!list.empty()) list += ',';
+    list += std::to_string(c);
+  }
+  const Result some = run_shell("taskset -c " + list + " " + probe, Streams::stdout_only);
+  ASSERT_EQ(some.code, 0) << some.out;
+  const nlohmann::json pairs = nlohmann::json::parse(some.out);
+  ASSERT_EQ(pairs.size(), allowed.size() - 1);  // two cores: one pair; a one-core machine: none
+  for (const nlohmann::json& pair : pairs) {
+    EXPECT_EQ(pair["core_a"], allowed[0]);
+    EXPECT_EQ(pair["core_b"], allowed[1]);
+    EXPECT_GT(pair["round_trip_ns"].get<double>(), 0.0);
+  }
 }
 
 }  // namespace
