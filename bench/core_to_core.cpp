@@ -60,29 +60,26 @@ double round_trip_ns(int a, int b, int bounces) {
   return std::chrono::duration<double, std::nano>(end - start).count() / double(std::max(bounces - 1, 1));
 }
 
+double best_round_trip_ns(int a, int b, int rounds, int bounces) {
+  double best = round_trip_ns(a, b, bounces);
+  for (int r = 1; r < rounds; ++r) best = std::min(best, round_trip_ns(a, b, bounces));
+  return best;
+}
+
 }  // namespace
 
 std::vector<CoreRoundTrip> core_round_trips(int rounds, int bounces) {
   const std::vector<int> cpus = allowed_cpus();
   std::vector<CoreRoundTrip> out;
   for (size_t i = 0; i < cpus.size(); ++i)
-    for (size_t j = i + 1; j < cpus.size(); ++j) {
-      double best = 0.0;
-      for (int r = 0; r < std::max(rounds, 1); ++r) {
-        const double t = round_trip_ns(cpus[i], cpus[j], bounces);
-        best = r == 0 ? t : std::min(best, t);
-      }
-      out.push_back({cpus[i], cpus[j], best});
-    }
+    for (size_t j = i + 1; j < cpus.size(); ++j)
+      out.push_back({cpus[i], cpus[j], best_round_trip_ns(cpus[i], cpus[j], rounds, bounces)});
   return out;
 }
 
 double first_pair_round_trip_ns(int bounces) {
   const std::vector<int> cpus = allowed_cpus();
-  if (cpus.size() < 2) return -1.0;
-  double best = round_trip_ns(cpus[0], cpus[1], bounces);
-  for (int r = 1; r < 3; ++r) best = std::min(best, round_trip_ns(cpus[0], cpus[1], bounces));
-  return best;
+  return cpus.size() < 2 ? -1.0 : best_round_trip_ns(cpus[0], cpus[1], 3, bounces);
 }
 
 }  // namespace demcal::bench

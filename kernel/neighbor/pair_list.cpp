@@ -42,8 +42,7 @@ void build_pair_list(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, d
   // arrays keep their memory from the last build into the same PairList (Simulation keeps a spare),
   // so a rebuild neither faults in fresh pages nor clears them twice.
   const auto copy_spheres = [&](int t) {
-    const int lo = int(std::int64_t(n) * t / threads), hi = int(std::int64_t(n) * (t + 1) / threads);
-    for (int s = lo; s < hi; ++s) {
+    for (int s = chunk_begin[t]; s < chunk_begin[t + 1]; ++s) {
       const int j = sorted[s];
       spheres[s] = {x(0, j), x(1, j), x(2, j), radius[j], j};
     }
