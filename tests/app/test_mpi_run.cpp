@@ -449,10 +449,10 @@ TEST(MpiRun, SeveralTasksOfSrunWithoutAnMpiPluginAreRefused) {
   EXPECT_EQ(demcal::db::Store::open(db.string(), demcal::db::OpenMode::read_only).trial_counts().complete, 8);
 }
 
+// Only a build without MPI refuses; a build with MPI serves the same launch (the other MpiRun tests),
+// and the launcher detection behind both is tested in every build (LaunchEnvironment.*).
+#ifndef DEMCAL_WITH_MPI
 TEST(MpiRun, WithoutMpiARunStartedAsSeveralProcessesIsRefused) {
-#ifdef DEMCAL_WITH_MPI
-  GTEST_SKIP() << "demcal was built with MPI: mpirun -np N demcal run is served (the other MpiRun tests)";
-#else
   const fs::path study = write_study("refused", design_study());
   const fs::path db = kDir / "refused.sqlite";
   remove_db(db);
@@ -465,7 +465,7 @@ TEST(MpiRun, WithoutMpiARunStartedAsSeveralProcessesIsRefused) {
             "was built without MPI: each process would run the whole campaign into the same store. Build it with MPI "
             "(docs/cluster.md), or run `demcal run` without mpirun or srun\n");
   EXPECT_FALSE(fs::exists(db));
-#endif
 }
+#endif
 
 }  // namespace
