@@ -67,6 +67,7 @@ class ContactLoop final : public ForceEngine {
 
   void compute(System& s) override {
     time_ = s.time;
+    record_ = s.record_pair_forces;
     ParticleStore& P = s.particles;
     const int n = P.size();
     const Vec3 g = s.settings.gravity;
@@ -74,8 +75,8 @@ class ContactLoop final : public ForceEngine {
       P.force.col(i) = P.mass[i] * g;
       P.torque.col(i).setZero();
     }, particle_parts(s));
-    double worst = 0.0;
-    compute_pairs(s, worst);
+    s.deepest_pair = compute_pairs(s);
+    double worst = s.deepest_pair.fraction;
     for (WallState& w : s.walls) compute_wall(s, w, worst);
     s.max_overlap_fraction_seen = worst;
   }
@@ -343,15 +344,24 @@ class ContactLoop final : public ForceEngine {
     }
   }
 
-  // The batch's contacts back into the pair list (touching flag, normal force, overlap, history).
-  static void store_contacts(PairList& L, const Batch& B) {
+  // The batch's contacts back into the pair list: touching flag and history, and the normal force and
+  // overlap on the steps that record them.
+  void store_contacts(PairList& L, const Batch& B) const {
     for (int c = 0; c < B.count; ++c) {
       const int k = B.slot[c];
       L.touching[k] = 1;
-      L.normal_force[k] = B.fn[c];
-      L.overlap[k] = B.overlap[c];
       for (int q = 0; q < kStride; ++q) L.history[size_t(k) * kStride + q] = B.history[q][c];
     }
+    if (record_)
+      for (int c = 0; c < B.count; ++c) {
+        L.normal_force[B.slot[c]] = B.fn[c];
+        L.overlap[B.slot[c]] = B.overlap[c];
+      }
+  }
+
+  // The batch's contacts against the deepest one so far: a branch that is rarely taken, so predicted.
+  static void find_deepest(const Batch& b, int c, DeepestPair& deepest) {
+    if (b.fraction[c] > deepest.fraction) deepest = {b.fraction[c], b.slot[c], b.fn[c]};
   }
 
   // The touching pairs of rows row_of(0), ..., row_of(n_rows - 1) (ascending particles) whose partner
@@ -388,14 +398,14 @@ class ContactLoop final : public ForceEngine {
   // batches, costs a branch per contact that a dense bed cannot predict: 1.55 against 1.9 times the
   // old pair loop's speed, measured.)
   void pairs_range(ParticleStore& P, PairList& L, int begin, int end, int fast, double dt,
-                   std::vector<std::vector<Foreign>>& foreign, const int* first_row, double& worst_t,
+                   std::vector<std::vector<Foreign>>& foreign, const int* first_row, DeepestPair& deepest_t,
                    std::int64_t& broken_t, Batch& B) const {
     int to = 0;  // the destination part of the last foreign contribution: most go to the next part
     auto take = [&](const Batch& b) {
       for (int c = 0; c < b.count; ++c) {
         const int i = b.row[c], j = b.other[c];
         if constexpr (Adhesion::kBond) broken_t += b.broke[c];
-        worst_t = std::max(worst_t, b.fraction[c]);
+        find_deepest(b, c, deepest_t);
         const Vec3 f = b.force(c).eigen(), t_j = b.torque_j(c).eigen();
         P.force.col(i) += f;
         P.torque.col(i) += b.torque_i(c).eigen();
@@ -414,7 +424,8 @@ class ContactLoop final : public ForceEngine {
     run_batches(P, L, end - begin, [begin](int r) { return begin + r; }, keep, dt, B, take);
   }
 
-  void compute_pairs(System& s, double& worst_out) {
+  // Returns the deepest pair contact; parts are searched in order, so ties go to the first in the list.
+  DeepestPair compute_pairs(System& s) {
     ParticleStore& P = s.particles;
     PairList& L = s.pairs;
     const int n = P.size();
@@ -423,20 +434,19 @@ class ContactLoop final : public ForceEngine {
     const int parts = partitions_for(n);
     if (parts == 1) {
       // No OpenMP region (see parallel_for) and no foreign contributions: one range holds every row.
-      double worst_t = 0.0;
+      DeepestPair deepest;
       std::int64_t broken_t = 0;
       foreign_.resize(1);
       foreign_[0].assign(1, {});  // stays empty: every partner lies inside the one range
       batches_.resize(1);
       const int rows[2] = {0, n};
-      pairs_range(P, L, 0, n, fast, dt, foreign_[0], rows, worst_t, broken_t, batches_[0]);
+      pairs_range(P, L, 0, n, fast, dt, foreign_[0], rows, deepest, broken_t, batches_[0]);
       s.broken_bonds += broken_t;
-      worst_out = std::max(worst_out, worst_t);
-      return;
+      return deepest;
     }
     foreign_.resize(parts);
     batches_.resize(parts);
-    std::vector<double> worst(parts, 0.0);
+    std::vector<DeepestPair> deepest(parts);
     std::vector<std::int64_t> broken(parts, 0);
     // Part t owns rows [begin, end) and adds directly only to them; what it adds to a later part's rows
     // is kept, by destination part, and added after all parts: each part adds what the earlier parts
@@ -448,10 +458,8 @@ class ContactLoop final : public ForceEngine {
       std::vector<std::vector<Foreign>>& foreign = foreign_[t];
       foreign.resize(parts);
       for (auto& to : foreign) to.clear();
-      double worst_t = 0.0;
       std::int64_t broken_t = 0;
-      pairs_range(P, L, begin, end, fast, dt, foreign, first_row.data(), worst_t, broken_t, batches_[t]);
-      worst[t] = worst_t;
+      pairs_range(P, L, begin, end, fast, dt, foreign, first_row.data(), deepest[t], broken_t, batches_[t]);
       broken[t] = broken_t;
     });
     for (auto b : broken) s.broken_bonds += b;
@@ -462,14 +470,18 @@ class ContactLoop final : public ForceEngine {
           P.torque.col(c.j) += c.t;
         }
     });
-    for (double w : worst) worst_out = std::max(worst_out, w);
+    DeepestPair out;
+    for (const DeepestPair& d : deepest)
+      if (d.fraction > out.fraction) out = d;
+    return out;
   }
 
  public:
   // Serial: the substepped group is small (a lining of ~10^2 discs) and runs ~10^2 times per step.
-  double compute_fast(System& s, const std::vector<int>& fast, Eigen::Matrix3Xd& force, Eigen::Matrix3Xd& torque,
-                      double dt, double time) override {
+  DeepestPair compute_fast(System& s, const std::vector<int>& fast, Eigen::Matrix3Xd& force,
+                           Eigen::Matrix3Xd& torque, double dt, double time) override {
     time_ = time;
+    record_ = true;  // a small group: its stores cost nothing worth saving
     const ParticleStore& P = s.particles;
     PairList& L = s.pairs;
     const int material = s.settings.substep_material;
@@ -477,13 +489,13 @@ class ContactLoop final : public ForceEngine {
       force.col(i).setZero();
       torque.col(i).setZero();
     }
-    double worst = 0.0;
+    DeepestPair deepest;
     batches_.resize(std::max<size_t>(batches_.size(), 1));
     auto take = [&](const Batch& b) {
       for (int c = 0; c < b.count; ++c) {
         const int i = b.row[c], j = b.other[c];
         if constexpr (Adhesion::kBond) s.broken_bonds += b.broke[c];
-        worst = std::max(worst, b.fraction[c]);
+        find_deepest(b, c, deepest);
         const Vec3 f = b.force(c).eigen();
         force.col(i) += f;
         torque.col(i) += b.torque_i(c).eigen();
@@ -493,7 +505,7 @@ class ContactLoop final : public ForceEngine {
     };
     auto keep = [&](int, int j) { return P.material[j] == material; };
     run_batches(P, L, int(fast.size()), [&](int r) { return fast[r]; }, keep, dt, batches_[0], take);
-    return worst;
+    return deepest;
   }
 
  private:
@@ -699,6 +711,7 @@ class ContactLoop final : public ForceEngine {
   int n_materials_;
   double reach_ = 0.0;
   double time_ = 0.0;  // of the step being computed, for bond formation
+  bool record_ = true;  // System::record_pair_forces of the step being computed
   std::vector<typename Normal::Params> normal_;
   std::vector<typename Tangential::Params> tangential_;
   std::vector<typename Adhesion::Params> adhesion_;

@@ -13,14 +13,16 @@ class ForceEngine {
  public:
   virtual ~ForceEngine() = default;
   // Zeroes forces and torques, adds gravity, then every particle-particle and particle-wall contact.
-  // Also records per-contact normal force and overlap, and System::max_overlap_fraction_seen.
+  // Also records System::max_overlap_fraction_seen and deepest_pair, each wall contact's normal force
+  // and overlap, and each pair's where System::record_pair_forces asks for them.
   // With multi-rate integration (SimulationSettings::substeps > 1) the pairs of two substep-material
   // particles are left out here; compute_fast() does them.
   virtual void compute(System& s) = 0;
   // Multi-rate: the forces and torques of the pairs among the particles `fast` (all of
   // settings.substep_material) alone, written to `force` and `torque` at those particles' columns, for
-  // an inner step `dt` at time `time` (bond formation). Returns the largest overlap / smaller radius.
-  virtual double compute_fast(System& s, const std::vector<int>& fast, Eigen::Matrix3Xd& force,
+  // an inner step `dt` at time `time` (bond formation). Records their pairs' normal forces and
+  // overlaps, and returns the deepest of those pairs.
+  virtual DeepestPair compute_fast(System& s, const std::vector<int>& fast, Eigen::Matrix3Xd& force,
                               Eigen::Matrix3Xd& torque, double dt, double time) = 0;
   // History doubles per contact for this combination.
   virtual int history_stride() const = 0;

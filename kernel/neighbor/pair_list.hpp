@@ -16,8 +16,10 @@ struct PairList {
   std::vector<int> neighbor;             // j of each pair
   std::vector<double> history;           // stride doubles per pair (tangential spring, rolling spring, ...)
   std::vector<std::uint8_t> touching;    // 1 while the pair is in contact (its history is live)
-  std::vector<double> normal_force;      // last normal force of the pair [N]; 0 when not touching
-  std::vector<double> overlap;           // last overlap [m]; <= 0 when not touching
+  // The normal force [N] and overlap [m] of each touching pair at the last step that recorded them
+  // (System::record_pair_forces); 0 for a pair not touching.
+  std::vector<double> normal_force;
+  std::vector<double> overlap;
   int stride = 0;
 
   int pairs() const { return static_cast<int>(neighbor.size()); }

@@ -303,6 +303,7 @@ json run_custom_scene(CustomScene scene) {
     write_csv_header(csv, s);
   }
   ContactEpisodes episodes;
+  sim.keep_pair_forces(scene.output.contacts);
   auto observe = [&](std::int64_t step) {
     if (scene.output.contacts) episodes.update(s);
     if (vtk && step % scene.output.vtk_every == 0) vtk->write_frame(s);

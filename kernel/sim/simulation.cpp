@@ -47,11 +47,12 @@ Simulation::Simulation(System system)
     fast_force_ = Eigen::Matrix3Xd::Zero(3, P.size());
     fast_torque_ = Eigen::Matrix3Xd::Zero(3, P.size());
     const double h = s_.settings.time_step / s_.settings.substeps;
-    fast_worst_overlap_ = engine_->compute_fast(s_, fast_, fast_force_, fast_torque_, h, s_.time);
+    fast_deepest_ = engine_->compute_fast(s_, fast_, fast_force_, fast_torque_, h, s_.time);
   }
+  s_.record_pair_forces = true;  // the energy balance starts from them
   engine_->compute(s_);
   constrain_to_plane();
-  s_.max_overlap_fraction_seen = std::max(s_.max_overlap_fraction_seen, fast_worst_overlap_);
+  add_fast_deepest();
   gather_member_loads(s_.clumps, s_.particles);
   balance_.start(s_, kinetic_energy());
   check_state();
@@ -79,8 +80,8 @@ void Simulation::substep_fast(double dt_outer) {
       P.angular_velocity.col(i) += (0.5 * h * P.inv_inertia[i]) * fast_torque_.col(i);
       P.position.col(i) += h * P.velocity.col(i);
     }
-    const double worst = engine_->compute_fast(s_, fast_, fast_force_, fast_torque_, h, s_.time + sub * h);
-    fast_worst_overlap_ = sub == 1 ? worst : std::max(fast_worst_overlap_, worst);
+    const DeepestPair deepest = engine_->compute_fast(s_, fast_, fast_force_, fast_torque_, h, s_.time + sub * h);
+    if (sub == 1 || deepest.fraction > fast_deepest_.fraction) fast_deepest_ = deepest;
     for (int i : fast_) {
       if (plane) {
         fast_force_(2, i) = 0.0;
@@ -115,6 +116,12 @@ double Simulation::kinetic_energy() const {
   const ClumpStore& C = s_.clumps;
   for (int c = 0; c < C.size(); ++c) e += 0.5 * C.mass[c] * C.velocity[c].squaredNorm() + C.rotational_energy(c);
   return e;
+}
+
+void Simulation::add_fast_deepest() {
+  if (!multirate()) return;
+  s_.max_overlap_fraction_seen = std::max(s_.max_overlap_fraction_seen, fast_deepest_.fraction);
+  if (fast_deepest_.fraction > s_.deepest_pair.fraction) s_.deepest_pair = fast_deepest_;
 }
 
 void Simulation::constrain_to_plane() {
@@ -289,23 +296,20 @@ bool Simulation::check_state(int first_bad) {
   }
   const double limit = s_.settings.watchdog.max_overlap_fraction;
   if (s_.max_overlap_fraction_seen > limit) {
-    // Name the worst contact: scan pairs, then walls.
-    const PairList& L = s_.pairs;
+    // Name the worst contact: the deepest pair, which the force loop found, then the walls' contacts.
     // Where it is and how hard it is pressed, so a user can tell a jam against a tool from a pour.
     double worst = 0.0, force = 0.0;
     Vec3 at = Vec3::Zero();
     std::string who;
-    for (int i = 0; i < n; ++i)
-      for (int k = L.offsets[i]; k < L.offsets[i + 1]; ++k) {
-        const int j = L.neighbor[k];
-        const double f = L.overlap[k] / std::min(P.radius[i], P.radius[j]);
-        if (L.touching[k] && f > worst) {
-          worst = f;
-          force = L.normal_force[k];
-          at = 0.5 * (P.position.col(i) + P.position.col(j));
-          who = "particles " + std::to_string(P.id[i]) + " and " + std::to_string(P.id[j]);
-        }
-      }
+    if (const DeepestPair& d = s_.deepest_pair; d.slot >= 0) {
+      const PairList& L = s_.pairs;
+      const int i = int(std::upper_bound(L.offsets.begin(), L.offsets.end(), d.slot) - L.offsets.begin()) - 1;
+      const int j = L.neighbor[d.slot];
+      worst = d.fraction;
+      force = d.normal_force;
+      at = 0.5 * (P.position.col(i) + P.position.col(j));
+      who = "particles " + std::to_string(P.id[i]) + " and " + std::to_string(P.id[j]);
+    }
     for (const WallState& w : s_.walls)
       for (int c = 0; c < static_cast<int>(w.candidates.particle.size()); ++c)
         for (int q = 0; q < w.candidates.active[c]; ++q) {
@@ -368,9 +372,10 @@ bool Simulation::step() {
   if (needs_rebuild(drift_is_last ? moved2 : -1.0)) rebuild(s_.rebuilds % std::max(s_.settings.sort_every, 1) == 0);
   const double t2 = omp_get_wtime();
   s_.timers.neighbor += t2 - t1;
+  s_.record_pair_forces = keep_pair_forces_ || balance_.due(s_.step);
   engine_->compute(s_);
   constrain_to_plane();
-  s_.max_overlap_fraction_seen = std::max(s_.max_overlap_fraction_seen, fast_worst_overlap_);
+  add_fast_deepest();
   for (WallState& w : s_.walls) {
     w.force_sum += w.force;
     w.torque_sum += w.torque;

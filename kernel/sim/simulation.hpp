@@ -42,6 +42,9 @@ class Simulation {
   const ThreadGovernor& governor() const { return governor_; }
   // Index of the particle whose input id is `id` (particles are re-sorted in memory).
   int index_of(int id) const;
+  // Record every pair's normal force and overlap at every step (System::record_pair_forces), for an
+  // observer that reads them after each step (contact episodes). Off: only on the energy balance's steps.
+  void keep_pair_forces(bool keep) { keep_pair_forces_ = keep; }
 
  private:
   void rebuild(bool sort);
@@ -51,6 +54,8 @@ class Simulation {
   bool needs_rebuild(double measured_max2) const;
   void move_walls();
   void constrain_to_plane();
+  // Multi-rate: the substepped pairs' deepest contact into the step's (System::deepest_pair).
+  void add_fast_deepest();
   // first_bad: the first runaway or non-finite particle when the step looked already (n: none);
   // negative: look here.
   bool check_state(int first_bad = -1);
@@ -71,10 +76,11 @@ class Simulation {
   std::vector<int> fast_;
   Eigen::Matrix3Xd fast_force_, fast_torque_;
   Eigen::Matrix3Xd fast_at_;  // their positions at the start of a step
-  double fast_worst_overlap_ = 0.0;
+  DeepestPair fast_deepest_;  // over the last step's substeps
   EnergyBalance balance_;
   double balance_seconds_ = 0.0;
   ThreadGovernor governor_;
+  bool keep_pair_forces_ = false;
   // The pair list before the current one, kept for its memory: the next rebuild builds into it.
   PairList spare_pairs_;
 };

@@ -77,6 +77,14 @@ struct WallState {
   WallCandidates candidates;
 };
 
+// The pair contact pressed deepest in a step (largest overlap / smaller radius), which the overlap
+// watchdog names: its pair-list slot (-1: no pair touches) and its normal force [N].
+struct DeepestPair {
+  double fraction = 0.0;
+  int slot = -1;
+  double normal_force = 0.0;
+};
+
 struct StepTimers {
   double neighbor = 0.0, forces = 0.0, integration = 0.0;  // [s]
 };
@@ -97,6 +105,12 @@ struct System {
   int rebuilds = 0;
   std::int64_t broken_bonds = 0;  // bonds broken so far (`bonded` adhesion)
   double max_overlap_fraction_seen = 0.0;  // this step
+  DeepestPair deepest_pair;                // this step
+  // Whether the pair loop stores each touching pair's normal force and overlap in `pairs` this step.
+  // Only diagnostics read them (the energy balance, contact episodes); the motion never depends on
+  // them, and leaving them out saves the loop two write streams. Simulation turns it on for the steps
+  // that read them.
+  bool record_pair_forces = true;
   StepTimers timers;
 };
 

@@ -36,6 +36,7 @@ TEST(Bonds, PairPulledApartBreaksAtTheTensileStrength) {
   s.particles.add_sphere(Vec3(2 * r, 0, 0), Vec3(speed, 0, 0), Vec3::Zero(), r, 2600.0, 0, true);
   testing::set_step(s, 0.1);
   Simulation sim(std::move(s));
+  sim.keep_pair_forces(true);  // read after each step
   auto& sys = sim.system();
   const double area = kPi * std::pow(0.5 * r, 2);
   double peak_tension = 0.0;

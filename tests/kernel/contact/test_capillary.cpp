@@ -180,6 +180,7 @@ TEST(Capillary, FormsOnContactPullsAcrossTheGapAndRupturesAtSc) {
   s.particles.add_sphere(Vec3(2 * kR + 0.5 * s_c, 0, 0), Vec3(-speed, 0, 0), Vec3::Zero(), kR, kWetSand.density, 0, false);
   testing::set_step(s, 0.2);
   Simulation sim(std::move(s));
+  sim.keep_pair_forces(true);  // read after each step
   System& sys = sim.system();
   const int mover = sim.index_of(1);
   auto gap = [&] { return (sys.particles.position.col(0) - sys.particles.position.col(1)).norm() - 2 * kR; };

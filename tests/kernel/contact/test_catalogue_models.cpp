@@ -44,6 +44,7 @@ TEST(WaltonBraun, RestitutionIsSqrtOfStiffnessRatioAndLeavesResidualOverlap) {
     s.particles.add_sphere(Vec3(r + 1e-6, 0, 0), Vec3(-v / 2, 0, 0), Vec3::Zero(), r, 2500.0, 0, false);
     testing::set_step(s, 0.01);
     Simulation sim(std::move(s));
+    sim.keep_pair_forces(true);  // read after each step
     double max_overlap = 0.0, zero_force_overlap = -1.0;
     bool touched = false;
     for (int k = 0; k < 1'000'000; ++k) {
@@ -112,6 +113,7 @@ TEST(Jkr, PairPulledApartSlowlyPullsOffAndSeparatesAtDeltaC) {
   s.particles.add_sphere(Vec3(2 * r - d0, 0, 0), Vec3(speed, 0, 0), Vec3::Zero(), r, 2500.0, 0, false);
   testing::set_step(s, 0.2);
   Simulation sim(std::move(s));
+  sim.keep_pair_forces(true);  // read after each step
   double most = 0.0, last_overlap_in_contact = 1.0;
   auto& sys = sim.system();
   const int mover = sim.index_of(1);

@@ -42,6 +42,7 @@ System sheared_cluster(const contact::ModelChoice& model) {
       }
   testing::set_step(s, 0.1);
   Simulation sim(std::move(s));
+  sim.keep_pair_forces(true);  // read after each step
   sim.run(5);
   EXPECT_TRUE(sim.status().stable) << sim.status().reason;
   return sim.system();

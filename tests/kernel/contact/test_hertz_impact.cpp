@@ -84,6 +84,7 @@ TEST(HertzImpact, TwoSpheresHeadOnMatchTheory) {
   const double m = s.particles.mass[0];
   const double e_star = kGlass.young / (2.0 * (1.0 - kGlass.poisson * kGlass.poisson));
   Simulation sim(std::move(s));
+  sim.keep_pair_forces(true);  // read after each step
   auto overlap = [&] {
     const auto& P = sim.system().particles;
     return P.radius[0] + P.radius[1] - (P.position.col(0) - P.position.col(1)).norm();
