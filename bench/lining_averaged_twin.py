@@ -33,9 +33,9 @@ import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SCENE = os.path.join(ROOT, "studies", "scenes", "lining_twin_packings.json")
-TRUTH = {"mu": 0.5, "epsilon": 0.6}
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from lining_noisy_twin import ROOT, TRUTH, truth_scene  # noqa: E402  (the same scene and truth)
+
 NAMES = [f"markers.{k}.{c}" for k in range(1, 13) for c in ("dx", "dy")]
 
 
@@ -45,13 +45,7 @@ def truth_markers(demcal, seed, scale, out):
     cached = os.path.join(out, f"truth_seed{seed}.json")
     if os.path.exists(cached):
         return json.load(open(cached))
-    scene = json.load(open(SCENE))
-    scene["seed"] = seed
-    scene["threads"] = 1
-    scene["interactions"][0]["friction"] = TRUTH["mu"]
-    scene["interactions"][0]["rolling_friction"] = TRUTH["epsilon"]
-    if scale is not None:
-        scene["soil"]["diameter_scale"] = scale
+    scene = truth_scene(scale, seed)
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "scene.json")
         json.dump(scene, open(path, "w"))

@@ -58,13 +58,21 @@ def read_targets(path):
     return targets
 
 
-def write_targets(demcal, scale, out):
+def truth_scene(scale=None, seed=None):
+    """The twin scene at the truth on one thread, at gravel x `scale` and packing `seed` (None: the scene's)."""
     scene = json.load(open(SCENE))
     scene["threads"] = 1
     scene["interactions"][0]["friction"] = TRUTH["mu"]
     scene["interactions"][0]["rolling_friction"] = TRUTH["epsilon"]
     if scale is not None:
         scene["soil"]["diameter_scale"] = scale
+    if seed is not None:
+        scene["seed"] = seed
+    return scene
+
+
+def write_targets(demcal, scale, out):
+    scene = truth_scene(scale)
     with tempfile.TemporaryDirectory() as tmp:
         scene["output"] = {"csv": "targets.csv"}
         path = os.path.join(tmp, "scene.json")
