@@ -23,7 +23,7 @@ class ForceEngine {
   // an inner step `dt` at time `time` (bond formation). Records their pairs' normal forces and
   // overlaps, and returns the deepest of those pairs.
   virtual DeepestPair compute_fast(System& s, const std::vector<int>& fast, Eigen::Matrix3Xd& force,
-                              Eigen::Matrix3Xd& torque, double dt, double time) = 0;
+                                   Eigen::Matrix3Xd& torque, double dt, double time) = 0;
   // History doubles per contact for this combination.
   virtual int history_stride() const = 0;
   // How far beyond contact a touching pair still interacts (JKR), added to the neighbour cutoff [m].
