@@ -471,8 +471,7 @@ class ContactLoop final : public ForceEngine {
         }
     });
     DeepestPair out;
-    for (const DeepestPair& d : deepest)
-      if (d.fraction > out.fraction) out = d;
+    for (const DeepestPair& d : deepest) out.keep_deeper(d);
     return out;
   }
 

@@ -81,7 +81,8 @@ void Simulation::substep_fast(double dt_outer) {
       P.position.col(i) += h * P.velocity.col(i);
     }
     const DeepestPair deepest = engine_->compute_fast(s_, fast_, fast_force_, fast_torque_, h, s_.time + sub * h);
-    if (sub == 1 || deepest.fraction > fast_deepest_.fraction) fast_deepest_ = deepest;
+    if (sub == 1) fast_deepest_ = deepest;
+    else fast_deepest_.keep_deeper(deepest);
     for (int i : fast_) {
       if (plane) {
         fast_force_(2, i) = 0.0;
@@ -121,7 +122,7 @@ double Simulation::kinetic_energy() const {
 void Simulation::add_fast_deepest() {
   if (!multirate()) return;
   s_.max_overlap_fraction_seen = std::max(s_.max_overlap_fraction_seen, fast_deepest_.fraction);
-  if (fast_deepest_.fraction > s_.deepest_pair.fraction) s_.deepest_pair = fast_deepest_;
+  s_.deepest_pair.keep_deeper(fast_deepest_);
 }
 
 void Simulation::constrain_to_plane() {

@@ -83,6 +83,11 @@ struct DeepestPair {
   double fraction = 0.0;
   int slot = -1;
   double normal_force = 0.0;
+
+  // Takes `other` when it is pressed deeper (ties keep this one: the earlier in the list).
+  void keep_deeper(const DeepestPair& other) {
+    if (other.fraction > fraction) *this = other;
+  }
 };
 
 struct StepTimers {
