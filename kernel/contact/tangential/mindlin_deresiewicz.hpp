@@ -28,6 +28,7 @@
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
+#include "kernel/contact/cube_root.hpp"
 #include "kernel/contact/normal/hertz_damping.hpp"
 #include "kernel/contact/parameters.hpp"
 #include "kernel/contact/sub_model.hpp"
@@ -44,9 +45,8 @@ struct MindlinDeresiewicz : SubModel<Slot::Tangential> {
   static constexpr bool kNeedsHertz = true;
   static constexpr std::string_view kNeedsHertzBecause = "needs the Hertz contact radius";
   static constexpr bool kValidIn2d = false;
-  // Loading / unloading / reloading states with a cube root each: kept as branches (ContactLoop).
-  static constexpr bool kVectorLaw = false;
-  enum State { kLoading = 0, kUnloading = 1, kReloading = 2 };
+  // The branch of the load history, kept in the history as a double.
+  static constexpr double kLoading = 0.0, kUnloading = 1.0, kReloading = 2.0;
   struct Params {
     double g_star;               // [Pa]
     double friction;             // mu [-]
@@ -57,65 +57,65 @@ struct MindlinDeresiewicz : SubModel<Slot::Tangential> {
             normal::tsuji_damping_coefficient(p.interaction[param::restitution])};
   }
 
-  // theta^3 of the state at force t (signed along u), clamped to [0, 1].
-  static double theta3(int state, double t, double turn, double mu_n) {
-    if (mu_n <= 0.0) return 0.0;
-    const double v = state == kLoading ? 1.0 - t / mu_n
-                   : state == kUnloading ? 1.0 - (turn - t) / (2.0 * mu_n)
-                                         : 1.0 - (t - turn) / (2.0 * mu_n);
-    return std::clamp(v, 0.0, 1.0);
+  // theta^3 of the state at force t (signed along u), clamped to [0, 1]; 0 without a normal load.
+  DEMCAL_FORCE_INLINE static double theta3(double state, double t, double turn, double mu_n) {
+    const double mu = mu_n > 0.0 ? mu_n : 1.0;
+    const double v = state == kLoading ? 1.0 - t / mu
+                   : state == kUnloading ? 1.0 - (turn - t) / (2.0 * mu)
+                                         : 1.0 - (t - turn) / (2.0 * mu);
+    return mu_n > 0.0 ? std::min(std::max(v, 0.0), 1.0) : 0.0;
   }
   DEMCAL_FORCE_INLINE static double stiffness(const Params& p, const TangentialInput& in) {
     return 8.0 * p.g_star * in.contact_radius;  // the no-slip (theta = 1) value, for rolling models
   }
+  // The state machine is arithmetic on 0/1 flags (exact: small integers), and every select is on
+  // one comparison: nested selects, which GCC folds into flags joined by & and |, keep it from
+  // vectorising the batch loop.
+  DEMCAL_FORCE_INLINE static double flag(bool b) { return b ? 1.0 : 0.0; }
   DEMCAL_FORCE_INLINE static PlainVec3 force(const Params& p, const TangentialInput& in, double* h) {
-    double& turn = h[6];
-    double& peak = h[7];
-    double& state_d = h[8];
     PlainVec3 f = PlainVec3::load(h), u = PlainVec3::load(h + 3);
     rotate_onto_plane(f, in.n);
     rotate_onto_plane(u, in.n);
     const PlainVec3 d = in.v_t * in.dt;  // relative tangential displacement of i against j this step
     const double mu_n = p.friction * in.normal_force;
-    if (u.squaredNorm() == 0.0) {
-      // The loading direction is fixed by the first real tangential step: one of the size of rounding
-      // (a normal approach seen in a rotated frame) would fix it in an arbitrary direction.
-      const double dn = d.norm();
-      if (!(dn > 1e-10 * in.contact_radius)) return f;
-      u = -d / dn;  // the force opposes the displacement: +u is the direction it grows in
-    }
-    int state = int(state_d);
+    // The loading direction is fixed by the first real tangential step: one of the size of rounding
+    // (a normal approach seen in a rotated frame) would fix it in an arbitrary direction. Until
+    // then the contact keeps its history as it is and carries no tangential force.
+    const double dn = d.norm();
+    const bool no_direction = u.squaredNorm() == 0.0;
+    const double waits = flag(no_direction) * flag(!(dn > 1e-10 * in.contact_radius));
+    u = select(no_direction, -d / (dn > 0.0 ? dn : 1.0), u);  // opposes the displacement
     double t = f.dot(u);
     const double along = -d.dot(u);  // > 0 drives the force further along +u
-    if (state == kLoading && along < 0.0) {
-      state = kUnloading;
-      turn = t;
-    } else if (state == kUnloading && along > 0.0) {
-      state = kReloading;
-      turn = t;
-    } else if (state == kReloading && along < 0.0) {
-      state = kUnloading;
-      turn = t;
-    }
-    if (state == kReloading && t >= peak) state = kLoading;  // back on the virgin curve
-    if (state == kUnloading && t <= -peak) {                 // virgin loading the other way
-      u = -u;
-      t = -t;
-      state = kLoading;
-    }
+    // Turning points: loading or reloading turns to unloading as the drive reverses, unloading to
+    // reloading.
+    const double unloading = flag(h[8] == kUnloading), drives = flag(along > 0.0), eases = flag(along < 0.0);
+    const double turns = unloading * drives + (1.0 - unloading) * eases;
+    const double turn = turns > 0.5 ? t : h[6];
+    double state = unloading * (drives * kReloading + (1.0 - drives) * kUnloading) +
+                   (1.0 - unloading) * (eases * kUnloading + (1.0 - eases) * h[8]);
+    const double peak_before = h[7];
+    state -= flag(state == kReloading) * flag(t >= peak_before) * (kReloading - kLoading);  // back on the virgin curve
+    // Unloading past the virgin peak on the other side: virgin loading the other way.
+    const double reverses = flag(state == kUnloading) * flag(t <= -peak_before);
+    const double sign = 1.0 - 2.0 * reverses;
+    u = u * sign;
+    t = t * sign;
+    state -= reverses * (kUnloading - kLoading);
     const double k_t0 = 8.0 * p.g_star * in.contact_radius;
-    f -= k_t0 * std::cbrt(theta3(state, t, turn, mu_n)) * d;  // the spring
-    PlainVec3 total = f - p.damping_coefficient * std::sqrt(in.m_eff * k_t0) * in.v_t;
+    PlainVec3 spring = f - k_t0 * cube_root(theta3(state, t, turn, mu_n)) * d;
+    PlainVec3 total = spring - p.damping_coefficient * std::sqrt(in.m_eff * k_t0) * in.v_t;
     const double f2 = total.squaredNorm();
-    if (f2 > mu_n * mu_n) {
-      total *= mu_n / std::sqrt(f2);
-      f = total;  // the spring alone holds the capped force
-    }
-    if (state == kLoading) peak = std::max(peak, f.dot(u));
-    f.store(h);
-    u.store(h + 3);
-    state_d = state;
-    return total;
+    total *= f2 > mu_n * mu_n ? mu_n / std::sqrt(f2) : 1.0;
+    spring = select(f2 > mu_n * mu_n, total, spring);  // the spring alone holds the capped force
+    const double peak = state == kLoading ? std::max(peak_before, spring.dot(u)) : peak_before;
+    const bool kept = waits > 0.5;
+    select(kept, PlainVec3::load(h), spring).store(h);
+    select(kept, PlainVec3::load(h + 3), u).store(h + 3);
+    h[6] = kept ? h[6] : turn;
+    h[7] = kept ? h[7] : peak;
+    h[8] = kept ? h[8] : state;
+    return select(kept, f, total);
   }
 };
 

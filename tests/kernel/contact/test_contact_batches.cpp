@@ -112,6 +112,11 @@ const contact::ModelChoice kLinearEpsd = contact::combination<contact::normal::L
                                                               contact::tangential::LinearSpringCoulomb,
                                                               contact::adhesion::None, contact::rolling::Epsd>();
 
+const contact::ModelChoice kHertzMindlinDeresiewicz = contact::combination<contact::normal::Hertz,
+                                                                           contact::tangential::MindlinDeresiewicz,
+                                                                           contact::adhesion::None,
+                                                                           contact::rolling::ConstantTorque>();
+
 TEST(ContactBatches, HertzMindlinRollingMatchesLonePairsOnOneThread) {
   expect_batches_match_lone_pairs(kHertzMindlinRolling, 1);
 }
@@ -119,6 +124,8 @@ TEST(ContactBatches, HertzMindlinRollingMatchesLonePairsOnTwoThreads) {
   expect_batches_match_lone_pairs(kHertzMindlinRolling, 2);
 }
 TEST(ContactBatches, LinearEpsdMatchesLonePairs) { expect_batches_match_lone_pairs(kLinearEpsd, 2); }
+// Mindlin-Deresiewicz's load history runs in the vector loop too (selects, not branches).
+TEST(ContactBatches, MindlinDeresiewiczMatchesLonePairs) { expect_batches_match_lone_pairs(kHertzMindlinDeresiewicz, 2); }
 
 }  // namespace
 }  // namespace demcal
