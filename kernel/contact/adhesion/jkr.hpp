@@ -17,6 +17,7 @@
 #include <string_view>
 
 #include "kernel/contact/contact_geometry.hpp"
+#include "kernel/contact/cube_root.hpp"
 #include "kernel/contact/sub_model.hpp"
 
 namespace demcal::contact {
@@ -45,10 +46,10 @@ struct Jkr : SubModel<Slot::Adhesion> {
   static Params resolve(const PairProperties& p) { return {p.e_star, p.interaction[param::surface_energy]}; }
 
   static double separation_radius(const Params& p, double r_eff) {  // a_c [m]
-    return std::cbrt(std::numbers::pi * p.gamma * r_eff * r_eff / (8.0 * p.e_star));
+    return cube_root(std::numbers::pi * p.gamma * r_eff * r_eff / (8.0 * p.e_star));
   }
   // |delta_c|: how far beyond contact a touching pair still holds together [m].
-  static double reach(const Params& p, double r_eff) {
+  DEMCAL_FORCE_INLINE static double reach(const Params& p, double r_eff) {
     const double a_c = separation_radius(p, r_eff);
     return 3.0 * a_c * a_c / r_eff;
   }
@@ -59,26 +60,30 @@ struct Jkr : SubModel<Slot::Adhesion> {
   static double force_of(const Params& p, double r_eff, double a) {
     return 4.0 * p.e_star * a * a * a / (3.0 * r_eff) - std::sqrt(8.0 * std::numbers::pi * p.gamma * p.e_star * a * a * a);
   }
-  // Contact radius on the stable branch a >= a_c: Newton on the convex, increasing delta(a).
-  static double contact_radius(const Params& p, double r_eff, double overlap) {
-    const double a_c = separation_radius(p, r_eff);
-    double a = std::max(std::sqrt(r_eff * std::max(overlap, 0.0)), 1.5 * a_c);
+  // Contact radius on the stable branch a >= a_c, in closed form (after Parteli et al. 2014, Sci. Rep.
+  // 4:6227): with s = sqrt(a) and c = 2 pi gamma / E*, delta(a) is the quartic s^4 - R* sqrt(c) s - R* delta
+  // = 0. Ferrari's resolvent m^3 + R* delta m - R*^2 c / 8 = 0 has one positive root for delta >= delta_c
+  // (its discriminant is zero at delta_c), taken by Cardano as m = -Q / (u^2 + P/3 + P^2 / (9 u^2)),
+  // a form without cancellation, and the quartic's largest root is
+  //   s = (sqrt(2m) + sqrt(2 R* sqrt(c) / sqrt(2m) - 2m)) / 2.
+  // No iteration and no branch: the batch loop runs it vectorised. For delta <= delta_c (a pair the
+  // loop has let go) it gives a_c.
+  DEMCAL_FORCE_INLINE static double contact_radius(const Params& p, double r_eff, double overlap) {
     const double c = 2.0 * std::numbers::pi * p.gamma / p.e_star;
-    for (int it = 0; it < 50; ++it) {
-      const double f = a * a / r_eff - std::sqrt(c * a) - overlap;
-      const double df = 2.0 * a / r_eff - 0.5 * std::sqrt(c / a);
-      const double next = std::max(a - f / df, a_c);
-      if (std::abs(next - a) <= 1e-13 * a) return next;
-      a = next;
-    }
-    return a;
+    const double big_p = r_eff * overlap, big_q = -r_eff * r_eff * c / 8.0;
+    const double discriminant = std::max(big_q * big_q / 4.0 + big_p * big_p * big_p / 27.0, 0.0);
+    const double u = cube_root(-big_q / 2.0 + std::sqrt(discriminant));
+    const double m = -big_q / (u * u + big_p / 3.0 + big_p * big_p / (9.0 * u * u));
+    const double root_2m = std::sqrt(2.0 * m);
+    const double s = 0.5 * (root_2m + std::sqrt(std::max(2.0 * r_eff * std::sqrt(c) / root_2m - 2.0 * m, 0.0)));
+    return s * s;
   }
   DEMCAL_FORCE_INLINE static AdhesionResult force(const Params& p, const AdhesionInput& in, double*) {
-    if (p.gamma <= 0.0) return {0.0, in.repulsive};
     const double a = contact_radius(p, in.r_eff, in.overlap);
     const double repulsive = 4.0 * p.e_star * a * a * a / (3.0 * in.r_eff);
     const double total = repulsive - std::sqrt(8.0 * std::numbers::pi * p.gamma * p.e_star * a * a * a);
-    return {total - in.elastic_force, repulsive};
+    const bool adheres = p.gamma > 0.0;  // gamma = 0: the Hertz contact as it is
+    return {adheres ? total - in.elastic_force : 0.0, adheres ? repulsive : in.repulsive};
   }
 };
 

@@ -8,6 +8,8 @@
 //  - the combination rule and the registry's count.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 #include <numbers>
 
@@ -89,6 +91,27 @@ TEST(Jkr, ForceLawPullOffSeparationAndEquilibrium) {
   EXPECT_NEAR(Jkr::force_of(p, r, a0) / (1.5 * kPi * p.gamma * r), 0.0, 1e-9);
   // contact_radius inverts overlap_of on the stable branch.
   for (double a : {1.01 * a_c, a0, 10 * a0}) EXPECT_NEAR(Jkr::contact_radius(p, r, Jkr::overlap_of(p, r, a)) / a, 1.0, 1e-9);
+}
+
+// The closed-form contact radius over the range a DEM bed spans (E* 0.1-1000 MPa, gamma 1e-4-10 J/m^2,
+// R* 10 um-0.1 m, a from just past a_c to 1000 a_c): it inverts overlap_of to 1e-12 from 1.01 a_c up.
+// Nearer a_c the inversion is ill-conditioned (d delta / da = 0 there: an overlap known to rounding
+// fixes a only to its square root), so 1e-6 a_c past a_c it is held to 1e-8.
+TEST(Jkr, ClosedFormContactRadiusInvertsTheOverlapEverywhereOnTheStableBranch) {
+  using contact::adhesion::Jkr;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double worst_far = 0.0, worst_near = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const Jkr::Params p{std::pow(10.0, 5.0 + 4.0 * unit(rng)), std::pow(10.0, -4.0 + 5.0 * unit(rng))};
+    const double r = std::pow(10.0, -5.0 + 4.0 * unit(rng));
+    const double a_c = Jkr::separation_radius(p, r);
+    const double far = a_c * (1.01 + 1000.0 * unit(rng)), near = a_c * (1.0 + 1e-6);
+    worst_far = std::max(worst_far, std::abs(Jkr::contact_radius(p, r, Jkr::overlap_of(p, r, far)) / far - 1.0));
+    worst_near = std::max(worst_near, std::abs(Jkr::contact_radius(p, r, Jkr::overlap_of(p, r, near)) / near - 1.0));
+  }
+  EXPECT_LT(worst_far, 1e-12);
+  EXPECT_LT(worst_near, 1e-8);
 }
 
 // Two spheres with JKR pulled apart slowly at constant speed: the largest attraction is the pull-off
