@@ -44,7 +44,8 @@ TEST(Registry, AKeySharedByModelsIsOneDeclaration) {
 TEST(Registry, HistorySlicesAddUp) {
   for (const auto& row : model_registry()) EXPECT_GE(row.history_doubles, 0) << row.name;
   EXPECT_EQ(model_info(choice_of<tangential::MindlinDeresiewicz>()).history_doubles, 9);
-  EXPECT_FALSE(model_info(choice_of<tangential::MindlinDeresiewicz>()).vector_law);
+  EXPECT_TRUE(model_info(choice_of<tangential::MindlinDeresiewicz>()).vector_law);
+  EXPECT_FALSE(model_info(choice_of<adhesion::Bonded>()).vector_law);
 }
 
 TEST(Registry, RefusesHertzOnlyModelsWithALinearNormalModel) {
