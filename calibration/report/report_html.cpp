@@ -14,6 +14,7 @@
 #include "calibration/report/report_parameters.hpp"
 #include "calibration/report/report_speed_error.hpp"
 #include "calibration/report/svg_plot.hpp"
+#include "calibration/report/trace_abscissa.hpp"
 
 namespace demcal::calibration {
 
@@ -300,7 +301,7 @@ void failures_section(std::ostringstream& o, const db::Store& store) {
   else o << "<table id=\"failures\"><tr><th>status</th><th>trials</th><th>reason</th></tr>" << rows.str() << "</table>";
 }
 
-// A stored series is a JSON object of equal-length numeric arrays; the first is the abscissa.
+// A stored series is a JSON object of equal-length numeric arrays; trace_abscissa says which is the abscissa.
 void traces_section(std::ostringstream& o, const db::Store& store, const std::vector<db::RankingRow>& rows, int points) {
   o << "<h2>Force traces of the best points</h2>";
   int drawn = 0;
@@ -319,6 +320,10 @@ void traces_section(std::ostringstream& o, const db::Store& store, const std::ve
           arrays.emplace_back(key, std::move(a));
         }
         if (arrays.size() < 2) continue;
+        std::vector<std::string> keys;
+        for (const auto& a : arrays) keys.push_back(a.first);
+        const int x = trace_abscissa(keys);  // moved to the front, the others keep their order
+        std::rotate(arrays.begin(), arrays.begin() + x, arrays.begin() + x + 1);
         std::vector<PlotSeries> series;
         for (size_t c = 1; c < arrays.size(); ++c)
           series.push_back({arrays[c].first, arrays[0].second, arrays[c].second, palette_color(int(c) - 1), true});
