@@ -66,8 +66,8 @@ struct Jkr : SubModel<Slot::Adhesion> {
   // (its discriminant is zero at delta_c), taken by Cardano as m = -Q / (u^2 + P/3 + P^2 / (9 u^2)),
   // a form without cancellation, and the quartic's largest root is
   //   s = (sqrt(2m) + sqrt(2 R* sqrt(c) / sqrt(2m) - 2m)) / 2.
-  // No iteration and no branch: the batch loop runs it vectorised. For delta <= delta_c (a pair the
-  // loop has let go) it gives a_c.
+  // No iteration and no branch: the batch loop runs it vectorised. It is asked only for delta > delta_c
+  // (the loop lets a pair go at its reach); the clamps keep rounding at delta_c from making a NaN.
   DEMCAL_FORCE_INLINE static double contact_radius(const Params& p, double r_eff, double overlap) {
     const double c = 2.0 * std::numbers::pi * p.gamma / p.e_star;
     const double big_p = r_eff * overlap, big_q = -r_eff * r_eff * c / 8.0;
