@@ -29,9 +29,16 @@ inline int partitions_for(int n, int min_items_per_part = kMinItemsPerThread) {
   return useful < 1 ? 1 : (useful < most ? useful : most);
 }
 
-// How many threads run the parts of a loop over n items now.
+// Whether a loop started from this thread since the flag was last cleared had more than one part:
+// the thread governor times only the steps whose team it can change. A step of a few thousand
+// spheres may split only its wall loop (from kMinWallCandidatesPerPart candidates), and that loop's
+// barriers are what a second process on the cores makes slow.
+inline thread_local bool split_a_loop = false;
+
+// How many threads run the parts of a loop over n items now (every split loop asks, once).
 inline int team_for(int n, int min_items_per_part = kMinItemsPerThread) {
   const int parts = partitions_for(n, min_items_per_part);
+  if (parts > 1) split_a_loop = true;
   const int limit = governed_team_limit;
   return limit > 0 && limit < parts ? limit : parts;
 }

@@ -344,6 +344,7 @@ bool Simulation::step() {
   const int n = P.size();
   const double dt = s_.settings.time_step;
   double t0 = omp_get_wtime();
+  split_a_loop = false;
   // Multi-rate: the substep material drifts in its own inner steps (substep_fast), not here.
   fast_at_.resize(3, Eigen::Index(fast_.size()));
   for (size_t k = 0; k < fast_.size(); ++k) fast_at_.col(k) = P.position.col(fast_[k]);
@@ -402,7 +403,7 @@ bool Simulation::step() {
   const double t5 = omp_get_wtime();
   balance_seconds_ += t5 - t4;
   s_.timers.integration += t5 - t3;
-  governor_.after_step(t5 - t0, partitions_for(n) > 1);
+  governor_.after_step(t5 - t0, split_a_loop);
   return ok;
 }
 

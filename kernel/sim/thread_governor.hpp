@@ -19,8 +19,9 @@ class ThreadGovernor {
   // `most`: the configured thread count (omp_get_max_threads() of the calling thread). Disabled, it
   // keeps the whole team and lifts any limit an earlier simulation on this thread left.
   ThreadGovernor(int most, bool enabled);
-  // One step of `seconds` wall time with the team now in use; `parallel` whether its loops are big
-  // enough to be split at all (partitions_for > 1). May set a new team for the next steps.
+  // One step of `seconds` wall time with the team now in use; `parallel` whether any of its loops
+  // was split into parts at all (split_a_loop, kernel/common/parallel.hpp). May set a new team for
+  // the next steps.
   void after_step(double seconds, bool parallel);
   int team() const { return team_; }
   // How often it switched, and windows run with each team size so far (for reports and tests).

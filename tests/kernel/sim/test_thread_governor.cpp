@@ -121,6 +121,30 @@ TEST(ThreadGovernor, MovesToOneThreadWhenThatIsFasterAndBackWhenItIsNot) {
   EXPECT_EQ(governed_team_limit, 0);
 }
 
+// 900 spheres resting on a floor: too few to split the particle loops, but the floor's 900
+// candidates are split in two. Such a step must still reach the governor, or two of these runs side
+// by side (two tests, two studies) spin at the wall loop's barriers, 5-14 times slower than on one
+// thread each (measured on the repose test's 1588 spheres).
+TEST(ThreadGovernor, AStepThatSplitsOnlyItsWallLoopIsTimed) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(2);
+  System s = hard_cases::soil_system();
+  const double r = 0.005, pitch = 2.05 * r, side = 30 * pitch;
+  hard_cases::add_box_walls(s, side, side);
+  hard_cases::add_lattice(s, 30, 30, 1, pitch, r, Vec3(pitch / 2, pitch / 2, 1.02 * r), Vec3(0.0, 0.0, -0.3), 2600.0, 0.1);
+  hard_cases::set_step_factor(s, 0.2);
+  Simulation sim(std::move(s));
+  ASSERT_EQ(partitions_for(sim.system().particles.size()), 1);
+  ASSERT_TRUE(sim.step()) << sim.status().reason;
+  EXPECT_TRUE(split_a_loop);
+  omp_set_num_threads(1);
+  Simulation alone(sim.system());
+  ASSERT_TRUE(alone.step()) << alone.status().reason;
+  EXPECT_FALSE(split_a_loop);  // one configured thread: nothing to govern
+  omp_set_num_threads(saved);
+  governed_team_limit = 0;
+}
+
 TEST(ThreadGovernor, NearlyEqualTeamsDoNotFlipBackAndForth) {
   // Two threads 3 % faster than one: under the 5 % needed to switch, so it stays on two and probes
   // ever more rarely.
