@@ -65,10 +65,17 @@ std::vector<TrialCost> finished_trials(const Store& store, const std::string& st
 }  // namespace
 
 std::vector<StoredStudy> stored_studies(const Store& store) {
-  const std::string staged = has_stages(store) ? "(SELECT st.staged_hash FROM stages AS st WHERE st.study_id = s.id)" : "NULL";
-  Statement q = store.connection().prepare("SELECT s.name, s.hash, " + staged + " FROM study AS s ORDER BY s.id");
+  const std::string sql =
+      has_stages(store)
+          ? "SELECT s.name, s.hash, st.staged_hash, st.staged_name, st.stage, st.position FROM study AS s "
+            "LEFT JOIN stages AS st ON st.study_id = s.id ORDER BY s.id"
+          : "SELECT s.name, s.hash, NULL, NULL, NULL, NULL FROM study AS s ORDER BY s.id";
+  Statement q = store.connection().prepare(sql);
+  auto text = [&](int c) { return q.column_is_null(c) ? std::string() : q.column_text(c); };
   std::vector<StoredStudy> out;
-  while (q.step()) out.push_back({q.column_text(0), q.column_text(1), q.column_is_null(2) ? std::string() : q.column_text(2)});
+  while (q.step())
+    out.push_back({q.column_text(0), q.column_text(1), text(2), text(3), text(4),
+                   q.column_is_null(5) ? -1 : int(q.column_int64(5))});
   return out;
 }
 

@@ -41,10 +41,13 @@ struct StoredCosts {
 // From one snapshot.
 StoredCosts stored_costs(const Store& store);
 
-// Name and hash of every study the store holds, by id.
+// Name and hash of every study the store holds, by id, and the stage it is of a study of stages.
 struct StoredStudy {
   std::string name, hash;
   std::string staged_hash;  // of the study of stages it is a stage of; empty for none
+  std::string staged_name;  // that study of stages' name; empty for none
+  std::string stage;        // the stage's name; empty for none
+  int position = -1;        // the stage's place in the list, 0-based; -1 for none
 };
 std::vector<StoredStudy> stored_studies(const Store& store);
 

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "calibration/analysis/trial_schedule.hpp"
+#include "calibration/campaign/stages_store.hpp"
 #include "calibration/optimizers/optimizer.hpp"
 #include "calibration/study/plan.hpp"
 #include "kernel/common/input_error.hpp"
@@ -349,11 +350,9 @@ void check_store_of_study(const std::string& path, const std::vector<db::StoredS
 
 void check_store_of_staged_study(const std::string& path, const std::vector<db::StoredStudy>& stored,
                                  const StagedStudy& staged) {
-  for (const db::StoredStudy& s : stored)
-    if (s.staged_hash != staged.hash)
-      throw InputError(path + ": holds the results of another study ('" + s.name +
-                       "', or an earlier version of this one); expected the stages of '" + staged.name +
-                       "' (staged study hash " + staged.hash + ")");
+  if (const auto conflict = stages_store_conflict(stored, staged))
+    throw InputError(path + ": holds the results of " + *conflict + "; expected the stages of '" + staged.name +
+                     "' (staged study hash " + staged.hash + ")");
 }
 
 CampaignEstimate estimate_campaign(const Study& study, const db::StoredCosts* stored, PlanRequest request) {

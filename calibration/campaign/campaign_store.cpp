@@ -7,11 +7,12 @@ namespace demcal::calibration {
 
 std::map<std::int64_t, std::size_t> enqueue_plan(db::Store& store, const Study& study, const Plan& plan) {
   {
-    // A stage of a study of stages shares the store with the other stages' studies (stages.hpp).
+    // A stage of a study of stages shares the store with the other stages' studies, of this version
+    // of it or of earlier ones (which the staged campaign has checked: stages_store.hpp).
     db::Statement q = store.connection().prepare(
         "SELECT s.name, s.hash FROM study AS s WHERE NOT EXISTS "
-        "(SELECT 1 FROM stages AS st WHERE st.study_id = s.id AND st.staged_hash = ? AND ? <> '')");
-    q.bind_text(1, study.staged_hash).bind_text(2, study.staged_hash);
+        "(SELECT 1 FROM stages AS st WHERE st.study_id = s.id AND st.staged_name = ? AND ? <> '')");
+    q.bind_text(1, study.staged_name).bind_text(2, study.staged_hash);
     while (q.step())
       if (q.column_text(1) != study.hash)
         throw InputError(store.path() + ": holds the results of another study ('" + q.column_text(0) +

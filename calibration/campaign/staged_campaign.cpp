@@ -8,7 +8,9 @@
 #include "calibration/campaign/build_check.hpp"
 #include "calibration/campaign/campaign_progress.hpp"
 #include "calibration/campaign/optimizer_campaign.hpp"
+#include "calibration/campaign/stages_store.hpp"
 #include "db/store.hpp"
+#include "db/trial_costs.hpp"
 #include "kernel/common/input_error.hpp"
 
 namespace demcal::calibration {
@@ -31,27 +33,24 @@ ModelCombination models_of(const json& j) {
 }
 
 void refuse_other_studies(db::Store& store, const StagedStudy& staged) {
-  db::Statement q = store.connection().prepare(
-      "SELECT s.name FROM study AS s WHERE NOT EXISTS "
-      "(SELECT 1 FROM stages AS st WHERE st.study_id = s.id AND st.staged_hash = ?)");
-  q.bind_text(1, staged.hash);
-  if (q.step())
-    throw InputError(store.path() + ": holds the results of another study ('" + q.column_text(0) +
-                     "', or an earlier version of this one); give a new --db FILE");
+  if (const auto conflict = stages_store_conflict(db::stored_studies(store), staged))
+    throw InputError(store.path() + ": holds the results of " + *conflict + "; give a new --db FILE");
 }
 
 struct StageRow {
   std::int64_t study_id = 0;
   bool finished = false;
+  std::string staged_hash;  // of the version of the study of stages that started it
   std::vector<BestPoint> best;
 };
 
 std::optional<StageRow> stage_row(db::Store& store, const std::string& study_hash) {
   db::Statement q = store.connection().prepare(
-      "SELECT st.study_id, st.status, st.best FROM stages AS st JOIN study AS s ON s.id = st.study_id WHERE s.hash = ?");
+      "SELECT st.study_id, st.status, st.best, st.staged_hash FROM stages AS st JOIN study AS s ON s.id = st.study_id "
+      "WHERE s.hash = ?");
   q.bind_text(1, study_hash);
   if (!q.step()) return std::nullopt;
-  StageRow row{q.column_int64(0), q.column_text(1) == "finished", {}};
+  StageRow row{q.column_int64(0), q.column_text(1) == "finished", q.column_text(3), {}};
   if (!q.column_is_null(2))
     for (const json& b : json::parse(q.column_text(2)))
       row.best.push_back({models_of(b["models"]),
@@ -177,6 +176,12 @@ StagedReport run_staged_campaign(const StagedStudy& staged, const CampaignOption
         studies.push_back({stage_study(staged, k, combo, b->point), b->point});
       }
     }
+    {
+      std::vector<std::string> hashes;
+      for (const auto& [study, inherited] : studies) hashes.push_back(study.hash);
+      const db::Store store = db::Store::open(opt.db_path, db::OpenMode::read_only);
+      check_earlier_stage_studies(store.path(), db::stored_studies(store), staged, k, hashes);
+    }
     out.last_studies.clear();
     // An optimizer stage's studies (one per combination) search at once, sharing the jobs; a
     // design stage's run one after another, each with all the jobs.
@@ -193,6 +198,8 @@ StagedReport run_staged_campaign(const StagedStudy& staged, const CampaignOption
         out.last_studies.push_back(row->study_id);
         continue;
       }
+      // Started by an earlier version of the study of stages: its points keep that version's hash.
+      if (row) study.staged_hash = row->staged_hash;
       const std::int64_t study_id = register_stage(store, staged, k, study, inherited);
       out.last_studies.push_back(study_id);
       if (log) {

@@ -258,7 +258,10 @@ StagedStudy read_staged_study(const json& root, const std::string& file) {
   for (const StageSpec& s : st.stages)
     identity.push_back({{"name", s.name}, {"from", from_identity(s.from)}, {"fix", s.fix}, {"start", s.start}, {"study", s.checked.hash}});
   st.hash = content_hash({{"staged", st.name}, {"stages", identity}});
-  for (StageSpec& s : st.stages) s.checked.staged_hash = st.hash;
+  for (StageSpec& s : st.stages) {
+    s.checked.staged_name = st.name;
+    s.checked.staged_hash = st.hash;
+  }
   return st;
 }
 
@@ -276,6 +279,7 @@ Study stage_study(const StagedStudy& staged, std::size_t k, const ModelCombinati
   if (spec.from.empty()) return spec.checked;
   const json& stage = staged.json["stages"][k];
   Study s = read_study(stage_json(staged, defaults_of(staged.json), spec, stage, inherited.values, &combo), staged.file);
+  s.staged_name = staged.name;
   s.staged_hash = staged.hash;
   return s;
 }

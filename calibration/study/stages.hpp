@@ -41,8 +41,11 @@ struct StagedStudy {
   std::string file;
   std::string name;
   nlohmann::json json;  // as written
-  // Over every stage as checked (each stage study's hash) and the stages' names and links: editing a
-  // stage needs a new store, raising a budget does not.
+  // Over every stage as checked (each stage study's hash) and the stages' names and links. A store
+  // keeps the stages an earlier version ran where this version has them unchanged (same name, place
+  // and study): adding a stage, or editing one that has not run, goes on in the same store; editing a
+  // stage that has run needs a new one (calibration/campaign/stages_store.hpp). A budget is no part
+  // of it.
   std::string hash;
   std::vector<StageSpec> stages;
   int ranking_top = 10;

@@ -147,9 +147,11 @@ struct Study {
   int ranking_top = 10;
   Budget budget;
   int jobs = 0;  // 0: as many as cores allow
-  // The study of stages this study is a stage of (its hash, stages.hpp); empty for a study on its
-  // own. A stage's points hash with it, so two stages never share a point, and the store may hold
-  // the other stages' studies beside it.
+  // The study of stages this study is a stage of (its name and hash, stages.hpp); empty for a study
+  // on its own. A stage's points hash with staged_hash, so two stages never share a point, and the
+  // store may hold the other stages' studies beside it. A stage that an earlier version of the study
+  // of stages started keeps that version's hash, so that its stored trials are found again.
+  std::string staged_name;
   std::string staged_hash;
 
   std::vector<const Parameter*> range_parameters() const;

@@ -195,9 +195,9 @@ TEST(CampaignEstimate, EachFidelityLevelCostsWhatItsOwnTrialsCost) {
   EXPECT_EQ(unknown.why, "the store has no finished trial of level 1 'coarse' yet to measure its cost: run one first");
 }
 
-TEST(CampaignEstimate, StagesRunOneAfterTheOtherEachAtItsOwnCost) {
-  // "slide": BOBYQA over the friction, at most 8 evaluations; "settle": the friction from slide's best,
-  // the restitution at two levels.
+// "slide": BOBYQA over the friction, at most 8 evaluations; "settle": the friction from slide's best,
+// the restitution at two levels.
+nlohmann::json chain_study() {
   nlohmann::json j;
   j["name"] = "chain";
   j["models"] = {{"normal", {"hertz"}}, {"tangential", {"mindlin"}}};
@@ -212,7 +212,11 @@ TEST(CampaignEstimate, StagesRunOneAfterTheOtherEachAtItsOwnCost) {
   settle["parameters"] = {{"friction", friction},
                           {"restitution", {{"path", "/interactions/0/restitution"}, {"low", 0.2}, {"high", 0.6}}}};
   j["stages"] = nlohmann::json::array({slide, settle});
-  const StagedStudy staged = read_staged_study(j, "chain.json");
+  return j;
+}
+
+TEST(CampaignEstimate, StagesRunOneAfterTheOtherEachAtItsOwnCost) {
+  const StagedStudy staged = read_staged_study(chain_study(), "chain.json");
 
   db::StoredCosts stored;
   stored.trials = {complete_trial(10.0), complete_trial(20.0)};
@@ -231,7 +235,10 @@ TEST(CampaignEstimate, StagesRunOneAfterTheOtherEachAtItsOwnCost) {
 
 TEST(CampaignEstimate, AStoreOfAnotherStudyIsRefused) {
   const Study study = tiny();
-  const std::vector<db::StoredStudy> other{{"pilot", "0123", ""}};
+  db::StoredStudy other_study;
+  other_study.name = "pilot";
+  other_study.hash = "0123";
+  const std::vector<db::StoredStudy> other{other_study};
   try {
     check_store_of_study("pilot.sqlite", other, study);
     FAIL() << "expected an InputError";
@@ -239,8 +246,55 @@ TEST(CampaignEstimate, AStoreOfAnotherStudyIsRefused) {
     EXPECT_EQ(std::string(e.what()), "pilot.sqlite: holds the results of another study ('pilot', or an earlier version of "
                                      "this one); expected the results of 'tiny' (study hash " + study.hash + ")");
   }
-  EXPECT_NO_THROW(check_store_of_study("tiny.sqlite", {{"tiny", study.hash, ""}}, study));
+  db::StoredStudy same;
+  same.name = "tiny";
+  same.hash = study.hash;
+  EXPECT_NO_THROW(check_store_of_study("tiny.sqlite", {same}, study));
   EXPECT_NO_THROW(check_store_of_study("new.sqlite", {}, study));
+}
+
+// A store of a study of stages may hold what an earlier version of it ran, where this version has the
+// same stage at the same place (stages_store.hpp); `validate --db` takes its costs then.
+TEST(CampaignEstimate, AStoreOfAnEarlierVersionOfTheStagesIsTakenWhereTheStagesAreTheSame) {
+  const StagedStudy staged = read_staged_study(chain_study(), "chain.json");
+  auto stage_study = [&](const std::string& stage, int position, const std::string& hash) {
+    db::StoredStudy s;
+    s.name = "chain/" + stage;
+    s.hash = hash;
+    s.staged_name = "chain";
+    s.staged_hash = "an earlier version";
+    s.stage = stage;
+    s.position = position;
+    return s;
+  };
+  const std::string slide = staged.stages[0].checked.hash;
+  EXPECT_NO_THROW(check_store_of_staged_study("chain.sqlite", {stage_study("slide", 0, slide)}, staged));
+  // settle's study follows from slide's best: only the run can compare it.
+  EXPECT_NO_THROW(check_store_of_staged_study("chain.sqlite", {stage_study("slide", 0, slide), stage_study("settle", 1, "x")}, staged));
+  const std::string expected = "; expected the stages of 'chain' (staged study hash " + staged.hash + ")";
+  try {
+    check_store_of_staged_study("chain.sqlite", {stage_study("slide", 0, "edited")}, staged);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "chain.sqlite: holds the results of stage 'slide' as an earlier version of this "
+                                     "study ran it, since edited" + expected);
+  }
+  try {
+    check_store_of_staged_study("chain.sqlite", {stage_study("slide", 1, slide)}, staged);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "chain.sqlite: holds the results of stage 'slide' of an earlier version of this "
+                                     "study, which this version does not have at its place (stage 2)" + expected);
+  }
+  db::StoredStudy other = stage_study("slide", 0, slide);
+  other.staged_name = "another";
+  try {
+    check_store_of_staged_study("chain.sqlite", {other}, staged);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "chain.sqlite: holds the results of another study ('chain/slide', or an earlier "
+                                     "version of this one)" + expected);
+  }
 }
 
 }  // namespace

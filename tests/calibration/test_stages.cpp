@@ -281,6 +281,113 @@ TEST(Stages, AStoreOfAnotherStudyIsRefused) {
   }
 }
 
+// The chain with a third stage: the restitution again at two levels, from settle's best friction,
+// against a slower speed.
+json chain_with_a_third_stage() {
+  json j = staged_study();
+  json again = j["stages"][1];
+  again["name"] = "again";
+  again["from"] = "settle";
+  again["targets"] = speed_target(0.9);
+  j["stages"].push_back(again);
+  return j;
+}
+
+std::string refusal(const json& j, const fs::path& db) {
+  try {
+    run_staged_campaign(read_staged_study(j, "chain.json"), options(db));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Stages, AStageAddedAfterTheOthersRanIsAllThatRuns) {
+  const fs::path db = fresh_db("added.sqlite");
+  ASSERT_EQ(run_staged_campaign(read_staged_study(staged_study(), "chain.json"), options(db)).campaign.end,
+            CampaignEnd::finished);
+  std::string slide_before, settle_before;
+  {
+    const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+    slide_before = trial_state(store, "slide");
+    settle_before = trial_state(store, "settle");
+  }
+  std::ostringstream log;
+  CampaignOptions again = options(db);
+  again.log = &log;
+  const StagedReport r = run_staged_campaign(read_staged_study(chain_with_a_third_stage(), "chain.json"), again);
+  ASSERT_EQ(r.campaign.end, CampaignEnd::finished) << r.campaign.message;
+  EXPECT_EQ(r.campaign.ran, 2);  // the new stage's two points
+  EXPECT_NE(log.str().find("stage 1/3 'slide' (chain/slide): finished in an earlier run, not run again"), std::string::npos)
+      << log.str();
+  const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+  EXPECT_EQ(trial_state(store, "slide"), slide_before);
+  EXPECT_EQ(trial_state(store, "settle"), settle_before);
+  EXPECT_EQ(finished_trials(store, "again"), 2);
+  // The new stage starts from the earlier version's settle.
+  const double best = best_of_stage(store, "slide", "friction");
+  for (const auto& [id, parameters] : stage_points(store, "again")) EXPECT_EQ(parameters.at("friction").get<double>(), best);
+}
+
+// Stage 1 stopped by its budget part way; the study then gains a stage. Stage 1 goes on with the
+// trials it has: none runs twice, and it ends with the points an uninterrupted run has.
+TEST(Stages, AStageAddedWhileTheFirstWasUnfinishedKeepsTheFirstsTrials) {
+  const fs::path whole = fresh_db("whole.sqlite");
+  ASSERT_EQ(run_staged_campaign(read_staged_study(chain_with_a_third_stage(), "chain.json"), options(whole)).campaign.end,
+            CampaignEnd::finished);
+  const fs::path db = fresh_db("unfinished.sqlite");
+  json j = staged_study();
+  j["stages"][0]["budget"] = {{"max_trials", 3}};
+  ASSERT_EQ(run_staged_campaign(read_staged_study(j, "chain.json"), options(db)).campaign.end, CampaignEnd::budget);
+  std::string first_three;
+  {
+    const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+    first_three = trial_state(store, "slide");
+    ASSERT_EQ(finished_trials(store, "slide"), 3);
+  }
+  const StagedReport r = run_staged_campaign(read_staged_study(chain_with_a_third_stage(), "chain.json"), options(db));
+  ASSERT_EQ(r.campaign.end, CampaignEnd::finished) << r.campaign.message;
+  const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+  const db::Store reference = db::Store::open(whole.string(), db::OpenMode::read_only);
+  EXPECT_EQ(trial_state(store, "slide").rfind(first_three, 0), 0u);  // its three trials first, as they were
+  EXPECT_EQ(r.campaign.ran, finished_trials(reference, "slide") - 3 + 4);
+  for (const char* stage : {"slide", "settle", "again"}) {
+    SCOPED_TRACE(stage);
+    EXPECT_EQ(finished_trials(store, stage), finished_trials(reference, stage));
+    EXPECT_EQ(stage_points(store, stage).size(), stage_points(reference, stage).size());
+  }
+  EXPECT_EQ(best_of_stage(store, "slide", "friction"), best_of_stage(reference, "slide", "friction"));
+  db::Statement q = store.connection().prepare("SELECT max(attempts) FROM trials");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.column_int64(0), 1);
+}
+
+TEST(Stages, AStageEditedAfterItRanNeedsANewStore) {
+  const fs::path db = fresh_db("edited.sqlite");
+  ASSERT_EQ(run_staged_campaign(read_staged_study(staged_study(), "chain.json"), options(db)).campaign.end,
+            CampaignEnd::finished);
+  std::string before;
+  {
+    const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+    before = trial_state(store, "slide") + "|" + trial_state(store, "settle");
+  }
+  json j = staged_study();
+  j["stages"][0]["targets"] = speed_target(0.9);
+  EXPECT_EQ(refusal(j, db), db.string() + ": holds the results of stage 'slide' as an earlier version of this study ran "
+                                          "it, since edited; give a new --db FILE");
+  j = staged_study();
+  j["stages"][1]["targets"] = speed_target(0.9);  // known to differ only once slide's best is taken
+  EXPECT_EQ(refusal(j, db).rfind(db.string() + ": holds the results of stage 'settle' ('chain/settle", 0), 0u)
+      << refusal(j, db);
+  j = staged_study();
+  j["stages"][1]["name"] = "rest";
+  EXPECT_EQ(refusal(j, db), db.string() + ": holds the results of stage 'settle' of an earlier version of this study, "
+                                          "which this version does not have at its place (stage 2); give a new --db FILE");
+  const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+  EXPECT_EQ(trial_state(store, "slide") + "|" + trial_state(store, "settle"), before);  // nothing changed
+  EXPECT_EQ(finished_trials(store, "rest"), 0);
+}
+
 std::string staged_errors(const json& j) {
   try {
     read_staged_study(j, "chain.json");
