@@ -22,8 +22,9 @@ struct StagedReport {
   std::vector<std::int64_t> last_studies;  // study ids of the last stage that ran or was found finished
 };
 
-// Throws InputError for a store holding other studies than this one's stages, or trials of a build
-// with another results key (unless allow_version_change).
+// Throws InputError for a store holding other studies than this one's stages (an earlier version's
+// stages count where this version has them unchanged: stages_store.hpp), or trials of a build with
+// another results key (unless allow_version_change).
 StagedReport run_staged_campaign(const StagedStudy& staged, const CampaignOptions& options);
 
 }  // namespace demcal::calibration
