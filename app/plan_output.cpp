@@ -34,9 +34,13 @@ std::string kind_line(const calibration::TrialKind& k) {
   std::string s = (k.label.empty() ? std::string("trials") : k.label) + ": " + (k.at_most ? "at most " : "") +
                   std::to_string(k.planned) + " planned, " + std::to_string(k.finished) + " finished, " +
                   (k.at_most ? "at most " : "") + std::to_string(k.to_run) + " to run";
-  if (k.measured == 0) return s;
-  s += "; " + std::to_string(k.measured) + " finished trial(s) measured";
-  if (k.not_complete > 0) s += " (" + std::to_string(k.not_complete) + " failed or unstable)";
+  if (!k.costed()) return s;
+  if (k.measured > 0) {
+    s += "; " + std::to_string(k.measured) + " finished trial(s) measured";
+    if (k.not_complete > 0) s += " (" + std::to_string(k.not_complete) + " failed or unstable)";
+  } else {
+    s += "; costed as the trials of " + k.costed_as;
+  }
   s += ": mean " + num(k.mean_cpu_seconds) + " CPU s (" +
        num(k.min_cpu_seconds) + " to " + num(k.max_cpu_seconds) + "), " + std::to_string(std::llround(k.mean_particles)) + " particles, " +
        std::to_string(std::llround(k.mean_steps)) + " steps";
@@ -82,7 +86,8 @@ nlohmann::json plan_json(const calibration::CampaignEstimate& e, const std::stri
     nlohmann::json j = {{"label", k.label},         {"stage", k.stage},       {"fidelity_level", k.fidelity_level},
                         {"planned", k.planned},     {"finished", k.finished}, {"to_run", k.to_run},
                         {"at_most", k.at_most},     {"measured", k.measured}, {"from_wall", k.from_wall}};
-    if (k.measured > 0) {
+    if (!k.costed_as.empty()) j["costed_as"] = k.costed_as;
+    if (k.costed()) {
       j["not_complete"] = k.not_complete;
       j["mean_cpu_seconds"] = k.mean_cpu_seconds;
       j["min_cpu_seconds"] = k.min_cpu_seconds;

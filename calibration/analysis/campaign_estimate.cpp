@@ -11,6 +11,7 @@
 #include "calibration/analysis/trial_schedule.hpp"
 #include "calibration/campaign/stages_store.hpp"
 #include "calibration/optimizers/optimizer.hpp"
+#include "calibration/study/content_hash.hpp"
 #include "calibration/study/plan.hpp"
 #include "kernel/common/input_error.hpp"
 #include "kernel/common/format.hpp"
@@ -60,6 +61,9 @@ class PlanBuilder {
     TrialKind kind;
     kind.stage = stage;
     kind.fidelity_level = level;
+    nlohmann::json tests = nlohmann::json::array();
+    for (const TestSpec& t : study.tests) tests.push_back({{"name", t.name}, {"scene", t.scene}});
+    kind.tests = content_hash(tests);
     if (!stage.empty()) kind.label = "stage '" + stage + "'";
     if (study.fidelity) {
       if (!kind.label.empty()) kind.label += ", ";
@@ -237,6 +241,21 @@ void measure(std::vector<TrialKind>& kinds, const std::vector<db::TrialCost>& st
     if (wall_timed > 0) k.cpu_per_wall = cpu_timed / wall_timed;
     if (cpu_of_steps > 0 && particle_steps > 0) k.particle_steps_per_cpu_second = particle_steps / cpu_of_steps;
   }
+  for (TrialKind& k : kinds) {
+    if (k.measured > 0) continue;
+    const auto same = std::find_if(kinds.begin(), kinds.end(), [&](const TrialKind& o) {
+      return o.measured > 0 && o.tests == k.tests && o.fidelity_level == k.fidelity_level;
+    });
+    if (same == kinds.end()) continue;
+    k.costed_as = same->label;
+    k.mean_cpu_seconds = same->mean_cpu_seconds;
+    k.min_cpu_seconds = same->min_cpu_seconds;
+    k.max_cpu_seconds = same->max_cpu_seconds;
+    k.cpu_per_wall = same->cpu_per_wall;
+    k.mean_particles = same->mean_particles;
+    k.mean_steps = same->mean_steps;
+    k.particle_steps_per_cpu_second = same->particle_steps_per_cpu_second;
+  }
 }
 
 // The assumptions every estimate states, before the plan's own.
@@ -275,7 +294,7 @@ std::vector<std::string> rule_notes(const CampaignEstimate& e) {
     // outside what was measured, on the side that scales worse.
     double fewest = kSmallestBenchBed;
     for (const TrialKind& k : e.kinds)
-      if (k.to_run > 0 && k.measured > 0) fewest = std::min(fewest, k.mean_particles);
+      if (k.to_run > 0 && k.costed()) fewest = std::min(fewest, k.mean_particles);
     if (fewest < kSmallestBenchBed)
       out.push_back("trials of " + std::to_string(std::llround(fewest)) + " particles are smaller than the 10 000-sphere "
                     "bed of the lowest e: threads may gain less than assumed");
@@ -303,12 +322,16 @@ CampaignEstimate finish(PlanBuilder& b, const db::StoredCosts* stored, PlanReque
   }
   measure(e.kinds, stored->trials);
   for (const TrialKind& k : e.kinds)
-    if (k.to_run > 0 && k.measured == 0) {
+    if (k.to_run > 0 && !k.costed()) {
       e.why = "the store has no finished trial" + (k.label.empty() ? std::string() : " of " + k.label) +
               " yet to measure its cost: run one first";
       return e;
     }
   e.notes = rule_notes(e);
+  for (const TrialKind& k : e.kinds)
+    if (k.to_run > 0 && k.measured == 0)
+      e.notes.push_back(k.label + " has no finished trial of its own: costed as the trials of " + k.costed_as +
+                        ", which run the same tests (at other parameter values, which move a trial's cost too)");
   for (const std::string& n : b.notes()) e.notes.push_back(n);
 
   std::vector<SchedulePhase> phases;

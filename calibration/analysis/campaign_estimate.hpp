@@ -9,8 +9,10 @@
 //   seconds when each ran on one thread (the default when a campaign has at least as many trials as
 //   cores). A planned trial costs the mean of the finished trials of its kind (the same tests, the
 //   study or its stage, at the same fidelity level), failed and unstable ones included: planned trials
-//   will end in the same ways, and a failed trial may have run to a time limit. Trials already
-//   finished in the store cost nothing.
+//   will end in the same ways, and a failed trial may have run to a time limit. A kind with no finished
+//   trial of its own is costed as the first kind that has some and runs the same tests (as written) at
+//   the same level: a stage that re-runs an earlier stage's best points on more packings. Trials
+//   already finished in the store cost nothing.
 // - On T threads a trial of C CPU seconds takes C / (T x e) wall seconds: e = 1 on one thread; on two
 //   or more, e is the range docs/performance.md measured for two threads against one (below). Nothing
 //   beyond two threads was measured, so the same range is assumed there.
@@ -55,6 +57,9 @@ struct TrialKind {
   std::optional<double> cpu_per_wall;            // CPU s per wall s of those with CPU time: threads busy
   double mean_particles = 0, mean_steps = 0;     // per trial, summed over its tests
   std::optional<double> particle_steps_per_cpu_second;
+  std::string tests;      // the content hash of its tests as written (names and scenes)
+  std::string costed_as;  // with no trial of its own: the label of the kind its costs are taken from
+  bool costed() const { return measured > 0 || !costed_as.empty(); }
 };
 
 struct CampaignEstimate {

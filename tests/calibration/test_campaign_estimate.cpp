@@ -233,6 +233,32 @@ TEST(CampaignEstimate, StagesRunOneAfterTheOtherEachAtItsOwnCost) {
   EXPECT_DOUBLE_EQ(*e.wall_low_seconds, 90.0);
 }
 
+// A stage with no finished trial yet takes the cost of an earlier stage on the same tests (a table
+// stage that re-runs the search's best points), and says so; on other tests it cannot.
+TEST(CampaignEstimate, AStageWithoutTrialsOnTheSameTestsIsCostedAsTheStageThatHasThem) {
+  db::StoredCosts stored;
+  stored.trials = {complete_trial(10.0)};
+  stored.trials[0].stage = "slide";
+  const CampaignEstimate e = estimate_staged_campaign(read_staged_study(chain_study(), "chain.json"), &stored, {2, 1});
+  ASSERT_TRUE(e.wall_low_seconds) << e.why;
+  ASSERT_EQ(e.kinds.size(), 2u);
+  EXPECT_EQ(e.kinds[1].measured, 0);
+  EXPECT_EQ(e.kinds[1].costed_as, "stage 'slide'");
+  EXPECT_EQ(e.kinds[1].mean_cpu_seconds, 10.0);
+  // slide: 7 evaluations one after another x 10 s; then settle: its 2 trials side by side, 10 s.
+  EXPECT_DOUBLE_EQ(*e.wall_low_seconds, 80.0);
+  EXPECT_NE(std::find(e.notes.begin(), e.notes.end(),
+                      "stage 'settle' has no finished trial of its own: costed as the trials of stage 'slide', which run the same "
+                      "tests (at other parameter values, which move a trial's cost too)"),
+            e.notes.end());
+
+  nlohmann::json j = chain_study();
+  j["stages"][1]["tests"] = nlohmann::json::array({testing::tiny_scene(0.02)});
+  const CampaignEstimate other = estimate_staged_campaign(read_staged_study(j, "chain.json"), &stored, {2, 1});
+  EXPECT_FALSE(other.wall_low_seconds);
+  EXPECT_EQ(other.why, "the store has no finished trial of stage 'settle' yet to measure its cost: run one first");
+}
+
 TEST(CampaignEstimate, AStoreOfAnotherStudyIsRefused) {
   const Study study = tiny();
   db::StoredStudy other_study;
