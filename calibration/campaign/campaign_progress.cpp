@@ -45,9 +45,18 @@ CampaignProgress::CampaignProgress(std::ostream* log, bool bar, std::int64_t tot
 
 CampaignProgress::~CampaignProgress() { finish(); }
 
+double CampaignProgress::eta_seconds() const {
+  const std::int64_t left = std::max<std::int64_t>(0, to_run_ - ran_);
+  if (ran_ == 0 || left == 0) return 0.0;
+  const std::int64_t side_by_side = std::clamp<std::int64_t>(at_once_, 1, left);
+  return wall_ / double(ran_) * double(left) / double(side_by_side);
+}
+
 void CampaignProgress::trial_done(const db::TrialRecord& trial, const TrialOutcome& outcome,
-                                  const std::optional<db::RankingRow>& best) {
+                                  const std::optional<db::RankingRow>& best, int at_once) {
   ++ran_;
+  wall_ += outcome.wall_seconds;
+  at_once_ = at_once;
   (outcome.status == db::TrialStatus::complete ? done_ : failed_) += 1;
   if (best && best->objective) best_ = best->objective;
   if (!log_) return;
@@ -55,8 +64,6 @@ void CampaignProgress::trial_done(const db::TrialRecord& trial, const TrialOutco
     draw();
     return;
   }
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double rate = elapsed / double(ran_);
   // One write per line: the log is usually std::cerr, which is unbuffered and would make each piece
   // a system call of its own (24 a line, a third of the writer's time on trials of milliseconds).
   std::ostringstream line;
@@ -69,7 +76,7 @@ void CampaignProgress::trial_done(const db::TrialRecord& trial, const TrialOutco
     if (best->objective) line << " objective " << format_significant(*best->objective, 3);
     if (best->criteria_total > 0) line << " passed " << best->criteria_passed << '/' << best->criteria_total;
   }
-  line << "  ETA " << clock_text(rate * double(std::max<std::int64_t>(0, to_run_ - ran_))) << '\n';
+  line << "  ETA " << clock_text(eta_seconds()) << '\n';
   *log_ << line.str();
 }
 
@@ -81,10 +88,7 @@ void CampaignProgress::draw() {
   line << '\r' << '[' << std::string(std::size_t(filled), '#') << std::string(std::size_t(kWidth - filled), '.')
        << "] " << done_ << " done, " << failed_ << " failed / " << (bound_ ? "<=" : "") << total_;
   if (best_) line << "  best " << format_significant(*best_, 4);
-  if (ran_ > 0) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    line << "  ETA " << clock_text(elapsed / double(ran_) * double(std::max<std::int64_t>(0, to_run_ - ran_)));
-  }
+  if (ran_ > 0) line << "  ETA " << clock_text(eta_seconds());
   line << "\x1b[K";  // clear what a longer earlier line left to the right
   *log_ << line.str() << std::flush;
   drawn_ = true;

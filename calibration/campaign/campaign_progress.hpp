@@ -2,7 +2,6 @@
 // What a campaign tells the person running it after each finished trial. On a terminal: one
 // progress line redrawn in place (a bar, trials done/failed/total, the current best objective,
 // ETA). Otherwise (a log file, a test): one plain line per trial, as grep and tail want it.
-#include <chrono>
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
@@ -23,7 +22,12 @@ class CampaignProgress {
                    std::int64_t to_run, bool total_is_bound = false);
   ~CampaignProgress();
 
-  void trial_done(const db::TrialRecord& trial, const TrialOutcome& outcome, const std::optional<db::RankingRow>& best);
+  // at_once: how many trials the campaign runs side by side now (its workers, or fewer when its
+  // searches ask for fewer). The ETA is the mean wall time of this run's trials times the trials
+  // left, over that: an estimate from the elapsed time alone counts a first round of trials that ran
+  // together as one after another (a 2.5-hour stage on two workers read 5 hours after its first trial).
+  void trial_done(const db::TrialRecord& trial, const TrialOutcome& outcome, const std::optional<db::RankingRow>& best,
+                  int at_once = 1);
   // A line of its own (e.g. an optimiser's summary): on a terminal the bar is cleared first and
   // redrawn after it.
   void say(const std::string& line);
@@ -32,14 +36,17 @@ class CampaignProgress {
 
  private:
   void draw();
+  // [s] until the trials left have run, from this run's trials so far.
+  double eta_seconds() const;
 
   std::ostream* log_;
   bool bar_;
   std::int64_t total_, done_, failed_, to_run_, ran_ = 0;
+  double wall_ = 0;  // [s] summed over this run's trials
+  int at_once_ = 1;
   bool bound_;
   std::optional<double> best_;
   bool drawn_ = false;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 // The study's best point for the progress lines, kept as trials are stored. Only the point a trial

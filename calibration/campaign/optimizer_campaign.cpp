@@ -340,6 +340,7 @@ CampaignReport run_optimizer_searches(const std::vector<OptimizerSearch>& search
   // Remote workers run as many trials at once as they are, each on the threads it gets here.
   const int slots = opt.workers ? opt.workers->count() : jobs;
   const std::size_t at_once = std::size_t(std::max(1, (slots + batch - 1) / batch));
+  const std::size_t per_request = std::size_t(batch);  // trials a search asks for at a time
 
   const db::TrialCounts counts = store.trial_counts();
   std::int64_t bound = 0;
@@ -486,7 +487,8 @@ CampaignReport run_optimizer_searches(const std::vector<OptimizerSearch>& search
           ++finished[s.study];
           --running[s.study];
           ++report.ran;
-          progress.trial_done(d.task.trial, d.outcome, best[s.study].after_trial(store, s.study->hash, d.task.trial.point_id));
+          progress.trial_done(d.task.trial, d.outcome, best[s.study].after_trial(store, s.study->hash, d.task.trial.point_id),
+                              int(std::min(std::size_t(slots), active * per_request)));
           const std::size_t key = trial_request.at(d.task.trial.id);
           trial_request.erase(d.task.trial.id);
           OpenRequest& o = open.at(key);

@@ -90,7 +90,7 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
         wall_stored += d.outcome.wall_seconds;
         ++finished;
         ++report.ran;
-        progress.trial_done(d.task.trial, d.outcome, best.after_trial(store, study.hash, d.task.trial.point_id));
+        progress.trial_done(d.task.trial, d.outcome, best.after_trial(store, study.hash, d.task.trial.point_id), slots);
       }
     }
   }

@@ -43,10 +43,14 @@ CampaignOptions options(const fs::path& db, int jobs = 2) {
 
 TEST(CampaignRunner, TheProgressLinesFollowTheBestPoint) {
   // The progress follows the best point without re-ranking the store after each trial: the last
-  // line must name the ranking's first point, after the best has changed on the way and second
-  // replicates have moved points' scores.
+  // line must name the ranking's first point, after the best has changed on the way. The friction
+  // does not move this scene's floor force; the restitution does (the bounce), so the points go from
+  // worst to best against a target above the rebound of restitution 0.5.
   auto j = tiny_study();
   j["replicates"] = 2;
+  j["parameters"] = {{"friction", {{"path", "/interactions/0/friction"}, {"value", 0.3}}},
+                     {"restitution", {{"path", "/interactions/0/restitution"}, {"low", 0.2}, {"high", 0.8}}}};
+  j["targets"][0]["value"] = -0.6;
   const Study s = read_study(j, "study.json");
   const fs::path db = fresh_db("progress.sqlite");
   std::ostringstream log;
@@ -61,9 +65,12 @@ TEST(CampaignRunner, TheProgressLinesFollowTheBestPoint) {
   ASSERT_EQ(lines.size(), 12u);
   EXPECT_NE(lines.back().find("best: point " + std::to_string(store.ranking(1).at(0).point_id) + " "), std::string::npos)
       << lines.back();
-  std::set<std::string> named;
-  for (const std::string& line : lines) named.insert(line.substr(line.find("best: point ")));
-  EXPECT_GT(named.size(), 1u) << "the best never changed: the check above is weak on this study";
+  std::set<std::string> named;  // the best point each line names (the ETA after it left out)
+  for (const std::string& line : lines) {
+    const std::size_t from = line.find("best: point ");
+    named.insert(line.substr(from, line.find("  ETA") - from));
+  }
+  EXPECT_GE(named.size(), 3u) << "the best did not change on the way: the check above is weak on this study\n" << log.str();
 }
 
 TEST(CampaignRunner, RunsEveryTrialOnceThenResumesWithNothingToDo) {
