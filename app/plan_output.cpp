@@ -51,8 +51,10 @@ std::string kind_line(const calibration::TrialKind& k) {
 }  // namespace
 
 std::string duration_text(double seconds) {
-  if (seconds < 120.0) return num(seconds, 2) + " s";
-  if (seconds < 120.0 * 60.0) return num(seconds / 60.0, 2) + " min";
+  // Two significant digits: a value that rounds to 100 or more would print as 1e+02.
+  constexpr double kBelow100 = 99.5;
+  if (seconds < kBelow100) return num(seconds, 2) + " s";
+  if (seconds < kBelow100 * 60.0) return num(seconds / 60.0, 2) + " min";
   if (seconds < 72.0 * 3600.0) return num(seconds / 3600.0, 2) + " h";
   return num(seconds / 86400.0, 2) + " d";
 }

@@ -42,6 +42,8 @@ if(TARGET demcal)
     add_dependencies(demcal_app_tests demcal)
     target_compile_definitions(demcal_app_tests PRIVATE DEMCAL_EXE="$<TARGET_FILE:demcal>")
     # Which launcher started a process, and the refusals that follow: tested in every build, MPI or not.
-    target_sources(demcal_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/parallel_launch.cpp)
+    # And how validate writes a duration.
+    target_sources(demcal_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/parallel_launch.cpp
+                   ${PROJECT_SOURCE_DIR}/app/plan_output.cpp)
   endif()
 endif()
