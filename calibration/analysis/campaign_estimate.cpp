@@ -61,9 +61,7 @@ class PlanBuilder {
     TrialKind kind;
     kind.stage = stage;
     kind.fidelity_level = level;
-    nlohmann::json tests = nlohmann::json::array();
-    for (const TestSpec& t : study.tests) tests.push_back({{"name", t.name}, {"scene", t.scene}});
-    kind.tests = content_hash(tests);
+    kind.tests = content_hash(written_tests(study));
     if (!stage.empty()) kind.label = "stage '" + stage + "'";
     if (study.fidelity) {
       if (!kind.label.empty()) kind.label += ", ";

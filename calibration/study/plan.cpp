@@ -53,9 +53,14 @@ Eigen::MatrixXd design_values(const Study& study) {
   return doe::scale_design(unit_design(d, dims), r);
 }
 
-std::string tests_hash(const Study& study) {
+nlohmann::json written_tests(const Study& study) {
   nlohmann::json tests = nlohmann::json::array();
   for (const TestSpec& t : study.tests) tests.push_back({{"name", t.name}, {"scene", t.scene}});
+  return tests;
+}
+
+std::string tests_hash(const Study& study) {
+  const nlohmann::json tests = written_tests(study);
   if (!study.staged_hash.empty()) return content_hash({{"tests", tests}, {"staged", study.staged_hash}, {"stage", study.name}});
   return content_hash(tests);
 }

@@ -42,7 +42,11 @@ struct Plan {
 // design cannot be built for this many parameters (e.g. Box-Behnken needs 3 to 7).
 Eigen::MatrixXd design_values(const Study& study);
 
-// The content hash of the study's test scenes as written, part of every point's hash.
+// The study's tests as written: each one's name and scene.
+nlohmann::json written_tests(const Study& study);
+
+// The content hash of the study's test scenes as written, part of every point's hash (with, for a
+// stage, its study of stages and its name).
 std::string tests_hash(const Study& study);
 
 // The design point of `combo` with the range parameters at `range_values` (physical values, in
