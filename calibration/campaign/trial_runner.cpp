@@ -14,10 +14,11 @@ namespace demcal::calibration {
 
 namespace {
 
-// User and system time of every thread of the process, OpenMP's included [s].
-double process_cpu_seconds() {
+// User and system time [s] of every thread of the process, OpenMP's included, or of the calling
+// thread alone.
+double cpu_seconds(clockid_t clock) {
   timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  clock_gettime(clock, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
@@ -49,7 +50,11 @@ TrialRequest trial_request(const Study& study, const PlannedPoint& point, int th
 TrialOutcome run_trial_request(const TrialRequest& request) {
   TrialOutcome out;
   const auto start = std::chrono::steady_clock::now();
-  const double cpu_start = process_cpu_seconds();
+  // A one-thread trial runs wholly on this thread (its OpenMP teams are of one, run inline), so the
+  // thread's clock is the trial's alone, whatever runs beside it; a trial of several threads needs the
+  // process's clock, which is its own only when nothing else runs (WorkerPool).
+  const clockid_t clock = request.threads <= 1 ? CLOCK_THREAD_CPUTIME_ID : CLOCK_PROCESS_CPUTIME_ID;
+  const double cpu_start = cpu_seconds(clock);
   for (const TrialTest& t : request.tests) {
     const std::string label = t.name.empty() ? std::string() : t.name + ": ";
     if (!t.error.empty()) {
@@ -83,7 +88,7 @@ TrialOutcome run_trial_request(const TrialRequest& request) {
     }
   }
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out.cpu_seconds = process_cpu_seconds() - cpu_start;
+  out.cpu_seconds = cpu_seconds(clock) - cpu_start;
   return out;
 }
 

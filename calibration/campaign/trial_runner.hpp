@@ -22,7 +22,7 @@ struct TrialOutcome {
   std::int64_t particles = 0;  // summed over the tests
   std::int64_t steps = 0;
   std::int64_t particle_steps = 0;         // particles x steps of each scene, summed
-  std::optional<double> cpu_seconds;       // process CPU time over the trial (see WorkerPool)
+  std::optional<double> cpu_seconds;       // CPU time over the trial: its thread's, or the process's (see WorkerPool)
   std::map<std::string, double> measurements;  // prefixed "<test>." when the study has several tests
   // A scene's "series" object (e.g. draft_force's force_trace: {"travel": [...], "Rx": [...], ...}),
   // one record per member, named like the measurements.

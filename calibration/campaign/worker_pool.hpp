@@ -20,8 +20,9 @@ class WorkerPool : public TrialPool {
         omp_set_num_threads(threads);
         while (auto task = tasks.pop()) {
           TrialOutcome outcome = run_trial(task->study ? *task->study : study, task->point, threads, task->trial.seed);
-          // Process CPU time is one trial's only when no other trial runs beside it.
-          if (jobs > 1) outcome.cpu_seconds.reset();
+          // A trial of several threads is timed by the process's CPU clock, which is that trial's only
+          // when no other trial runs beside it; a one-thread trial by its own thread's clock.
+          if (jobs > 1 && threads > 1) outcome.cpu_seconds.reset();
           done.push({*task, std::move(outcome)});
         }
       });
