@@ -65,16 +65,9 @@ class ContactLoop final : public ForceEngine {
   int history_stride() const override { return kStride; }
   double interaction_reach() const override { return reach_; }
 
-  void compute(System& s) override {
+  void add_contacts(System& s) override {
     time_ = s.time;
     record_ = s.record_pair_forces;
-    ParticleStore& P = s.particles;
-    const int n = P.size();
-    const Vec3 g = s.settings.gravity;
-    parallel_for(n, [&](int i) {
-      P.force.col(i) = P.mass[i] * g;
-      P.torque.col(i).setZero();
-    }, particle_parts(s));
     s.deepest_pair = compute_pairs(s);
     double worst = s.deepest_pair.fraction;
     for (WallState& w : s.walls) compute_wall(s, w, worst);

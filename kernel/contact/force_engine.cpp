@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "kernel/common/parallel.hpp"
 #include "kernel/contact/force_engine_shards.hpp"
 #include "kernel/contact/models.hpp"
 #include "kernel/contact/registry.hpp"
@@ -9,6 +10,15 @@
 namespace demcal::contact {
 
 static_assert(kEngineShards == 4, "list one make_engine_in_shard<k> per shard below");
+
+void set_weight_loads(System& s) {
+  ParticleStore& P = s.particles;
+  const Vec3 g = s.settings.gravity;
+  parallel_for(P.size(), [&](int i) {
+    P.force.col(i) = P.mass[i] * g;
+    P.torque.col(i).setZero();
+  }, particle_parts(s));
+}
 
 std::unique_ptr<ForceEngine> make_force_engine(const System& s) {
   const std::string why = invalid_combination_reason(s.model);

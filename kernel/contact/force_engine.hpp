@@ -9,15 +9,25 @@
 
 namespace demcal::contact {
 
+// Force m g and zero torque on every particle: where a step's contact forces start.
+void set_weight_loads(System& s);
+
 class ForceEngine {
  public:
   virtual ~ForceEngine() = default;
-  // Zeroes forces and torques, adds gravity, then every particle-particle and particle-wall contact.
+  // Sets every particle's force to its weight and its torque to zero (set_weight_loads), then adds
+  // every contact (add_contacts).
+  void compute(System& s) {
+    set_weight_loads(s);
+    add_contacts(s);
+  }
+  // Adds every particle-particle and particle-wall contact to forces and torques that already hold the
+  // weights alone: the integrator sets them in its kick pass, which reads the old ones last.
   // Also records System::max_overlap_fraction_seen and deepest_pair, each wall contact's normal force
   // and overlap, and each pair's where System::record_pair_forces asks for them.
   // With multi-rate integration (SimulationSettings::substeps > 1) the pairs of two substep-material
   // particles are left out here; compute_fast() does them.
-  virtual void compute(System& s) = 0;
+  virtual void add_contacts(System& s) = 0;
   // Multi-rate: the forces and torques of the pairs among the particles `fast` (all of
   // settings.substep_material) alone, written to `force` and `torque` at those particles' columns, for
   // an inner step `dt` at time `time` (bond formation). Records their pairs' normal forces and

@@ -349,13 +349,19 @@ bool Simulation::step() {
   fast_at_.resize(3, Eigen::Index(fast_.size()));
   for (size_t k = 0; k < fast_.size(); ++k) fast_at_.col(k) = P.position.col(fast_[k]);
   // Half kick and drift, measuring how far each particle is from where the neighbour list was built
-  // in the same pass (when nothing moves particles after it).
+  // in the same pass (when nothing moves particles after it). Then too nothing reads the old forces
+  // after this pass, so it also sets them to the weights the contact forces start from: one pass over
+  // the particles fewer than the engine's own compute(), the same bits.
   const bool drift_is_last = s_.clumps.size() == 0 && !multirate();
+  const Vec3 g = s_.settings.gravity;
   const double moved2 = parallel_max(n, [&](int i) {
     P.velocity.col(i) += (0.5 * dt * P.inv_mass[i]) * P.force.col(i);
     P.angular_velocity.col(i) += (0.5 * dt * P.inv_inertia[i]) * P.torque.col(i);
     P.position.col(i) += dt * P.velocity.col(i);
-    return drift_is_last ? (P.position.col(i) - s_.position_at_build.col(i)).squaredNorm() : 0.0;
+    if (!drift_is_last) return 0.0;
+    P.force.col(i) = P.mass[i] * g;
+    P.torque.col(i).setZero();
+    return (P.position.col(i) - s_.position_at_build.col(i)).squaredNorm();
   }, particle_parts(s_));
   if (multirate()) {
     for (size_t k = 0; k < fast_.size(); ++k) P.position.col(fast_[k]) = fast_at_.col(k);
@@ -375,7 +381,8 @@ bool Simulation::step() {
   const double t2 = omp_get_wtime();
   s_.timers.neighbor += t2 - t1;
   s_.record_pair_forces = keep_pair_forces_ || balance_.due(s_.step);
-  engine_->compute(s_);
+  if (drift_is_last) engine_->add_contacts(s_);
+  else engine_->compute(s_);
   constrain_to_plane();
   add_fast_deepest();
   for (WallState& w : s_.walls) {
