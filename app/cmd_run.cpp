@@ -18,6 +18,7 @@
 #include "calibration/campaign/trial_pool.hpp"
 #include "calibration/study/stages.hpp"
 #include "calibration/study/study.hpp"
+#include "db/run_lock.hpp"
 #include "db/store.hpp"
 #include "kernel/common/input_error.hpp"
 #include "kernel/json/json_reader.hpp"
@@ -73,6 +74,8 @@ int run_study(const Args& args, calibration::RemoteWorkers* workers) {
   const calibration::Study study = staged ? calibration::Study{} : calibration::read_study(root, file);
   for (const auto& skipped : study.skipped_combinations) std::cerr << "demcal run: skipped " << skipped << '\n';
   if (db_path.empty()) db_path = std::filesystem::path(file).stem().string() + ".sqlite";
+  // Held until the ranking is printed: a second run on this store is refused meanwhile.
+  const db::RunLock lock(db_path);
 
   struct sigaction sa {};
   sa.sa_handler = on_signal;

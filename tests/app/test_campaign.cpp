@@ -157,6 +157,39 @@ TEST(Campaign, SigtermStopsAfterTheRunningTrialsAndExits130) {
   EXPECT_NE(out.find("finished: 8 complete"), std::string::npos) << out;
 }
 
+// A second run on a store that a live run is writing would take the live run's trials for left-over
+// ones and run them twice beside it; it is refused and the first run goes on undisturbed.
+TEST(Campaign, ASecondRunOnAStoreInUseIsRefused) {
+  fs::create_directories(kDir);
+  const fs::path study = kDir / "study.json";
+  std::ofstream(study) << kStudy;
+  const fs::path db = kDir / "busy.sqlite", log = kDir / "busy.log";
+  remove_db(db);
+  const pid_t first = start_run(study, db, log);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (read(log).find("[1/8]") == std::string::npos && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // Held still while the second one starts, so that it cannot end first: a run's lock lasts as long as
+  // its process, stopped or not.
+  kill(first, SIGSTOP);
+  const Result second = demcal::app_test::run_demcal("run " + study.string() + " --db " + db.string());
+  kill(first, SIGCONT);
+  EXPECT_EQ(second.code, 2) << second.out;
+  EXPECT_NE(second.out.find(db.string() + ": another demcal run is writing this store (pid " + std::to_string(first)),
+            std::string::npos)
+      << second.out;
+  EXPECT_EQ(second.out.find("will run again"), std::string::npos) << second.out;
+  int status = 0;
+  waitpid(first, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << read(log);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << read(log);
+  EXPECT_NE(read(log).find("finished: 8 complete"), std::string::npos) << read(log);
+  // Once the first has ended the store is free: the same command replays it and runs nothing.
+  const Result again = demcal::app_test::run_demcal("run " + study.string() + " --db " + db.string());
+  EXPECT_EQ(again.code, 0) << again.out;
+  EXPECT_NE(again.out.find("0 to run"), std::string::npos) << again.out;
+}
+
 TEST(Campaign, ValidatePrintsTheSizeOrEveryMistake) {
   fs::create_directories(kDir);
   const fs::path good = kDir / "study.json";
