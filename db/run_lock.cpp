@@ -51,8 +51,8 @@ RunLock::RunLock(const std::string& store_path) {
     if (error != EWOULDBLOCK)
       throw DbError(store_path, "cannot take the run lock " + file + ": " + std::strerror(error));
     throw DbError(store_path, "another demcal run is writing this store (" + holder +
-                                  "); let it end, or stop it first: Ctrl-C or kill PID makes it finish and store the trials it is "
-                                  "running, then end; a second signal ends it at once, leaving them to the next run)");
+                                  "); let it end, or stop it first: Ctrl-C, or kill with its pid, makes it finish and store the trials it is "
+                                  "running, then end; a second signal ends it at once, leaving them to the next run");
   }
   // Ours now: say who holds it, for the message a second run prints.
   const std::string me = this_process();
