@@ -104,7 +104,7 @@ class PlanBuilder {
   }
 
   // A design's trials in the order the runner claims them; with `per_combination`, one phase per
-  // combination (a design stage with "from" runs its combinations one after another).
+  // combination (a design stage with "from" whose combinations cannot run side by side: runs_combinations_side_by_side).
   void design(const std::string& stage, const Study& study, bool per_combination) {
     const Plan plan = plan_campaign(study);
     std::map<std::string, PlanPhase> by_combination;
@@ -390,7 +390,7 @@ CampaignEstimate estimate_staged_campaign(const StagedStudy& staged, const db::S
   for (const StageSpec& s : staged.stages) {
     // A stage with "from" runs one study per combination, each with the values its combination took;
     // their plans have the size and the order of the stage as checked.
-    b.study(s.name, s.checked, !s.from.empty());
+    b.study(s.name, s.checked, !s.from.empty() && !runs_combinations_side_by_side(s.checked));
     from_skips = from_skips || !s.from.empty();
   }
   b.notes().push_back("stages run one after the other");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <memory>
 #include <ostream>
 #include <vector>
@@ -16,9 +17,20 @@
 namespace demcal::calibration {
 
 CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOptions& opt, const std::string& phase) {
+  return run_plans({{&study, &plan}}, opt, phase);
+}
+
+CampaignReport run_plans(const std::vector<StudyPlan>& plans, const CampaignOptions& opt, const std::string& phase) {
+  const Study& study = *plans.front().study;
   db::Store store = db::Store::open(opt.db_path, db::OpenMode::create_or_open);
   check_resume_build(store, opt.build, opt.allow_version_change, opt.log);
-  const auto point_index = enqueue_plan(store, study, plan);
+  // Each point's study and planned point.
+  std::map<std::int64_t, std::pair<const Study*, const PlannedPoint*>> point_index;
+  std::size_t points = 0;
+  for (const StudyPlan& p : plans) {
+    for (const auto& [id, k] : enqueue_plan(store, *p.study, *p.plan)) point_index[id] = {p.study, &p.plan->points[k]};
+    points += p.plan->points.size();
+  }
   const std::int64_t reset = store.reset_running_trials();
 
   const int cores = campaign_cores(opt.cores);
@@ -30,7 +42,9 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
   const int slots = opt.workers ? opt.workers->count() : jobs;  // trials at once
   std::ostream* log = opt.log;
   if (log) {
-    *log << "demcal run: " << study.name << ": " << phase << plan.points.size() << " points, " << counts.total() << " trials, "
+    *log << "demcal run: " << study.name << ": " << phase;
+    if (plans.size() > 1) *log << plans.size() << " combinations side by side, ";
+    *log << points << " points, " << counts.total() << " trials, "
          << counts.complete + counts.failed + counts.unstable << " already finished, " << to_run << " to run; "
          << (opt.workers ? opt.workers->describe() : std::to_string(jobs) + " job(s)") << " x " << threads
          << " thread(s); results in " << store.path() << '\n';
@@ -44,7 +58,7 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
   const std::string worker = worker_name();
   {
     CampaignProgress progress(log, opt.progress_bar, counts.total(), counts, to_run);
-    BestPointWatch best;
+    std::map<const Study*, BestPointWatch> best;  // per study: a line shows the best of its trial's study
     const std::unique_ptr<TrialPool> pool =
         opt.workers ? opt.workers->start(study, threads) : std::make_unique<WorkerPool>(study, jobs, threads);
     // Claimed trials, running or waiting for a worker. With trials of under a second, one more
@@ -74,7 +88,7 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
           const auto idx = point_index.find(trial->point_id);
           if (idx == point_index.end())
             throw InputError(store.path() + ": trial " + std::to_string(trial->id) + " belongs to no point of this study");
-          claimed.push_back({*trial, plan.points[idx->second]});
+          claimed.push_back({*trial, *idx->second.second, idx->second.first});
         }
       });
       for (TrialTask& t : claimed) pool->tasks.push(std::move(t));
@@ -83,14 +97,15 @@ CampaignReport run_plan(const Study& study, const Plan& plan, const CampaignOpti
       std::vector<TrialDone> batch = take_finished(pool->done, std::chrono::milliseconds(200));
       if (batch.empty()) continue;
       store.transaction([&] {
-        for (const TrialDone& d : batch) write_outcome(store, study, d.task.point, d.task.trial, d.outcome, opt.build);
+        for (const TrialDone& d : batch) write_outcome(store, *d.task.study, d.task.point, d.task.trial, d.outcome, opt.build);
       });
       for (const TrialDone& d : batch) {
         --in_flight;
         wall_stored += d.outcome.wall_seconds;
         ++finished;
         ++report.ran;
-        progress.trial_done(d.task.trial, d.outcome, best.after_trial(store, study.hash, d.task.trial.point_id), slots);
+        const Study& of = *d.task.study;
+        progress.trial_done(d.task.trial, d.outcome, best[&of].after_trial(store, of.hash, d.task.trial.point_id), slots);
       }
     }
   }

@@ -8,6 +8,7 @@
 #include "calibration/campaign/build_check.hpp"
 #include "calibration/campaign/campaign_progress.hpp"
 #include "calibration/campaign/optimizer_campaign.hpp"
+#include "calibration/campaign/plan_runner.hpp"
 #include "calibration/campaign/stages_store.hpp"
 #include "db/store.hpp"
 #include "db/trial_costs.hpp"
@@ -183,9 +184,9 @@ StagedReport run_staged_campaign(const StagedStudy& staged, const CampaignOption
       check_earlier_stage_studies(store.path(), db::stored_studies(store), staged, k, hashes);
     }
     out.last_studies.clear();
-    // An optimizer stage's studies (one per combination) search at once, sharing the jobs; a
-    // design stage's run one after another, each with all the jobs.
-    std::vector<std::pair<const Study*, std::int64_t>> to_search;
+    // An optimizer stage's studies (one per combination) search at once, sharing the jobs; so do a
+    // design stage's, unless runs_combinations_side_by_side says they must run one after another.
+    std::vector<std::pair<const Study*, std::int64_t>> to_search, to_design;
     for (auto& [study, inherited] : studies) {
       db::Store store = db::Store::open(opt.db_path, db::OpenMode::create_or_open);
       const std::optional<StageRow> row = stage_row(store, study.hash);
@@ -221,12 +222,33 @@ StagedReport run_staged_campaign(const StagedStudy& staged, const CampaignOption
         to_search.push_back({&study, study_id});
         continue;
       }
+      if (!spec.from.empty() && runs_combinations_side_by_side(study)) {
+        to_design.push_back({&study, study_id});
+        continue;
+      }
       if (study.budget.max_trials) *study.budget.max_trials += finished_elsewhere(store, study_id);
       CampaignReport r = run_campaign(study, opt);
       if (!stage_went_on(r, label, out)) return out;
       const std::vector<BestPoint> found = best_points(store, study_id, study, int(k));
       mark_finished(store, study_id, found);
       best[k].insert(best[k].end(), found.begin(), found.end());
+    }
+    if (!to_design.empty()) {
+      std::vector<Plan> plans;
+      plans.reserve(to_design.size());
+      std::vector<StudyPlan> runs;
+      for (const auto& [study, id] : to_design) {
+        plans.push_back(plan_campaign(*study));
+        runs.push_back({study, &plans.back()});
+      }
+      CampaignReport r = run_plans(runs, opt);
+      if (!stage_went_on(r, label, out)) return out;
+      db::Store store = db::Store::open(opt.db_path, db::OpenMode::create_or_open);
+      for (const auto& [study, id] : to_design) {
+        const std::vector<BestPoint> found = best_points(store, id, *study, int(k));
+        mark_finished(store, id, found);
+        best[k].insert(best[k].end(), found.begin(), found.end());
+      }
     }
     if (!to_search.empty()) {
       std::vector<OptimizerSearch> searches;

@@ -74,4 +74,13 @@ struct InheritedPoint {
 Study stage_study(const StagedStudy& staged, std::size_t k, const ModelCombination& combo,
                   const InheritedPoint& inherited);
 
+// Whether a design stage with a `from` runs its combinations' studies side by side, their trials
+// sharing the jobs, rather than one study after another: a plain design (no fidelity screen, whose
+// phases follow each other) without a `max_trials` budget (which counts each combination's own).
+// Side by side, no job waits while a combination's last replicate runs alone.
+inline bool runs_combinations_side_by_side(const Study& stage) {
+  return !stage.optimizer && !(stage.fidelity && stage.fidelity->mode == FidelityMode::screen) &&
+         !stage.budget.max_trials;
+}
+
 }  // namespace demcal::calibration

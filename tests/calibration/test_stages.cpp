@@ -245,6 +245,36 @@ TEST(Stages, ABudgetStopInALaterStageResumesThere) {
   EXPECT_EQ(second.campaign.ran, 1);
 }
 
+// A design stage's combinations share the jobs: with two jobs, the table's one trial of each of two
+// combinations start together (one after the other, the first would run alone on two jobs).
+TEST(Stages, ADesignStagesCombinationsRunSideBySide) {
+  const fs::path db = fresh_db("side_by_side.sqlite");
+  json j = staged_study();
+  j["models"]["tangential"] = {"mindlin", "linear_spring_coulomb"};
+  j["stages"][0]["optimizer"]["max_evaluations"] = 3;
+  json& table = j["stages"][1];
+  table["name"] = "table";
+  table.erase("design");
+  table["parameters"].erase("restitution");  // friction fixed: one point a combination
+  CampaignOptions o = options(db);
+  o.jobs = 2;
+  o.cores = 2;
+  const StagedReport r = run_staged_campaign(read_staged_study(j, "chain.json"), o);
+  ASSERT_EQ(r.campaign.end, CampaignEnd::finished) << r.campaign.message;
+  const db::Store store = db::Store::open(db.string(), db::OpenMode::read_only);
+  db::Statement q = store.connection().prepare(
+      "SELECT count(*), count(DISTINCT p.study_id), max(t.started_at) < min(t.finished_at) FROM trials AS t "
+      "JOIN points AS p ON p.id = t.point_id JOIN stages AS st ON st.study_id = p.study_id WHERE st.stage = 'table'");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.column_int64(0), 2);
+  EXPECT_EQ(q.column_int64(1), 2);  // a study per combination
+  EXPECT_EQ(q.column_int64(2), 1) << "the second combination's trial started after the first's had finished";
+  // Each combination's stage row holds its own best point.
+  db::Statement b = store.connection().prepare("SELECT count(*) FROM stages WHERE stage = 'table' AND status = 'finished'");
+  ASSERT_TRUE(b.step());
+  EXPECT_EQ(b.column_int64(0), 2);
+}
+
 // A screen stage after another: its screen runs on its own points, though the store already holds
 // level-0 points of the first stage, and it promotes its own best.
 TEST(Stages, AScreenStageScreensItsOwnPoints) {
