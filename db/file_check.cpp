@@ -4,8 +4,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <filesystem>
-#include <fstream>
+#include <vector>
 #include <system_error>
 
 #include "db/db_error.hpp"
@@ -30,11 +31,28 @@ struct Header {
   std::uint32_t application_id = 0;  // bytes 68..71, big-endian
 };
 
+// Read through SQLite's own file layer, not an ifstream: POSIX record locks belong to the process, and
+// closing any descriptor of a file drops every lock the process holds on it, so an ifstream closed
+// while this process has the store open (each stage of a `demcal run` opens it again) would drop that
+// connection's locks. Another process's connection, closing, would then take itself for the last one
+// and delete the write-ahead log that this one still writes. SQLite's layer keeps such a descriptor
+// open until its own locks on the file are gone.
 Header read_header(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
   std::array<unsigned char, kSqliteHeaderSize> bytes{};
   Header header;
-  if (!in.read(reinterpret_cast<char*>(bytes.data()), bytes.size())) return header;
+  sqlite3_vfs* vfs = sqlite3_vfs_find(nullptr);
+  if (!vfs) return header;
+  // The VFS's file object, zeroed and aligned as malloc would give it.
+  std::vector<std::max_align_t> storage((std::size_t(vfs->szOsFile) + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t));
+  auto* handle = reinterpret_cast<sqlite3_file*>(storage.data());
+  int flags_out = 0;
+  if (vfs->xOpen(vfs, file.c_str(), handle, SQLITE_OPEN_READONLY | SQLITE_OPEN_MAIN_DB, &flags_out) != SQLITE_OK) {
+    if (handle->pMethods) handle->pMethods->xClose(handle);
+    return header;
+  }
+  const int read = handle->pMethods->xRead(handle, bytes.data(), int(bytes.size()), 0);
+  handle->pMethods->xClose(handle);
+  if (read != SQLITE_OK) return header;
   header.is_sqlite = std::equal(kSqliteMagic.begin(), kSqliteMagic.end(), bytes.begin(),
                                 [](char a, unsigned char b) { return a == static_cast<char>(b); });
   for (std::size_t i = 68; i < 72; ++i) {
