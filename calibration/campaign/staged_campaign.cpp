@@ -184,6 +184,13 @@ StagedReport run_staged_campaign(const StagedStudy& staged, const CampaignOption
       check_earlier_stage_studies(store.path(), db::stored_studies(store), staged, k, hashes);
     }
     out.last_studies.clear();
+    // A stage study that has run: its best point per combination into its stages row and to the
+    // later stages.
+    auto finish_stage_study = [&](db::Store& store, std::int64_t study_id, const Study& study) {
+      const std::vector<BestPoint> found = best_points(store, study_id, study, int(k));
+      mark_finished(store, study_id, found);
+      best[k].insert(best[k].end(), found.begin(), found.end());
+    };
     // An optimizer stage's studies (one per combination) search at once, sharing the jobs; so do a
     // design stage's, unless runs_combinations_side_by_side says they must run one after another.
     std::vector<std::pair<const Study*, std::int64_t>> to_search, to_design;
@@ -229,9 +236,7 @@ StagedReport run_staged_campaign(const StagedStudy& staged, const CampaignOption
       if (study.budget.max_trials) *study.budget.max_trials += finished_elsewhere(store, study_id);
       CampaignReport r = run_campaign(study, opt);
       if (!stage_went_on(r, label, out)) return out;
-      const std::vector<BestPoint> found = best_points(store, study_id, study, int(k));
-      mark_finished(store, study_id, found);
-      best[k].insert(best[k].end(), found.begin(), found.end());
+      finish_stage_study(store, study_id, study);
     }
     if (!to_design.empty()) {
       std::vector<Plan> plans;
@@ -244,11 +249,7 @@ StagedReport run_staged_campaign(const StagedStudy& staged, const CampaignOption
       CampaignReport r = run_plans(runs, opt);
       if (!stage_went_on(r, label, out)) return out;
       db::Store store = db::Store::open(opt.db_path, db::OpenMode::create_or_open);
-      for (const auto& [study, id] : to_design) {
-        const std::vector<BestPoint> found = best_points(store, id, *study, int(k));
-        mark_finished(store, id, found);
-        best[k].insert(best[k].end(), found.begin(), found.end());
-      }
+      for (const auto& [study, id] : to_design) finish_stage_study(store, id, *study);
     }
     if (!to_search.empty()) {
       std::vector<OptimizerSearch> searches;
@@ -257,11 +258,7 @@ StagedReport run_staged_campaign(const StagedStudy& staged, const CampaignOption
       CampaignReport r = run_optimizer_searches(searches, opt);
       if (!stage_went_on(r, label, out)) return out;
       db::Store store = db::Store::open(opt.db_path, db::OpenMode::create_or_open);
-      for (const auto& [study, id] : to_search) {
-        const std::vector<BestPoint> found = best_points(store, id, *study, int(k));
-        mark_finished(store, id, found);
-        best[k].insert(best[k].end(), found.begin(), found.end());
-      }
+      for (const auto& [study, id] : to_search) finish_stage_study(store, id, *study);
     }
   }
   const db::Store store = db::Store::open(opt.db_path, db::OpenMode::read_only);

@@ -14,10 +14,7 @@ static_assert(kEngineShards == 4, "list one make_engine_in_shard<k> per shard be
 void set_weight_loads(System& s) {
   ParticleStore& P = s.particles;
   const Vec3 g = s.settings.gravity;
-  parallel_for(P.size(), [&](int i) {
-    P.force.col(i) = P.mass[i] * g;
-    P.torque.col(i).setZero();
-  }, particle_parts(s));
+  parallel_for(P.size(), [&](int i) { set_weight_load(P, i, g); }, particle_parts(s));
 }
 
 std::unique_ptr<ForceEngine> make_force_engine(const System& s) {

@@ -9,7 +9,13 @@
 
 namespace demcal::contact {
 
-// Force m g and zero torque on every particle: where a step's contact forces start.
+// Force m g and zero torque on particle i: where a step's contact forces start. The one expression
+// of it, so that the integrator's kick pass (Simulation::step) and compute() give the same bits.
+inline void set_weight_load(ParticleStore& P, int i, const Vec3& g) {
+  P.force.col(i) = P.mass[i] * g;
+  P.torque.col(i).setZero();
+}
+// set_weight_load on every particle.
 void set_weight_loads(System& s);
 
 class ForceEngine {

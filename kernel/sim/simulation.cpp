@@ -359,8 +359,7 @@ bool Simulation::step() {
     P.angular_velocity.col(i) += (0.5 * dt * P.inv_inertia[i]) * P.torque.col(i);
     P.position.col(i) += dt * P.velocity.col(i);
     if (!drift_is_last) return 0.0;
-    P.force.col(i) = P.mass[i] * g;
-    P.torque.col(i).setZero();
+    contact::set_weight_load(P, i, g);
     return (P.position.col(i) - s_.position_at_build.col(i)).squaredNorm();
   }, particle_parts(s_));
   if (multirate()) {

@@ -68,6 +68,13 @@ pid_t start_run(const fs::path& study, const fs::path& db, const fs::path& log) 
   return demcal::app_test::start_logged({DEMCAL_EXE, "run", study.string(), "--db", db.string()}, log.string());
 }
 
+// Waits (up to 20 s) until the run's log holds `line`, e.g. "[2/8]": that many trials are stored.
+void wait_for_progress(const fs::path& log, const std::string& line) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (read(log).find(line) == std::string::npos && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+
 void remove_db(const fs::path& db) {
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db.string() + suffix);
 }
@@ -92,9 +99,7 @@ TEST(Campaign, KilledMidRunResumesToTheSameRanking) {
   const pid_t pid = start_run(study, killed, log);
   ASSERT_GT(pid, 0);
   // Kill once two trials are stored: mid-campaign, with the other worker's trial running.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (read(log).find("[2/8]") == std::string::npos && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  wait_for_progress(log, "[2/8]");
   kill(pid, SIGKILL);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -138,9 +143,7 @@ TEST(Campaign, SigtermStopsAfterTheRunningTrialsAndExits130) {
   const fs::path db = kDir / "term.sqlite", log = kDir / "term.log";
   remove_db(db);
   const pid_t pid = start_run(study, db, log);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (read(log).find("[1/8]") == std::string::npos && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  wait_for_progress(log, "[1/8]");
   kill(pid, SIGTERM);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -166,9 +169,7 @@ TEST(Campaign, ASecondRunOnAStoreInUseIsRefused) {
   const fs::path db = kDir / "busy.sqlite", log = kDir / "busy.log";
   remove_db(db);
   const pid_t first = start_run(study, db, log);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (read(log).find("[1/8]") == std::string::npos && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  wait_for_progress(log, "[1/8]");
   // Held still while the second one starts, so that it cannot end first: a run's lock lasts as long as
   // its process, stopped or not.
   kill(first, SIGSTOP);
